@@ -1,0 +1,48 @@
+id: two-stage-transmission
+title: Motor torque through a two-stage transmission
+topic: transmissions
+section: "1.4"
+difficulty: 2
+solver: transmissions.two_stage_torque
+tags: [motor-torque, reflected-inertia]
+params:
+  J_m: {real: [2.0e-5, 9.0e-5], step: 1.0e-5}
+  eta1: {choice: [3, 4, 5]}
+  J_1: {real: [1.0e-4, 9.0e-4], step: 1.0e-4}
+  eta2: {choice: [20, 30, 50]}
+  J_l: {real: [0.2, 2.0], step: 0.1}
+  tau_load: {real: [1.0, 10.0], step: 0.5}
+  acc: {integer: [2, 12]}
+statement: |
+  A motor with rotor inertia $J_m = {{ J_m | tex }}\ \mathrm{kg\,m^2}$ drives a
+  link through two gear stages in series. The first stage has ratio
+  $\eta_1 = {{ eta1 }}$ and its output shaft, with the gears on it, has inertia
+  $J_1 = {{ J_1 | tex }}\ \mathrm{kg\,m^2}$; the second stage has ratio
+  $\eta_2 = {{ eta2 }}$ and drives the link, whose inertia about the joint axis is
+  $J_l = {{ J_l }}\ \mathrm{kg\,m^2}$. A constant load torque
+  $\tau_L = {{ tau_load }}\ \mathrm{N\,m}$ acts on the link. The link must
+  accelerate at ${{ acc }}\ \mathrm{rad/s^2}$.
+parts:
+  a:
+    prompt: The total reduction ratio.
+    answer: eta_total
+    kind: number
+    points: 1
+  b:
+    prompt: The total inertia seen at the motor shaft.
+    answer: J_eq
+    kind: number
+    unit: kg m^2
+    points: 3
+  c:
+    prompt: The motor acceleration.
+    answer: motor_acc
+    kind: number
+    unit: rad/s^2
+    points: 1
+  d:
+    prompt: The motor torque required.
+    answer: tau_motor
+    kind: number
+    unit: N m
+    points: 3

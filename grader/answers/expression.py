@@ -1,0 +1,70 @@
+"""A parsed answer: the tree, the student's text, and how it was understood."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from functools import cached_property
+
+from .errors import AnswerError
+from .evaluate import Undefined, evaluate
+from .limits import DEFAULT_LIMITS, Limits
+from .nodes import Name, Node, to_text
+from .parser import parse_tree
+
+__all__ = ["Expression", "parse"]
+
+
+@dataclass(frozen=True)
+class Expression:
+    """A student's answer read as a formula."""
+
+    node: Node
+    text: str
+    """exactly what the student typed"""
+
+    @cached_property
+    def reading(self) -> str:
+        """The canonical form, echoed back so the student sees how it was read."""
+        return to_text(self.node)
+
+    @cached_property
+    def names(self) -> frozenset[str]:
+        """The declared variables the answer uses."""
+        found: set[str] = set()
+        stack = [self.node]
+        while stack:
+            n = stack.pop()
+            if isinstance(n, Name):
+                found.add(n.name)
+            stack.extend(getattr(n, f) for f in ("operand", "left", "right") if hasattr(n, f))
+            stack.extend(getattr(n, "args", ()))
+        return frozenset(found) - {"pi", "e"}
+
+    def evaluate(self, env: Mapping[str, object] | None = None, max_seconds: float = 0.5):
+        """Numeric value(s); see :func:`grader.answers.evaluate.evaluate`."""
+        return evaluate(self.node, env, max_seconds)
+
+    def value(self, max_seconds: float = 0.5) -> float:
+        """The value of an answer without variables, as a float.
+
+        >>> parse("sqrt(2)/2").value()
+        0.7071067811865476
+        """
+        if self.names:
+            raise AnswerError(f"Your answer should be a number, but it uses {', '.join(sorted(self.names))}")
+        try:
+            return float(self.evaluate(None, max_seconds))
+        except Undefined as exc:
+            raise AnswerError(f"Your answer has no value: {exc.reason}", exc.node.column, self.text) from None
+
+
+def parse(text: str, variables: Iterable[str] = (), limits: Limits = DEFAULT_LIMITS) -> Expression:
+    """Parse a student's answer, or raise :class:`AnswerError` with a message and a column.
+
+    >>> parse("2pi/4096").reading
+    '2*pi/4096'
+    >>> round(parse("30 deg").value(), 6)
+    0.523599
+    """
+    return Expression(parse_tree(text, variables, limits), text)

@@ -1,0 +1,112 @@
+"""The expression tree a student's answer is parsed into, and its canonical printing.
+
+Nodes are small immutable records. Each knows its 1-based ``column`` in the student's
+text (for messages) and its ``depth`` (the parser bounds it, so that walking a tree
+never meets Python's recursion limit).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True, slots=True)
+class Num:
+    value: float
+    text: str
+    column: int
+    depth: int = 1
+
+
+@dataclass(frozen=True, slots=True)
+class Name:
+    """A constant (``pi``, ``e``) or one of the part's declared variables."""
+
+    name: str
+    column: int
+    depth: int = 1
+
+
+@dataclass(frozen=True, slots=True)
+class Neg:
+    operand: Node
+    column: int
+    depth: int = 1
+
+
+@dataclass(frozen=True, slots=True)
+class BinOp:
+    op: str  # one of + - * / ^
+    left: Node
+    right: Node
+    column: int
+    depth: int = 1
+
+
+@dataclass(frozen=True, slots=True)
+class Call:
+    func: str
+    args: tuple[Node, ...]
+    column: int
+    depth: int = 1
+
+
+@dataclass(frozen=True, slots=True)
+class Degrees:
+    """``x deg`` (or ``x°``): the angle ``x`` in degrees, worth ``x * pi / 180``."""
+
+    operand: Node
+    column: int
+    depth: int = 1
+
+
+Node = Num | Name | Neg | BinOp | Call | Degrees
+
+_PREC = {"+": 1, "-": 1, "*": 2, "/": 2, "^": 4}
+_NEG_PREC = 3
+_ATOM = 5
+
+
+def _prec(node: Node) -> int:
+    if isinstance(node, BinOp):
+        return _PREC[node.op]
+    if isinstance(node, Neg):
+        return _NEG_PREC
+    if isinstance(node, Degrees):
+        return 2
+    if isinstance(node, Num) and node.value < 0:
+        return _NEG_PREC
+    return _ATOM
+
+
+def _wrap(node: Node, at_least: int) -> str:
+    text = to_text(node)
+    return f"({text})" if _prec(node) < at_least else text
+
+
+def to_text(node: Node) -> str:
+    """Print a tree back in the canonical syntax, with every multiplication explicit
+    and only the parentheses that are needed. Parsing the result gives the same tree.
+
+    >>> from grader.answers.parser import parse_tree
+    >>> to_text(parse_tree("2pi/ (4096)"))
+    '2*pi/4096'
+    >>> to_text(parse_tree("-(q1+q2)^2 sin(q1)", variables=["q1", "q2"]))
+    '-(q1 + q2)^2*sin(q1)'
+    """
+    if isinstance(node, Num):
+        return node.text
+    if isinstance(node, Name):
+        return node.name
+    if isinstance(node, Neg):
+        return "-" + _wrap(node.operand, _NEG_PREC)
+    if isinstance(node, Degrees):
+        return _wrap(node.operand, 2) + " deg"
+    if isinstance(node, Call):
+        return f"{node.func}({', '.join(to_text(a) for a in node.args)})"
+    p = _PREC[node.op]
+    if node.op == "^":  # right-associative
+        return f"{_wrap(node.left, p + 1)}^{_wrap(node.right, p)}"
+    left = _wrap(node.left, p)
+    right = _wrap(node.right, p + 1)
+    return f"{left} {node.op} {right}" if p == 1 else f"{left}{node.op}{right}"

@@ -1,0 +1,244 @@
+"""A recursive-descent parser for answers, written for hostile input.
+
+Grammar (``^`` and ``**`` are the same operator; ``deg`` and ``°`` mark degrees)::
+
+    expr    := term (("+" | "-") term)*
+    term    := unary (("*" | "/") unary | <implicit> unary | "deg")*
+    unary   := ("-" | "+") unary | power
+    power   := primary (("^" | "**") unary)?
+    primary := number | constant | variable | function "(" expr ("," expr)* ")"
+             | function "^" number "(" expr ")"            -- sin^2(x) = sin(x)^2
+             | "(" expr ")"
+
+Implicit multiplication is read only where it is unambiguous: before a name or an
+opening parenthesis (``2pi``, ``3(q1+q2)``, ``2 q1``, ``(a)(b)``), never between two
+numbers. Names come from a whitelist (:mod:`.functions`) and the part's declared
+variables; anything else is an error that says what was expected and where.
+The parser bounds length, nesting depth, tree depth and node count.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+from .errors import AnswerError
+from .functions import CONSTANTS, FUNCTIONS, MISTAKEN_NAMES
+from .lexer import Token, tokenize
+from .limits import DEFAULT_LIMITS, Limits
+from .nodes import BinOp, Call, Degrees, Name, Neg, Node, Num
+
+__all__ = ["parse_tree"]
+
+_MAX_TREE_DEPTH = 200
+
+
+class _Parser:
+    def __init__(self, text: str, variables: frozenset[str], limits: Limits):
+        self.text = text
+        self.tokens = tokenize(text, limits)
+        self.i = 0
+        self.variables = variables
+        self.limits = limits
+        self.nesting = 0
+        self.nodes = 0
+
+    # -- helpers -----------------------------------------------------------------
+    def peek(self) -> Token:
+        return self.tokens[self.i]
+
+    def advance(self) -> Token:
+        tok = self.tokens[self.i]
+        self.i += 1
+        return tok
+
+    def error(self, message: str, tok: Token) -> AnswerError:
+        return AnswerError(message, tok.column, self.text)
+
+    def make(self, cls, *fields, column: int):
+        self.nodes += 1
+        if self.nodes > self.limits.max_nodes:
+            raise AnswerError(
+                f"Your answer is too long: more than {self.limits.max_nodes} numbers, names "
+                "and operations", column, self.text,
+            )
+        children = [f for f in fields if isinstance(f, (Num, Name, Neg, BinOp, Call, Degrees))]
+        children += [a for f in fields if isinstance(f, tuple) for a in f]
+        depth = 1 + max((c.depth for c in children), default=0)
+        if depth > _MAX_TREE_DEPTH:
+            raise AnswerError(
+                f"Your answer chains more than {_MAX_TREE_DEPTH} operations; simplify it",
+                column, self.text,
+            )
+        return cls(*fields, column=column, depth=depth)
+
+    def enter(self, tok: Token) -> None:
+        self.nesting += 1
+        if self.nesting > self.limits.max_depth:
+            raise self.error(
+                f"Your answer is nested more than {self.limits.max_depth} levels deep", tok
+            )
+
+    def leave(self) -> None:
+        self.nesting -= 1
+
+    def expect(self, text: str, opening: Token | None = None) -> Token:
+        tok = self.peek()
+        if tok.kind == "op" and tok.text == text:
+            return self.advance()
+        where = f" to close the '{opening.text}' at column {opening.column}" if opening else ""
+        found = "the end of your answer" if tok.kind == "end" else f"'{tok.text}'"
+        raise self.error(f"Expected '{text}'{where}, found {found}", tok)
+
+    # -- grammar -----------------------------------------------------------------
+    def parse(self) -> Node:
+        if self.peek().kind == "end":
+            raise AnswerError("Your answer is empty", None, self.text)
+        node = self.expr()
+        tok = self.peek()
+        if tok.kind != "end":
+            if tok.text in ")]}":
+                raise self.error(f"Unexpected '{tok.text}': it closes nothing", tok)
+            raise self.error(f"Unexpected '{tok.text}'", tok)
+        return node
+
+    def expr(self) -> Node:
+        node = self.term()
+        while (tok := self.peek()).kind == "op" and tok.text in "+-":
+            self.advance()
+            node = self.make(BinOp, tok.text, node, self.term(), column=tok.column)
+        return node
+
+    def term(self) -> Node:
+        node = self.unary()
+        while True:
+            tok = self.peek()
+            if tok.kind == "op" and tok.text in ("*", "/"):
+                self.advance()
+                node = self.make(BinOp, tok.text, node, self.unary(), column=tok.column)
+            elif tok.kind == "name" and tok.text == "deg":
+                self.advance()
+                node = self.make(Degrees, node, column=tok.column)
+            elif tok.kind == "name" or (tok.kind == "op" and tok.text == "("):
+                node = self.make(BinOp, "*", node, self.unary(), column=tok.column)
+            elif tok.kind == "number":
+                raise self.error(
+                    f"Put an operator before the number '{tok.text}' (for example '*')", tok
+                )
+            else:
+                return node
+
+    def unary(self) -> Node:
+        tok = self.peek()
+        if tok.kind == "op" and tok.text in "+-":
+            self.advance()
+            self.enter(tok)
+            operand = self.unary()
+            self.leave()
+            return operand if tok.text == "+" else self.make(Neg, operand, column=tok.column)
+        return self.power()
+
+    def power(self) -> Node:
+        base = self.primary()
+        tok = self.peek()
+        if tok.kind == "op" and tok.text in ("^", "**"):
+            self.advance()
+            self.enter(tok)
+            exponent = self.unary()
+            self.leave()
+            if isinstance(exponent, Num) and abs(exponent.value) > self.limits.max_exponent:
+                raise self.error(
+                    f"The exponent {exponent.text} is too large (the limit is "
+                    f"{self.limits.max_exponent:g})", tok,
+                )
+            return self.make(BinOp, "^", base, exponent, column=tok.column)
+        return base
+
+    def primary(self) -> Node:
+        tok = self.advance()
+        if tok.kind == "number":
+            return self.make(Num, float(tok.text), tok.text, column=tok.column)
+        if tok.kind == "name":
+            return self.name(tok)
+        if tok.kind == "op" and tok.text == "(":
+            self.enter(tok)
+            inner = self.expr()
+            self.expect(")", tok)
+            self.leave()
+            return inner
+        if tok.kind == "end":
+            raise self.error("Your answer ends too early: a number or a name is missing", tok)
+        if tok.text in ")]}":
+            raise self.error(f"Unexpected '{tok.text}': a number or a name is missing before it", tok)
+        raise self.error(f"Unexpected '{tok.text}': a number or a name is missing before it", tok)
+
+    def name(self, tok: Token) -> Node:
+        name = tok.text
+        nxt = self.peek()
+        if name in FUNCTIONS:
+            return self.call(tok)
+        if name == "deg":
+            raise self.error("'deg' must follow a number, as in 30 deg", tok)
+        if name in self.variables or name in CONSTANTS:
+            if nxt.kind == "op" and nxt.text == "(":
+                kind = "a constant" if name in CONSTANTS else "a variable"
+                raise self.error(f"'{name}' is {kind}, not a function: write {name}*(...)", nxt)
+            return self.make(Name, name, column=tok.column)
+        raise self.error(self.unknown_name(name), tok)
+
+    def unknown_name(self, name: str) -> str:
+        if name in MISTAKEN_NAMES:
+            return f"Your answer uses '{name}': {MISTAKEN_NAMES[name]}"
+        if name.startswith("_"):
+            return f"'{name}' is not allowed in an answer"
+        allowed = sorted(self.variables)
+        if allowed:
+            listed = ", ".join(allowed[:12]) + (", ..." if len(allowed) > 12 else "")
+            return f"Unknown name '{name}'; this answer may use {listed}, pi, e and functions like sin(...)"
+        return f"Unknown name '{name}'; this answer is a number (you may use pi, e and functions like sqrt(...))"
+
+    def call(self, tok: Token) -> Node:
+        func, arity = tok.text, FUNCTIONS[tok.text]
+        power: Node | None = None
+        nxt = self.peek()
+        if nxt.kind == "op" and nxt.text in ("^", "**"):  # sin^2(x)
+            self.advance()
+            exp_tok = self.advance()
+            if exp_tok.kind != "number":
+                raise self.error(f"After '{func}^' write a number, as in {func}^2(x)", exp_tok)
+            power = self.make(Num, float(exp_tok.text), exp_tok.text, column=exp_tok.column)
+            nxt = self.peek()
+        if not (nxt.kind == "op" and nxt.text == "("):
+            raise self.error(f"Put the argument of {func} in parentheses, as in {func}(x)", nxt)
+        opening = self.advance()
+        self.enter(opening)
+        args = [self.expr()]
+        while (sep := self.peek()).kind == "op" and sep.text == ",":
+            self.advance()
+            args.append(self.expr())
+        self.expect(")", opening)
+        self.leave()
+        if len(args) != arity:
+            raise self.error(
+                f"{func} takes {arity} argument{'s' if arity > 1 else ''}, got {len(args)}", tok
+            )
+        node = self.make(Call, func, tuple(args), column=tok.column)
+        if power is not None:
+            node = self.make(BinOp, "^", node, power, column=power.column)
+        return node
+
+
+def parse_tree(text: str, variables: Iterable[str] = (), limits: Limits = DEFAULT_LIMITS) -> Node:
+    """Parse a student's text into an expression tree, or raise :class:`AnswerError`.
+
+    >>> parse_tree("30 deg")
+    Degrees(operand=Num(value=30.0, text='30', column=1, depth=1), column=4, depth=2)
+    >>> parse_tree("2*(3))")
+    Traceback (most recent call last):
+    ...
+    grader.answers.errors.AnswerError: Unexpected ')': it closes nothing (at column 6)
+    """
+    names = frozenset(variables)
+    clash = names & (FUNCTIONS.keys() | {"deg"})
+    if clash:
+        raise ValueError(f"Expected variable names that are not function names, got {sorted(clash)}")
+    return _Parser(text, names, limits).parse()

@@ -1,0 +1,121 @@
+"""The exercise bank: templates and exams read from YAML, checked, and drawn as variants.
+
+>>> bank = Bank.bundled()
+>>> "sample-midterm" in bank.exams
+True
+"""
+
+from __future__ import annotations
+
+from functools import cached_property
+from pathlib import Path
+
+from .schema import TOPICS, Exam, ExamQuestion, PartSpec, Template, parse_exam, parse_template
+from .seeds import load_secret, new_secret, student_seed
+from .variants import Part, Question, Variant, build_variant, template_variant
+from .yamlsafe import SchemaError
+
+__all__ = [
+    "Bank", "Exam", "ExamQuestion", "Part", "PartSpec", "Question", "SchemaError", "TOPICS", "Template",
+    "Variant", "build_variant", "load_secret", "new_secret", "student_seed", "template_variant",
+]
+
+MAX_FILE_BYTES = 1_000_000
+
+
+def _read(path: Path) -> str:
+    if path.stat().st_size > MAX_FILE_BYTES:
+        raise SchemaError(path, None, "", f"the file is larger than {MAX_FILE_BYTES:,} bytes")
+    try:
+        return path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as exc:
+        raise SchemaError(path, None, "", f"the file is not UTF-8 text ({exc.reason} at byte {exc.start})") from None
+
+
+class Bank:
+    """A folder with ``templates/*.yaml`` and ``exams/*.yaml``.
+
+    Files are read on first use; :attr:`errors` collects the ones that fail the
+    schema (a bad file does not hide the good ones).
+    """
+
+    def __init__(self, root: str | Path):
+        self.root = Path(root)
+        if not self.root.is_dir():
+            raise FileNotFoundError(f"no exercise bank at {self.root}")
+        self.errors: list[SchemaError] = []
+
+    @classmethod
+    def bundled(cls) -> Bank:
+        from grader.paths import data_dir
+
+        return cls(data_dir("exercise_bank"))
+
+    def _files(self, sub: str) -> list[Path]:
+        folder = self.root / sub
+        return sorted(p for p in folder.glob("*.y*ml") if p.suffix in (".yaml", ".yml")) if folder.is_dir() else []
+
+    @cached_property
+    def templates(self) -> dict[str, Template]:
+        out: dict[str, Template] = {}
+        for path in self._files("templates"):
+            try:
+                t = parse_template(_read(path), path)
+            except SchemaError as exc:
+                self.errors.append(exc)
+                continue
+            if t.id in out:
+                self.errors.append(SchemaError(path, 1, "id", f"the id '{t.id}' is already used by {out[t.id].source}"))
+                continue
+            out[t.id] = t
+        return out
+
+    @cached_property
+    def exams(self) -> dict[str, Exam]:
+        out: dict[str, Exam] = {}
+        for path in self._files("exams"):
+            try:
+                exam = parse_exam(_read(path), path)
+                self._check_exam(exam)
+            except SchemaError as exc:
+                self.errors.append(exc)
+                continue
+            if exam.id in out:
+                self.errors.append(SchemaError(path, 1, "id", f"the id '{exam.id}' is already used by {out[exam.id].source}"))
+                continue
+            out[exam.id] = exam
+        return out
+
+    def _check_exam(self, exam: Exam) -> None:
+        for i, q in enumerate(exam.questions):
+            if q.template not in self.templates:
+                raise SchemaError(exam.source, None, f"questions.{i}.template",
+                                  f"no template '{q.template}' in {self.root / 'templates'}")
+
+    def template(self, template_id: str) -> Template:
+        try:
+            return self.templates[template_id]
+        except KeyError:
+            raise KeyError(self._unknown("template", template_id, self.templates)) from None
+
+    def exam(self, ref: str | Path) -> Exam:
+        """An exam by id, or from a file path (checked against this bank's templates)."""
+        path = Path(ref)
+        if path.suffix in (".yaml", ".yml") and path.is_file():
+            exam = parse_exam(_read(path), path)
+            self._check_exam(exam)
+            return exam
+        try:
+            return self.exams[str(ref)]
+        except KeyError:
+            raise KeyError(self._unknown("exam", str(ref), self.exams)) from None
+
+    def variant(self, exam: Exam, seed: int, student: str | None = None) -> Variant:
+        return build_variant(exam, self.templates, seed, student)
+
+    def _unknown(self, what: str, name: str, known: dict) -> str:
+        import difflib
+
+        close = difflib.get_close_matches(name, list(known), n=3)
+        hint = f"; did you mean {', '.join(close)}?" if close else f"; known: {', '.join(sorted(known)) or 'none'}"
+        return f"no {what} '{name}' in {self.root}{hint}"

@@ -1,0 +1,286 @@
+"""Templates and exams: their strict schema, checked when a file is loaded.
+
+Every error names the file, the line and the field, and says how to fix it. The
+format is documented in ``docs/authoring.md``.
+"""
+
+from __future__ import annotations
+
+import difflib
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from .params import PARAM_FORMS, ParamSpec
+from .yamlsafe import Located, SchemaError, load_yaml
+
+__all__ = ["Exam", "ExamQuestion", "PartSpec", "Template", "TOPICS", "parse_exam", "parse_template"]
+
+TOPICS = {
+    "motors": "DC motors (1.1)",
+    "transmissions": "reduction ratios, optimal ratio, motor torque (1.2-1.4)",
+    "encoders": "absolute, incremental, multi-turn encoders, Gray code (2)",
+    "dh": "Denavit-Hartenberg frames and direct kinematics (3)",
+    "inverse-kinematics": "analytic and numerical inverse kinematics (4, 13.2)",
+    "jacobians": "analytic and geometric Jacobians (5)",
+    "singularities": "singularities and mobility analysis (6)",
+    "differential-kinematics": "velocities, Euler/RPY rates (7)",
+    "statics": "inverse differential kinematics, statics, ellipsoids (8)",
+    "joint-trajectories": "polynomial, bang-bang and trapezoidal profiles (9)",
+    "cartesian-trajectories": "paths, timing laws, orientation planning (10)",
+    "kinematic-control": "kinematic control laws and error dynamics (11)",
+    "time-scaling": "uniform time scaling (12)",
+}
+
+_ID = re.compile(r"^[a-z0-9][a-z0-9-]{1,63}$")
+_PART_KEY = re.compile(r"^[a-z][a-z0-9]{0,7}$")
+_PARAM_NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]{0,31}$")
+
+# Options each answer kind accepts in a part, with their types.
+KIND_OPTIONS: dict[str, dict[str, type | tuple[type, ...]]] = {
+    "number": {"rtol": (int, float), "atol": (int, float), "period": (int, float)},
+    "integer": {},
+}
+
+
+@dataclass(frozen=True)
+class PartSpec:
+    key: str
+    prompt: str
+    answer: str
+    """name of the solver output this part asks for"""
+    kind: str
+    points: float
+    unit: str = ""
+    options: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class Template:
+    id: str
+    title: str
+    topic: str
+    section: str
+    difficulty: int
+    solver: str
+    params: tuple[ParamSpec, ...]
+    statement: str
+    parts: tuple[PartSpec, ...]
+    tags: tuple[str, ...] = ()
+    source: Path | None = None
+
+    @property
+    def points(self) -> float:
+        return sum(p.points for p in self.parts)
+
+    def param(self, name: str) -> ParamSpec:
+        for spec in self.params:
+            if spec.name == name:
+                return spec
+        raise KeyError(f"template {self.id} has no parameter {name!r}; it has {[p.name for p in self.params]}")
+
+
+@dataclass(frozen=True)
+class ExamQuestion:
+    template: str
+    points: float | None = None
+
+
+@dataclass(frozen=True)
+class Exam:
+    id: str
+    title: str
+    questions: tuple[ExamQuestion, ...]
+    instructions: str = ""
+    course: str = "Robotics 1"
+    source: Path | None = None
+
+
+# -- checking helpers ------------------------------------------------------------------
+
+def _keys(doc: Located, where: str, mapping: dict, required: set[str], optional: set[str]) -> None:
+    allowed = required | optional
+    for key in mapping:
+        if key not in allowed:
+            close = difflib.get_close_matches(key, sorted(allowed), n=1)
+            hint = f"did you mean '{close[0]}'?" if close else f"allowed fields are {', '.join(sorted(allowed))}"
+            raise doc.error(f"{where}.{key}" if where else key, f"unknown field '{key}'; {hint}")
+    for key in sorted(required - mapping.keys()):
+        raise doc.error(where, f"the field '{key}' is missing; add it")
+
+
+def _get(doc: Located, where: str, value: Any, types, what: str) -> Any:
+    if isinstance(value, bool) and bool not in (types if isinstance(types, tuple) else (types,)):
+        raise doc.error(where, f"expected {what}, got {value!r}")
+    if not isinstance(value, types):
+        raise doc.error(where, f"expected {what}, got {type(value).__name__} {value!r}")
+    return value
+
+
+def _mapping(doc: Located, where: str, value: Any) -> dict:
+    return _get(doc, where, value, dict, "a mapping of fields")
+
+
+def _param(doc: Located, name: str, raw: Any) -> ParamSpec:
+    where = f"params.{name}"
+    if not _PARAM_NAME.match(name):
+        raise doc.error(where, "parameter names are letters, digits and _, starting with a letter")
+    if not isinstance(raw, dict):
+        raw = {"value": raw}
+    forms = [f for f in PARAM_FORMS if f in raw]
+    if len(forms) != 1:
+        raise doc.error(where, f"give exactly one of {', '.join(PARAM_FORMS)}, as in {{integer: [10, 16]}}")
+    form = forms[0]
+    extra = {"integer": {"step"}, "real": {"step", "round"}, "choice": set(), "value": set()}[form]
+    _keys(doc, where, raw, {form}, extra)
+    if form == "value":
+        return ParamSpec(name, form, value=raw["value"])
+    if form == "choice":
+        choices = _get(doc, f"{where}.choice", raw["choice"], list, "a list of values")
+        if not choices:
+            raise doc.error(f"{where}.choice", "the list of choices is empty")
+        return ParamSpec(name, form, choices=tuple(choices))
+    bounds = raw[form]
+    number = int if form == "integer" else (int, float)
+    if not (isinstance(bounds, list) and len(bounds) == 2 and all(isinstance(b, number) and not isinstance(b, bool) for b in bounds)):
+        kind = "whole numbers" if form == "integer" else "numbers"
+        raise doc.error(f"{where}.{form}", f"expected [low, high] with two {kind}, got {bounds!r}")
+    low, high = bounds
+    if low > high:
+        raise doc.error(f"{where}.{form}", f"low ({low}) is above high ({high}); swap them")
+    step = raw.get("step")
+    if step is not None:
+        _get(doc, f"{where}.step", step, number, "a positive number")
+        if step <= 0:
+            raise doc.error(f"{where}.step", f"expected a positive step, got {step}")
+    rnd = raw.get("round")
+    if rnd is not None:
+        _get(doc, f"{where}.round", rnd, int, "a number of decimals (0 to 12)")
+        if not 0 <= rnd <= 12:
+            raise doc.error(f"{where}.round", f"expected 0 to 12 decimals, got {rnd}")
+    return ParamSpec(name, form, low=low, high=high, step=step, round=rnd)
+
+
+def _part(doc: Located, key: str, raw: Any, kinds: set[str]) -> PartSpec:
+    where = f"parts.{key}"
+    if not _PART_KEY.match(key):
+        raise doc.error(where, "part keys are short lower-case labels like a, b, c (as printed on the sheet)")
+    raw = _mapping(doc, where, raw)
+    kind = raw.get("kind")
+    if kind not in kinds:
+        close = difflib.get_close_matches(str(kind), sorted(kinds), n=1)
+        hint = f"did you mean '{close[0]}'? " if close else ""
+        raise doc.error(f"{where}.kind", f"unknown answer kind {kind!r}; {hint}use one of {', '.join(sorted(kinds))}")
+    option_names = set(KIND_OPTIONS.get(kind, {}))
+    _keys(doc, where, raw, {"prompt", "answer", "kind", "points"}, {"unit"} | option_names)
+    prompt = _get(doc, f"{where}.prompt", raw["prompt"], str, "text")
+    answer = _get(doc, f"{where}.answer", raw["answer"], str, "the name of a solver output")
+    points = _get(doc, f"{where}.points", raw["points"], (int, float), "a number of points")
+    if points <= 0:
+        raise doc.error(f"{where}.points", f"expected positive points, got {points}")
+    unit = _get(doc, f"{where}.unit", raw.get("unit", ""), str, "text such as rad or mm")
+    options = {}
+    for name in option_names & raw.keys():
+        value = _get(doc, f"{where}.{name}", raw[name], KIND_OPTIONS[kind][name], "a number")
+        if value < 0 or (name == "period" and value == 0):
+            raise doc.error(f"{where}.{name}", f"expected a positive {name}, got {value}")
+        options[name] = value
+    return PartSpec(key, prompt, answer, kind, points, unit, options)
+
+
+def parse_template(text: str, path: str | Path | None = None, kinds: set[str] | None = None) -> Template:
+    """Check a template file's text against the schema and return the :class:`Template`.
+
+    The solver it names must exist, read only the template's parameters, and return
+    every answer its parts ask for.
+    """
+    from grader.exercises import get_solver  # the solver registry, imported lazily
+
+    kinds = kinds if kinds is not None else set(KIND_OPTIONS)
+    doc = load_yaml(text, path)
+    data = _mapping(doc, "", doc.data)
+    _keys(doc, "", data, {"id", "title", "topic", "section", "difficulty", "solver", "statement", "parts"},
+          {"params", "tags"})
+    tid = _get(doc, "id", data["id"], str, "an id")
+    if not _ID.match(tid):
+        raise doc.error("id", f"ids are lower-case letters, digits and dashes (2-64 characters), got {tid!r}")
+    title = _get(doc, "title", data["title"], str, "a title")
+    topic = _get(doc, "topic", data["topic"], str, "a topic")
+    if topic not in TOPICS:
+        close = difflib.get_close_matches(topic, sorted(TOPICS), n=1)
+        raise doc.error("topic", f"unknown topic {topic!r}" + (f"; did you mean '{close[0]}'?" if close else "")
+                        + f" Topics: {', '.join(TOPICS)}")
+    section = str(_get(doc, "section", data["section"], (str, int, float), "a section number like '2.3'"))
+    difficulty = _get(doc, "difficulty", data["difficulty"], int, "1, 2 or 3")
+    if difficulty not in (1, 2, 3):
+        raise doc.error("difficulty", f"expected 1 (basic), 2 (exam) or 3 (hard), got {difficulty}")
+    statement = _get(doc, "statement", data["statement"], str, "text (Markdown with $...$ math)")
+    tags = tuple(str(t) for t in _get(doc, "tags", data.get("tags", []), list, "a list of tags"))
+    raw_params = _mapping(doc, "params", data.get("params", {}))
+    params = tuple(_param(doc, name, raw) for name, raw in raw_params.items())
+    raw_parts = _mapping(doc, "parts", data["parts"])
+    if not raw_parts:
+        raise doc.error("parts", "a template needs at least one part")
+    parts = tuple(_part(doc, key, raw, kinds) for key, raw in raw_parts.items())
+
+    solver_name = _get(doc, "solver", data["solver"], str, "a solver name like encoders.gray_reading")
+    try:
+        spec = get_solver(solver_name)
+    except KeyError as exc:
+        raise doc.error("solver", exc.args[0]) from None
+    names = {p.name for p in params}
+    for needed in spec.inputs:
+        if needed not in names:
+            raise doc.error("params", f"the solver {solver_name} reads the parameter '{needed}'; define it")
+    for part in parts:
+        if part.answer not in spec.outputs:
+            raise doc.error(f"parts.{part.key}.answer",
+                            f"the solver {solver_name} has no answer '{part.answer}'; it gives {', '.join(spec.outputs)}")
+    _check_statement(doc, statement)
+    return Template(tid, title, topic, section, difficulty, solver_name, params, statement, parts, tags,
+                    Path(path) if path else None)
+
+
+def _check_statement(doc: Located, statement: str) -> None:
+    from .statements import compile_statement  # jinja2, imported lazily
+
+    try:
+        compile_statement(statement)
+    except SchemaError:
+        raise
+    except Exception as exc:  # jinja2.TemplateSyntaxError
+        line = (doc.line("statement") or 0) + getattr(exc, "lineno", 0)
+        raise SchemaError(doc.path, line, "statement", f"the statement does not compile: {exc}") from None
+
+
+def parse_exam(text: str, path: str | Path | None = None) -> Exam:
+    """Check an exam file's text against the schema and return the :class:`Exam`.
+
+    Template ids are checked against the bank by :meth:`grader.bank.Bank.exam`.
+    """
+    doc = load_yaml(text, path)
+    data = _mapping(doc, "", doc.data)
+    _keys(doc, "", data, {"id", "title", "questions"}, {"instructions", "course"})
+    eid = _get(doc, "id", data["id"], str, "an id")
+    if not _ID.match(eid):
+        raise doc.error("id", f"ids are lower-case letters, digits and dashes (2-64 characters), got {eid!r}")
+    title = _get(doc, "title", data["title"], str, "a title")
+    raw_questions = _get(doc, "questions", data["questions"], list, "a list of questions")
+    if not raw_questions:
+        raise doc.error("questions", "an exam needs at least one question")
+    questions = []
+    for i, raw in enumerate(raw_questions):
+        where = f"questions.{i}"
+        raw = {"template": raw} if isinstance(raw, str) else _mapping(doc, where, raw)
+        _keys(doc, where, raw, {"template"}, {"points"})
+        template = _get(doc, f"{where}.template", raw["template"], str, "a template id")
+        points = raw.get("points")
+        if points is not None:
+            _get(doc, f"{where}.points", points, (int, float), "a number of points")
+            if points <= 0:
+                raise doc.error(f"{where}.points", f"expected positive points, got {points}")
+        questions.append(ExamQuestion(template, points))
+    instructions = _get(doc, "instructions", data.get("instructions", ""), str, "text")
+    course = _get(doc, "course", data.get("course", "Robotics 1"), str, "text")
+    return Exam(eid, title, tuple(questions), instructions, course, Path(path) if path else None)

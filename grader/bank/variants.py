@@ -1,0 +1,107 @@
+"""Variants: a template or an exam with its parameters drawn, solved and rendered.
+
+A variant is fully determined by (exam or template id, seed): the random stream of
+each question is keyed by exam id, seed, question number and template id
+(:mod:`.seeds`), and drawn with the portable generator of :mod:`.rng`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from grader.exercises import Step, get_solver
+
+from .params import sample_params
+from .rng import Stream
+from .schema import Exam, Template
+from .seeds import question_key, template_key
+from .statements import render_statement
+
+__all__ = ["Part", "Question", "Variant", "build_question", "build_variant", "template_variant"]
+
+
+@dataclass(frozen=True)
+class Part:
+    key: str
+    """the key a submission uses, ``"<question>.<part>"``"""
+    label: str
+    prompt: str
+    kind: str
+    expected: Any
+    points: float
+    unit: str = ""
+    options: dict[str, Any] | None = None
+
+
+@dataclass(frozen=True)
+class Question:
+    number: int
+    template: Template
+    params: dict[str, Any]
+    statement: str
+    parts: tuple[Part, ...]
+    steps: tuple[Step, ...]
+
+    @property
+    def points(self) -> float:
+        return sum(p.points for p in self.parts)
+
+
+@dataclass(frozen=True)
+class Variant:
+    exam_id: str
+    title: str
+    seed: int
+    questions: tuple[Question, ...]
+    student: str | None = None
+    instructions: str = ""
+    course: str = "Robotics 1"
+
+    @property
+    def parts(self) -> tuple[Part, ...]:
+        return tuple(p for q in self.questions for p in q.parts)
+
+    @property
+    def points(self) -> float:
+        return sum(q.points for q in self.questions)
+
+    def part(self, key: str) -> Part:
+        for p in self.parts:
+            if p.key == key:
+                return p
+        raise KeyError(key)
+
+
+def build_question(template: Template, stream: Stream, number: int = 1, points: float | None = None,
+                   fixed: dict[str, Any] | None = None) -> Question:
+    """Draw, solve and render one question from ``stream``."""
+    params = sample_params(template.params, stream, fixed)
+    solution = get_solver(template.solver)(params)
+    context = {**params, **solution.values}
+    scale = 1.0 if points is None else points / template.points
+    parts = tuple(
+        Part(
+            key=f"{number}.{spec.key}", label=spec.key, prompt=render_statement(spec.prompt, context),
+            kind=spec.kind, expected=solution.answers[spec.answer], points=round(spec.points * scale, 4),
+            unit=spec.unit, options=dict(spec.options),
+        )
+        for spec in template.parts
+    )
+    return Question(number, template, params, render_statement(template.statement, context), parts,
+                    tuple(solution.steps))
+
+
+def template_variant(template: Template, seed: int = 0, fixed: dict[str, Any] | None = None) -> Question:
+    """One question drawn from a template on its own (``rob1 solve``, ``rob1 show``)."""
+    return build_question(template, Stream(template_key(template.id, seed)), 1, None, fixed)
+
+
+def build_variant(exam: Exam, templates: dict[str, Template], seed: int, student: str | None = None) -> Variant:
+    """The variant of ``exam`` for ``seed`` (and the student it belongs to, if any)."""
+    questions = []
+    for number, q in enumerate(exam.questions, start=1):
+        template = templates[q.template]
+        stream = Stream(question_key(exam.id, seed, number, template.id))
+        questions.append(build_question(template, stream, number, q.points))
+    return Variant(exam.id, exam.title, int(seed), tuple(questions), student, exam.instructions, exam.course)

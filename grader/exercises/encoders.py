@@ -1,0 +1,123 @@
+"""Solvers of the encoder exercises (section 2 of the notes)."""
+
+from __future__ import annotations
+
+import math
+
+from grader.robotics import encoders as enc
+
+from .base import Solution, Step, solver
+from .format import latex_number as n
+
+DEG = 180.0 / math.pi
+
+
+@solver(
+    "encoders.absolute_through_reduction",
+    inputs=("bits", "eta", "L"),
+    outputs=("res_motor", "res_link_deg", "res_tip_mm", "bits_on_link"),
+)
+def absolute_through_reduction(p):
+    """Absolute encoder on the motor: resolution on the motor, the link, the link tip,
+    and the bits an encoder on the link would need for the same link resolution."""
+    N, eta, L = int(p["bits"]), float(p["eta"]), float(p["L"])
+    res_m = enc.absolute_resolution(N)
+    res_l = enc.link_resolution(res_m, eta)
+    tip = enc.tip_resolution(res_l, L)
+    on_link = enc.bits_for_resolution(res_l)
+    steps = [
+        Step("Resolution on the motor shaft", r"\Delta\theta_m = \frac{2\pi}{2^{N}}",
+             rf"= \frac{{2\pi}}{{2^{{{N}}}}} = {n(res_m)}\ \mathrm{{rad}}"),
+        Step("Resolution on the link (through the reduction)", r"\Delta\theta_l = \frac{\Delta\theta_m}{\eta}",
+             rf"= \frac{{{n(res_m)}}}{{{n(eta)}}} = {n(res_l)}\ \mathrm{{rad}} = {n(res_l * DEG)}^\circ"),
+        Step("Cartesian resolution at the tip", r"\Delta r = L\,\Delta\theta_l",
+             rf"= {n(L)} \cdot {n(res_l)} = {n(tip * 1e3)}\ \mathrm{{mm}}"),
+        Step("Bits for the same link resolution with the encoder on the link",
+             r"N_l = \left\lceil \log_2 \frac{2\pi}{\Delta\theta_l} \right\rceil",
+             rf"= \lceil {n(math.log2(2 * math.pi / res_l))} \rceil = {on_link}",
+             note="Rounded up, never down: fewer bits would not meet the resolution."),
+    ]
+    answers = {"res_motor": res_m, "res_link_deg": res_l * DEG, "res_tip_mm": tip * 1e3, "bits_on_link": on_link}
+    return Solution(answers, steps)
+
+
+@solver(
+    "encoders.incremental_sizing",
+    inputs=("eta", "L", "dx_mm"),
+    outputs=("res_link_req", "pulses", "tip_actual_mm", "counts"),
+)
+def incremental_sizing(p):
+    """Incremental encoder (x4 quadrature) on the motor, sized for a Cartesian tip resolution."""
+    eta, L, dx = float(p["eta"]), float(p["L"]), float(p["dx_mm"]) * 1e-3
+    req = dx / L
+    pulses = enc.pulses_for_resolution(req, eta=eta, counting=4)
+    actual = enc.tip_resolution(enc.link_resolution(enc.incremental_resolution(pulses, 4), eta), L)
+    counts = enc.counts_per_turn(pulses, 4)
+    steps = [
+        Step("Link resolution needed for the tip resolution", r"\Delta\theta_l = \frac{\Delta r}{L}",
+             rf"= \frac{{{n(dx)}}}{{{n(L)}}} = {n(req)}\ \mathrm{{rad}}"),
+        Step("Pulses per turn (x4 counting, encoder on the motor)",
+             r"\frac{2\pi}{4 N_p \eta} \le \Delta\theta_l \;\Rightarrow\; N_p = \left\lceil \frac{2\pi}{4\eta\,\Delta\theta_l} \right\rceil",
+             rf"= \left\lceil {n(2 * math.pi / (4 * eta * req))} \right\rceil = {pulses}"),
+        Step("Actual tip resolution", r"\Delta r = L \frac{2\pi}{4 N_p \eta}",
+             rf"= {n(L)} \cdot \frac{{2\pi}}{{4 \cdot {pulses} \cdot {n(eta)}}} = {n(actual * 1e3)}\ \mathrm{{mm}}"),
+        Step("Counts per motor turn", r"4 N_p", rf"= {counts}"),
+    ]
+    return Solution({"res_link_req": req, "pulses": pulses, "tip_actual_mm": actual * 1e3, "counts": counts}, steps)
+
+
+@solver(
+    "encoders.multiturn_sizing",
+    inputs=("eta", "range_deg", "res_link_deg"),
+    outputs=("single_bits", "turns", "turn_bits", "total_bits"),
+)
+def multiturn_sizing(p):
+    """Multi-turn absolute encoder on the motor: single-turn bits, turns, turn bits, total."""
+    eta, rng, res = float(p["eta"]), float(p["range_deg"]) / DEG, float(p["res_link_deg"]) / DEG
+    ns = enc.bits_for_resolution(res, eta=eta)
+    turns = enc.motor_turns(eta, rng)
+    nt = enc.turn_bits(turns)
+    steps = [
+        Step("Single-turn bits for the link resolution",
+             r"\frac{2\pi}{2^{N_s}\eta} \le \Delta\theta_l \;\Rightarrow\; N_s = \left\lceil \log_2 \frac{2\pi}{\eta\,\Delta\theta_l} \right\rceil",
+             rf"= \lceil {n(math.log2(2 * math.pi / (eta * res)))} \rceil = {ns}"),
+        Step("Motor turns over the link range", r"N_r = \left\lceil \frac{\eta\,\Delta\theta_{range}}{2\pi} \right\rceil",
+             rf"= \left\lceil \frac{{{n(eta)} \cdot {n(rng)}}}{{2\pi}} \right\rceil = \lceil {n(eta * rng / (2 * math.pi))} \rceil = {turns}"),
+        Step("Bits of the turn counter", r"N_t = \lceil \log_2 N_r \rceil",
+             rf"= \lceil \log_2 {turns} \rceil = {nt}"),
+        Step("Total bits", r"N = N_s + N_t", rf"= {ns} + {nt} = {ns + nt}"),
+    ]
+    return Solution({"single_bits": ns, "turns": turns, "turn_bits": nt, "total_bits": ns + nt}, steps)
+
+
+@solver(
+    "encoders.gray_reading",
+    inputs=("single_bits", "turn_bits", "turns", "position", "eta"),
+    outputs=("binary_value", "turns", "motor_angle", "link_angle_deg"),
+)
+def gray_reading(p):
+    """Read a Gray-coded multi-turn word as motor and link angles (erratum 10)."""
+    ns, nt = int(p["single_bits"]), int(p["turn_bits"])
+    turns, pos, eta = int(p["turns"]), int(p["position"]), float(p["eta"])
+    if not (0 <= turns < 2**nt and 0 <= pos < 2**ns):
+        raise ValueError(f"Expected turns < 2^{nt} and position < 2^{ns}, got {turns}, {pos}")
+    value = (turns << ns) | pos
+    word = format(enc.binary_to_gray(value), f"0{ns + nt}b")
+    binary = format(value, f"0{ns + nt}b")
+    angle = enc.gray_word_to_angle(word, single_turn_bits=ns)
+    link_deg = angle / eta * DEG
+    steps = [
+        Step("Gray to binary", r"b_{MSB} = g_{MSB},\quad b_i = b_{i+1} \oplus g_i",
+             rf"\texttt{{{word}}} \to \texttt{{{binary}}} = {value}"),
+        Step("Split turn bits and single-turn bits",
+             rf"\texttt{{{binary[:nt]}}}\,|\,\texttt{{{binary[nt:]}}}",
+             rf"\text{{turns}} = {turns},\quad \text{{position}} = {pos}"),
+        Step("Motor angle", r"\theta_m = 2\pi\,\text{turns} + \text{position}\,\frac{2\pi}{2^{N_s}}",
+             rf"= 2\pi \cdot {turns} + {pos} \cdot \frac{{2\pi}}{{2^{{{ns}}}}} = {n(angle)}\ \mathrm{{rad}}"),
+        Step("Link angle", r"\theta_l = \theta_m / \eta",
+             rf"= {n(angle)} / {n(eta)} = {n(angle / eta)}\ \mathrm{{rad}} = {n(link_deg)}^\circ"),
+    ]
+    return Solution(
+        {"binary_value": value, "turns": turns, "motor_angle": angle, "link_angle_deg": link_deg},
+        steps, values={"word": word},
+    )

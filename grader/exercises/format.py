@@ -1,0 +1,48 @@
+"""Numbers for people: significant figures, in LaTeX (sheets) and plain text (terminals)."""
+
+from __future__ import annotations
+
+import math
+
+
+def _split(x: float, sig: int) -> tuple[str, int]:
+    """Mantissa text and decimal exponent of ``x`` rounded to ``sig`` significant figures."""
+    mantissa, _, exponent = f"{x:.{sig - 1}e}".partition("e")
+    return mantissa, int(exponent)
+
+
+def plain_number(x: float, sig: int = 4) -> str:
+    """``x`` to ``sig`` significant figures, without trailing zeros.
+
+    >>> plain_number(0.0015339807878856412), plain_number(100.0), plain_number(7)
+    ('0.001534', '100', '7')
+    >>> plain_number(1.23456e-7)
+    '1.235e-07'
+    """
+    if isinstance(x, bool):
+        return str(x)
+    if isinstance(x, int) or (isinstance(x, float) and x.is_integer() and abs(x) < 1e15):
+        return str(int(x))
+    if not math.isfinite(x):
+        return str(x)
+    return f"{x:.{sig}g}"
+
+
+def latex_number(x: float, sig: int = 4) -> str:
+    """``x`` to ``sig`` significant figures for LaTeX math, with ``\\times 10^{k}`` for
+    very large or small magnitudes.
+
+    >>> latex_number(0.0015339807878856412)
+    '1.534 \\\\times 10^{-3}'
+    >>> latex_number(0.25), latex_number(4096), latex_number(-12.5)
+    ('0.25', '4096', '-12.5')
+    """
+    if isinstance(x, int) or (isinstance(x, float) and x.is_integer() and abs(x) < 1e9):
+        return str(int(x))
+    if x == 0 or not math.isfinite(x):
+        return plain_number(x, sig)
+    mantissa, exponent = _split(x, sig)
+    if -3 < exponent < 6:
+        return plain_number(x, sig)
+    mantissa = mantissa.rstrip("0").rstrip(".")
+    return f"{mantissa} \\times 10^{{{exponent}}}"

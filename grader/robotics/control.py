@@ -1,0 +1,450 @@
+"""Kinematic control: control laws, error dynamics, gains, single-link model
+(section 11 of the notes, errata 43-47).
+
+With the error ``e = q_d - q`` (joint space) or ``e = p_d - p`` (task space)::
+
+    joint:      q_dot = q_dot_d + K (q_d - q)                      =>  e_dot = -K e
+    Cartesian:  q_dot = J^-1 (p_dot_d + K (p_d - p))        (82)   =>  e_dot = -K e
+    2nd order:  q_ddot = J^-1 (p_ddot_d + K_D (p_dot_d - p_dot) + K_P (p_d - p) - J_dot q_dot)
+                                                            (83, erratum 45)
+                =>  e_ddot + K_D e_dot + K_P e = 0
+    rotated:    q_dot = J^-1 (p_dot_d - S(w) e + R K R^T e)  (erratum 47)
+                =>  e_task = R^T e  obeys  e_task_dot = -K e_task
+
+so each error component decays as ``e(t) = e(0) exp(-k t)`` with time constant
+``tau = 1/k``. Gains ``K`` may be a scalar (``k I``), a vector (diagonal) or a
+matrix. ``R = [t n (b)]`` is a path frame (:meth:`.paths.Path.frame`) and ``w`` its
+angular velocity in the base frame (a scalar about ``z`` in 2-D).
+
+A redundant Jacobian (``m < n``, full row rank) is inverted with
+``J^# = J^T (J J^T)^-1`` (erratum 16); a singular one raises
+:class:`SingularJacobianError`.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import sympy as sp
+
+__all__ = [
+    "ConstantSpeedReference",
+    "SingularJacobianError",
+    "cartesian_control_acceleration",
+    "cartesian_control_velocity",
+    "critically_damped_gains_for_settling",
+    "error_at",
+    "gain_for_settling_time",
+    "gain_for_time_constant",
+    "joint_control_velocity",
+    "pd_gains",
+    "rotated_error_control_velocity",
+    "rotated_gain",
+    "second_order_error",
+    "settling_time",
+    "single_link_gravity_torque",
+    "single_link_inertia",
+    "single_link_torque",
+    "task_error",
+    "time_constant",
+]
+
+ZERO_ANGLES = ("down", "horizontal", "up")
+
+
+class SingularJacobianError(ArithmeticError):
+    """The Jacobian is singular (or too ill-conditioned) to be inverted."""
+
+
+def _positive(name: str, value) -> float:
+    v = float(value)
+    if not (math.isfinite(v) and v > 0):
+        raise ValueError(f"Expected a positive {name}, got {value!r}")
+    return v
+
+
+def _vec(name: str, value, m: int | None = None) -> np.ndarray:
+    arr = np.atleast_1d(np.asarray(value, dtype=float))
+    if arr.ndim != 1 or (m is not None and arr.shape[0] != m) or not np.all(np.isfinite(arr)):
+        want = f"length {m}" if m is not None else "a 1-D shape"
+        raise ValueError(f"Expected {name} as a finite vector of {want}, got {value!r}")
+    return arr
+
+
+def _gain(name: str, K, m: int) -> np.ndarray:
+    """Gain as an ``(m, m)`` matrix from a scalar, a diagonal vector or a matrix."""
+    arr = np.asarray(K, dtype=float)
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"Expected a finite gain {name}, got {K!r}")
+    if arr.ndim == 0:
+        return float(arr) * np.eye(m)
+    if arr.shape == (m,):
+        return np.diag(arr)
+    if arr.shape == (m, m):
+        return arr
+    raise ValueError(f"Expected the gain {name} as a scalar, a length-{m} vector or a {m}x{m} matrix, got shape {arr.shape}")
+
+
+def _jacobian(J, rcond: float) -> np.ndarray:
+    arr = np.asarray(J, dtype=float)
+    if arr.ndim != 2 or not np.all(np.isfinite(arr)):
+        raise ValueError(f"Expected a finite 2-D Jacobian matrix, got {J!r}")
+    m, n = arr.shape
+    if m > n:
+        raise ValueError(f"Expected a square or redundant Jacobian (rows <= columns), got shape {arr.shape}")
+    sv = np.linalg.svd(arr, compute_uv=False)
+    if sv[0] == 0 or sv[-1] <= rcond * sv[0]:
+        ratio = 0.0 if sv[0] == 0 else sv[-1] / sv[0]
+        raise SingularJacobianError(
+            f"Expected a non-singular Jacobian, got sigma_min/sigma_max = {ratio:.3g} <= rcond = {rcond:g}")
+    return arr
+
+
+def _inverse_times(J: np.ndarray, v: np.ndarray) -> np.ndarray:
+    if J.shape[0] == J.shape[1]:
+        return np.linalg.solve(J, v)
+    return J.T @ np.linalg.solve(J @ J.T, v)
+
+
+def _skew_times(omega, e: np.ndarray) -> np.ndarray:
+    """``S(w) e``: ``w x e`` in 3-D, ``w (-e_y, e_x)`` for a scalar ``w`` in 2-D."""
+    if e.shape[0] == 2:
+        w = float(np.asarray(omega, dtype=float))
+        return w * np.array([-e[1], e[0]])
+    return np.cross(_vec("angular velocity omega", omega, 3), e)
+
+
+def joint_control_velocity(q, q_d, q_dot_d, K) -> np.ndarray:
+    """Joint-space kinematic control ``q_dot = q_dot_d + K (q_d - q)`` (erratum 44).
+
+    Gives ``e_dot = -K e`` for ``e = q_d - q``. Shapes ``(n,)``; ``K`` scalar, ``(n,)`` or ``(n, n)``.
+
+    >>> print(joint_control_velocity([0.0, 1.0], [0.5, 1.0], [0.1, 0.0], 2.0))
+    [1.1 0. ]
+    """
+    q = _vec("q", q)
+    n = q.shape[0]
+    q_d, q_dot_d = _vec("q_d", q_d, n), _vec("q_dot_d", q_dot_d, n)
+    return q_dot_d + _gain("K", K, n) @ (q_d - q)
+
+
+def cartesian_control_velocity(J, p, p_d, p_dot_d, K, *, rcond: float = 1e-10) -> np.ndarray:
+    """Task-space kinematic control ``q_dot = J^-1 (p_dot_d + K (p_d - p))`` (eq. 82).
+
+    ``J`` is ``(m, n)`` with ``m <= n`` (pseudo-inverse if ``m < n``), ``p, p_d, p_dot_d``
+    are ``(m,)``; then ``e_dot = p_dot_d - J q_dot = -K e``.
+
+    >>> J = np.array([[2.0, 0.0], [0.0, 1.0]])
+    >>> print(cartesian_control_velocity(J, [0, 0], [1, 1], [0, 0.5], 4.0))
+    [2.  4.5]
+    """
+    J = _jacobian(J, rcond)
+    m = J.shape[0]
+    p, p_d, p_dot_d = _vec("p", p, m), _vec("p_d", p_d, m), _vec("p_dot_d", p_dot_d, m)
+    return _inverse_times(J, p_dot_d + _gain("K", K, m) @ (p_d - p))
+
+
+def cartesian_control_acceleration(J, J_dot, q_dot, p, p_d, p_dot_d, p_ddot_d, K_P, K_D,
+                                   *, rcond: float = 1e-10) -> np.ndarray:
+    """Second-order law (eq. 83 with the gains as corrected by erratum 45)::
+
+        q_ddot = J^-1 (p_ddot_d + K_D (p_dot_d - J q_dot) + K_P (p_d - p) - J_dot q_dot)
+
+    giving ``e_ddot + K_D e_dot + K_P e = 0`` for ``e = p_d - p``.
+
+    >>> J = np.eye(2)
+    >>> print(cartesian_control_acceleration(J, np.zeros((2, 2)), [0, 0], [0, 0], [1, 0],
+    ...                                      [0, 0], [0, 0], 4.0, 4.0))
+    [4. 0.]
+    """
+    J = _jacobian(J, rcond)
+    m, n = J.shape
+    J_dot = np.asarray(J_dot, dtype=float)
+    if J_dot.shape != J.shape:
+        raise ValueError(f"Expected J_dot of the shape of J {J.shape}, got {J_dot.shape}")
+    q_dot = _vec("q_dot", q_dot, n)
+    p, p_d = _vec("p", p, m), _vec("p_d", p_d, m)
+    p_dot_d, p_ddot_d = _vec("p_dot_d", p_dot_d, m), _vec("p_ddot_d", p_ddot_d, m)
+    rhs = (p_ddot_d + _gain("K_D", K_D, m) @ (p_dot_d - J @ q_dot)
+           + _gain("K_P", K_P, m) @ (p_d - p) - J_dot @ q_dot)
+    return _inverse_times(J, rhs)
+
+
+def rotated_gain(R, K_task) -> np.ndarray:
+    """Base-frame gain ``R K_task R^T`` of a gain given in the frame ``R`` (eq. 95).
+
+    With ``R = [t n]`` and ``K_task = diag(k_t, k_n)`` the error decays at rate ``k_t``
+    along the tangent and ``k_n`` along the normal.
+
+    >>> c = np.sqrt(0.5)
+    >>> print(np.round(rotated_gain([[c, -c], [c, c]], [1.0, 3.0]), 12))
+    [[ 2. -1.]
+     [-1.  2.]]
+    """
+    R = np.asarray(R, dtype=float)
+    if R.ndim != 2 or R.shape[0] != R.shape[1] or not np.allclose(R.T @ R, np.eye(R.shape[0]), atol=1e-9):
+        raise ValueError(f"Expected an orthonormal square frame matrix R, got {R!r}")
+    K = _gain("K_task", K_task, R.shape[0])
+    return R @ K @ R.T
+
+
+def task_error(R, e_base) -> np.ndarray:
+    """Error in the frame ``R``: ``e_task = R^T e_base`` (eq. 94).
+
+    >>> print(task_error([[0, -1], [1, 0]], [0.0, 2.0]))
+    [2. 0.]
+    """
+    R = np.asarray(R, dtype=float)
+    return R.T @ _vec("e_base", e_base, R.shape[0])
+
+
+def rotated_error_control_velocity(J, p, p_d, p_dot_d, R, K_task, omega=None,
+                                   *, rcond: float = 1e-10) -> np.ndarray:
+    """Control with the gain in a moving frame ``R(t)`` (eq. 96 with erratum 47)::
+
+        q_dot = J^-1 (p_dot_d - S(w) e + R K_task R^T e),   e = p_d - p
+
+    ``w`` is the angular velocity of ``R`` in the base frame (3-vector, or scalar in 2-D;
+    ``None`` for a constant frame). From ``d(R^T)/dt = -R^T S(w)`` the task error
+    ``e_task = R^T e`` then obeys ``e_task_dot = R^T (e_dot - S(w) e) = -K_task e_task``.
+
+    >>> print(rotated_error_control_velocity(np.eye(2), [0, 0], [1, 0], [0, 0], np.eye(2), [2.0, 5.0], omega=1.0))
+    [ 2. -1.]
+    """
+    J = _jacobian(J, rcond)
+    m = J.shape[0]
+    p, p_d, p_dot_d = _vec("p", p, m), _vec("p_d", p_d, m), _vec("p_dot_d", p_dot_d, m)
+    e = p_d - p
+    v = p_dot_d + rotated_gain(R, K_task) @ e
+    if omega is not None:
+        v = v - _skew_times(omega, e)
+    return _inverse_times(J, v)
+
+
+def error_at(e0, K, t) -> np.ndarray:
+    """Solution of ``e_dot = -K e``: ``e(t) = exp(-K t) e(0)`` (eq. 86).
+
+    ``K`` scalar, diagonal vector or symmetric matrix (``R K R^T`` is); ``t`` scalar or
+    array of shape ``S``; returns ``S + (m,)``.
+
+    >>> print(np.round(error_at([1.0, 2.0], [1.0, np.log(2)], 1.0), 6))
+    [0.367879 1.      ]
+    """
+    e0 = _vec("e0", e0)
+    Km = _gain("K", K, e0.shape[0])
+    if not np.allclose(Km, Km.T, rtol=1e-12, atol=1e-12 * max(1.0, np.abs(Km).max())):
+        raise ValueError("Expected a symmetric gain matrix K (scalar, diagonal or R K R^T), got a non-symmetric one")
+    lam, V = np.linalg.eigh((Km + Km.T) / 2)
+    t = np.asarray(t, dtype=float)
+    decay = np.exp(-t[..., None] * lam)  # S + (m,)
+    return (decay * (V.T @ e0)) @ V.T
+
+
+def time_constant(k) -> float:
+    """Time constant ``tau = 1/k`` [s] of ``e_dot = -k e`` (section 11.3).
+
+    >>> time_constant(4.0)
+    0.25
+    """
+    return 1.0 / _positive("gain k [1/s]", k)
+
+
+def gain_for_time_constant(tau) -> float:
+    """Gain ``k = 1/tau`` [1/s] for a time constant ``tau`` [s].
+
+    >>> gain_for_time_constant(0.5)
+    2.0
+    """
+    return 1.0 / _positive("time constant tau [s]", tau)
+
+
+def _fraction(fraction) -> float:
+    f = float(fraction)
+    if not 0 < f < 1:
+        raise ValueError(f"Expected the residual error fraction in (0, 1), e.g. 0.01 for 1%, got {fraction!r}")
+    return f
+
+
+def gain_for_settling_time(t_s, fraction=0.01) -> float:
+    """Gain ``k = ln(1/fraction) / t_s`` so that ``|e(t_s)| = fraction |e(0)|`` (1%: ``ln(100)/t_s``).
+
+    >>> round(gain_for_settling_time(2.0), 6)   # ln(100) / 2
+    2.302585
+    """
+    return math.log(1.0 / _fraction(fraction)) / _positive("settling time t_s [s]", t_s)
+
+
+def settling_time(k, fraction=0.01) -> float:
+    """Time ``t_s = ln(1/fraction) / k`` [s] for the error to fall to ``fraction`` of its start.
+
+    >>> round(settling_time(gain_for_settling_time(3.0, 0.05), 0.05), 12)
+    3.0
+    """
+    return math.log(1.0 / _fraction(fraction)) / _positive("gain k [1/s]", k)
+
+
+class ConstantSpeedReference:
+    """Desired position moving at constant speed from ``p0`` towards ``pf`` (erratum 46)::
+
+        p_d(t) = p0 + v t (pf - p0) / ||pf - p0||,   p_dot_d = v (pf - p0) / ||pf - p0||
+
+    Reaches ``pf`` at ``T = ||pf - p0|| / v`` (the formula continues past ``T``).
+    ``t`` scalar or array of shape ``S``; results ``S + (m,)``.
+
+    >>> ref = ConstantSpeedReference([0, 0], [3, 4], speed=2.0)
+    >>> print(ref.position(1.0), ref.velocity(1.0), ref.T)
+    [1.2 1.6] [1.2 1.6] 2.5
+    """
+
+    def __init__(self, p0, pf, speed):
+        self.p0 = _vec("p0", p0)
+        self.pf = _vec("pf", pf, self.p0.shape[0])
+        self.speed = _positive("speed [m/s]", speed)
+        L = float(np.linalg.norm(self.pf - self.p0))
+        if L == 0:
+            raise ValueError(f"Expected distinct points p0 and pf, got p0 = pf = {p0!r}")
+        self.direction = (self.pf - self.p0) / L
+        self.T = L / self.speed
+
+    def position(self, t) -> np.ndarray:
+        t = np.asarray(t, dtype=float)
+        return self.p0 + self.speed * t[..., None] * self.direction
+
+    def velocity(self, t) -> np.ndarray:
+        t = np.asarray(t, dtype=float)
+        return np.broadcast_to(self.speed * self.direction, t.shape + self.direction.shape).copy()
+
+    def acceleration(self, t) -> np.ndarray:
+        t = np.asarray(t, dtype=float)
+        return np.zeros(t.shape + self.direction.shape)
+
+
+def pd_gains(natural_frequency, damping=1.0) -> tuple[float, float]:
+    """Gains of ``e_ddot + K_D e_dot + K_P e = 0`` with a given ``omega_n`` and ``zeta``:
+    ``K_P = omega_n^2``, ``K_D = 2 zeta omega_n`` (critically damped for ``zeta = 1``).
+
+    >>> pd_gains(3.0)
+    (9.0, 6.0)
+    """
+    w = _positive("natural frequency [rad/s]", natural_frequency)
+    z = float(damping)
+    if not (math.isfinite(z) and z >= 0):
+        raise ValueError(f"Expected a damping ratio >= 0, got {damping!r}")
+    return w * w, 2.0 * z * w
+
+
+def critically_damped_gains_for_settling(t_s, fraction=0.01) -> tuple[float, float]:
+    """Critically damped ``(K_P, K_D) = (w^2, 2 w)`` reaching ``fraction`` at ``t_s``.
+
+    From rest (``e_dot(0) = 0``) the error is ``e(t) = e(0) (1 + w t) exp(-w t)``, decreasing;
+    ``x = w t_s`` solves ``(1 + x) exp(-x) = fraction`` (Newton), e.g. ``x = 6.6384`` for 1%.
+
+    >>> kp, kd = critically_damped_gains_for_settling(1.0)
+    >>> round(kd / 2, 4)
+    6.6384
+    """
+    f, ts = _fraction(fraction), _positive("settling time t_s [s]", t_s)
+    x = max(1.0, -math.log(f))
+    for _ in range(100):
+        g = math.log1p(x) - x - math.log(f)
+        step = g / (1.0 / (1.0 + x) - 1.0)
+        x -= step
+        if abs(step) < 1e-15 * x:
+            break
+    return pd_gains(x / ts)
+
+
+def second_order_error(e0, e_dot0, K_P, K_D, t) -> np.ndarray:
+    """Solution of ``e_ddot + K_D e_dot + K_P e = 0`` for scalar (or per-component) gains::
+
+        e(t) = exp(-a t) (e0 C(t) + (e_dot0 + a e0) S(t)),  a = K_D/2,  d = a^2 - K_P
+        C, S = cosh(g t), sinh(g t)/g (d > 0);  1, t (d = 0);  cos(g t), sin(g t)/g (d < 0),  g = sqrt|d|
+
+    ``e0, e_dot0, K_P, K_D`` broadcast together; ``t`` of shape ``S`` gives ``S + shape``.
+
+    >>> print(np.round(second_order_error(1.0, 0.0, 4.0, 4.0, [0.0, 1.0]), 9))   # (1 + 2t) e^-2t
+    [1.         0.406005850]
+    """
+    e0, e_dot0 = np.asarray(e0, dtype=float), np.asarray(e_dot0, dtype=float)
+    kp, kd = np.asarray(K_P, dtype=float), np.asarray(K_D, dtype=float)
+    if np.any(kp < 0) or np.any(kd < 0):
+        raise ValueError(f"Expected non-negative gains K_P, K_D, got {K_P!r}, {K_D!r}")
+    t = np.asarray(t, dtype=float)
+    tt = t.reshape(t.shape + (1,) * np.broadcast(e0, e_dot0, kp, kd).ndim)
+    a = kd / 2
+    d = a * a - kp
+    g = np.sqrt(np.abs(d))
+    x = g * tt
+    small = x < 1e-4
+    xs = np.where(small, 0.0, x)
+    gs = np.where(g == 0, 1.0, g)
+    sign = np.sign(d)
+    C = np.where(small, 1 + sign * x**2 / 2, np.where(d > 0, np.cosh(xs), np.cos(xs)))
+    S = np.where(small, tt * (1 + sign * x**2 / 6), np.where(d > 0, np.sinh(xs), np.sin(xs)) / gs)
+    return np.exp(-a * tt) * (e0 * C + (e_dot0 + a * e0) * S)
+
+
+def single_link_inertia(link_inertia, motor_inertia, ratio, mass=0.0, com_distance=0.0, about="joint") -> float:
+    """Link-side inertia of one joint (eq. 77 corrected by erratum 43)::
+
+        M = I_l + n_r^2 I_m            (I_l about the joint axis)
+        M = I_l + m d^2 + n_r^2 I_m    (I_l about the link's centre of mass, ``about="com"``)
+
+    ``n_r`` is the reduction ratio (motor speed / link speed), ``d`` the joint-to-CoM distance.
+
+    >>> single_link_inertia(0.5, 1e-4, 50)
+    0.75
+    >>> single_link_inertia(0.1, 1e-4, 50, mass=2.0, com_distance=0.3, about="com")
+    0.53
+    """
+    I_l, I_m = float(link_inertia), float(motor_inertia)
+    if I_l < 0 or I_m < 0:
+        raise ValueError(f"Expected non-negative inertias, got I_l={link_inertia!r}, I_m={motor_inertia!r}")
+    n = _positive("reduction ratio n_r", ratio)
+    if about == "joint":
+        return I_l + n * n * I_m
+    if about == "com":
+        return I_l + float(mass) * float(com_distance) ** 2 + n * n * I_m
+    raise ValueError(f"Expected about='joint' or about='com', got {about!r}")
+
+
+def single_link_gravity_torque(q, mass, com_distance, g0=9.81, zero_angle="down"):
+    """Gravity torque ``g(q) = dU/dq`` of a link in a vertical plane [N m].
+
+    ``zero_angle`` says where ``q = 0`` points (``q`` counter-clockwise):
+
+    - ``"down"`` (hanging, the notes' eq. 77): ``g = m g0 d sin q``;
+    - ``"horizontal"``: ``g = m g0 d cos q``;
+    - ``"up"`` (upright): ``g = -m g0 d sin q``.
+
+    Numeric ``q`` (scalar or array) gives numpy; a sympy ``q`` gives a sympy expression.
+
+    >>> round(float(single_link_gravity_torque(np.pi / 2, 2.0, 0.5, g0=10.0)), 12)
+    10.0
+    """
+    if zero_angle not in ZERO_ANGLES:
+        raise ValueError(f"Expected zero_angle in {ZERO_ANGLES}, got {zero_angle!r}")
+    symbolic = isinstance(q, sp.Basic)
+    sin, cos = (sp.sin, sp.cos) if symbolic else (np.sin, np.cos)
+    if not symbolic:
+        q = np.asarray(q, dtype=float)
+    k = mass * g0 * com_distance
+    if zero_angle == "down":
+        return k * sin(q)
+    if zero_angle == "horizontal":
+        return k * cos(q)
+    return -k * sin(q)
+
+
+def single_link_torque(q, q_ddot, inertia, mass, com_distance, g0=9.81, zero_angle="down"):
+    """Link-side torque ``tau = M q_ddot + g(q)`` (eq. 77, erratum 43) [N m].
+
+    ``M`` from :func:`single_link_inertia`; ``g(q)`` from :func:`single_link_gravity_torque`
+    (``m g0 d sin q`` when ``q`` is measured from the downward vertical). The motor
+    torque is ``tau / n_r``.
+
+    >>> round(float(single_link_torque(0.0, 2.0, 0.75, 2.0, 0.5)), 12)
+    1.5
+    """
+    return inertia * q_ddot + single_link_gravity_torque(q, mass, com_distance, g0, zero_angle)

@@ -1,0 +1,479 @@
+"""Tests of grader.robotics.rotations: elementary rotations, skew, Euler/RPY, axis-angle.
+
+Independent routes: elementary rotations written out here from the textbook, closed-form
+ZYZ/RPY matrices (Siciliano et al., Robotics: Modelling, Planning and Control, eqs. 2.18 and
+2.21), random rotations from QR factorisations, matrix exponentials by Taylor series with
+scaling and squaring and by eigen-decomposition, np.cross for skew, round trips.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from grader.robotics import rotations as ro
+from grader.robotics.rotations import (
+    EULER_SEQUENCES,
+    axis_angle_to_rot,
+    check_euler_sequence,
+    check_rotation,
+    euler_to_rot,
+    is_rotation,
+    rot,
+    rot_angle_between,
+    rot_to_axis_angle,
+    rot_to_euler,
+    rot_to_rpy,
+    rot_x,
+    rot_y,
+    rot_z,
+    rpy_to_rot,
+    skew,
+    unskew,
+)
+
+PROPER = ("ZYZ", "ZXZ", "XYX", "XZX", "YXY", "YZY")
+TAIT_BRYAN = ("XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX")
+ALL = PROPER + TAIT_BRYAN + ("RPY",)
+PI = math.pi
+
+
+# ---------------------------------------------------------------- independent helpers
+def Rx(a):
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
+
+
+def Ry(a):
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+
+
+def Rz(a):
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+
+
+ELEM = {"X": Rx, "Y": Ry, "Z": Rz}
+
+
+def explicit(seq, angles):
+    """The product of elementary rotations the name stands for."""
+    if seq == "RPY":
+        roll, pitch, yaw = angles
+        return Rz(yaw) @ Ry(pitch) @ Rx(roll)
+    return ELEM[seq[0]](angles[0]) @ ELEM[seq[1]](angles[1]) @ ELEM[seq[2]](angles[2])
+
+
+def random_rotation(rng):
+    Q, Rr = np.linalg.qr(rng.normal(size=(3, 3)))
+    Q = Q @ np.diag(np.sign(np.diag(Rr)))
+    return Q if np.linalg.det(Q) > 0 else -Q
+
+
+def expm_taylor(A, terms=30):
+    s = max(0, int(math.ceil(math.log2(max(np.linalg.norm(A), 1e-300)))) + 1)
+    B = A / 2.0**s
+    E, term = np.eye(3), np.eye(3)
+    for k in range(1, terms):
+        term = term @ B / k
+        E = E + term
+    for _ in range(s):
+        E = E @ E
+    return E
+
+
+def expm_eig(A):
+    w, V = np.linalg.eig(A)
+    return (V @ np.diag(np.exp(w)) @ np.linalg.inv(V)).real
+
+
+def assert_rotation(R, atol=1e-12):
+    np.testing.assert_allclose(R.T @ R, np.eye(3), atol=atol)
+    assert abs(np.linalg.det(R) - 1.0) < atol
+
+
+def same_angle(a, b, atol=1e-9):
+    return abs(math.remainder(a - b, 2 * PI)) < atol
+
+
+def singular_middles(seq):
+    return (0.0, PI) if seq in PROPER else (-PI / 2, PI / 2)
+
+
+# ------------------------------------------------------------------ textbook values
+def test_elementary_rotations_textbook():
+    # Rz(pi/2) takes x to y and y to -x (Siciliano eq. 2.6)
+    np.testing.assert_allclose(rot_z(PI / 2) @ [1, 0, 0], [0, 1, 0], atol=1e-15)
+    np.testing.assert_allclose(rot_z(PI / 2) @ [0, 1, 0], [-1, 0, 0], atol=1e-15)
+    np.testing.assert_allclose(rot_x(PI / 2) @ [0, 1, 0], [0, 0, 1], atol=1e-15)  # y -> z
+    np.testing.assert_allclose(rot_y(PI / 2) @ [0, 0, 1], [1, 0, 0], atol=1e-15)  # z -> x
+    assert rot_y(sp.pi / 2) == sp.Matrix([[0, 0, 1], [0, 1, 0], [-1, 0, 0]])
+
+
+def test_zyz_and_rpy_closed_forms():
+    # Siciliano eq. 2.18 (ZYZ) and eq. 2.21 (RPY, phi = yaw, theta = pitch, psi = roll)
+    rng = np.random.default_rng(1)
+    for _ in range(100):
+        f, t, p = rng.uniform(-PI, PI, 3)
+        cf, sf, ct, st, cp, sp_ = (math.cos(f), math.sin(f), math.cos(t), math.sin(t),
+                                   math.cos(p), math.sin(p))
+        zyz = np.array([
+            [cf * ct * cp - sf * sp_, -cf * ct * sp_ - sf * cp, cf * st],
+            [sf * ct * cp + cf * sp_, -sf * ct * sp_ + cf * cp, sf * st],
+            [-st * cp, st * sp_, ct],
+        ])
+        np.testing.assert_allclose(euler_to_rot("ZYZ", [f, t, p]), zyz, atol=1e-13)
+        rpy = np.array([
+            [cf * ct, cf * st * sp_ - sf * cp, cf * st * cp + sf * sp_],
+            [sf * ct, sf * st * sp_ + cf * cp, sf * st * cp - cf * sp_],
+            [-st, ct * sp_, ct * cp],
+        ])
+        np.testing.assert_allclose(rpy_to_rot(p, t, f), rpy, atol=1e-13)
+
+
+def test_axis_angle_textbook():
+    # 2pi/3 about (1,1,1)/sqrt(3) permutes the axes cyclically: x -> y -> z -> x
+    P = np.array([[0, 0, 1], [1, 0, 0], [0, 1, 0]], dtype=float)
+    np.testing.assert_allclose(axis_angle_to_rot([1, 1, 1], 2 * PI / 3), P, atol=1e-15)
+    aa = rot_to_axis_angle(P)
+    np.testing.assert_allclose(aa.axis, np.ones(3) / math.sqrt(3), atol=1e-15)
+    assert aa.angle == pytest.approx(2 * PI / 3, abs=1e-15)
+    assert axis_angle_to_rot([1, 1, 1], 2 * sp.pi / 3) == sp.Matrix(P.astype(int).tolist())
+
+
+# ------------------------------------------------------------- elementary & skew
+def test_elementary_random_and_symbolic():
+    rng = np.random.default_rng(2)
+    for a in rng.uniform(-10, 10, 200):
+        for name, f, g in (("x", rot_x, Rx), ("y", rot_y, Ry), ("z", rot_z, Rz)):
+            R = f(a)
+            assert_rotation(R)
+            np.testing.assert_allclose(R, g(a), atol=1e-15)
+            np.testing.assert_array_equal(rot(name.upper(), a), R)
+    q = sp.Symbol("q")
+    for name, f, g in (("x", rot_x, Rx), ("y", rot_y, Ry), ("z", rot_z, Rz)):
+        S = f(q)
+        assert isinstance(S, sp.MatrixBase)
+        assert sp.simplify(S.T * S - sp.eye(3)) == sp.zeros(3, 3)
+        for a in rng.uniform(-PI, PI, 3):
+            np.testing.assert_allclose(np.array(S.subs(q, a), dtype=float), g(a), atol=1e-14)
+
+
+def test_skew_unskew():
+    rng = np.random.default_rng(3)
+    for _ in range(300):
+        w, v = rng.normal(size=3), rng.normal(size=3)
+        S = skew(w)
+        np.testing.assert_allclose(S @ v, np.cross(w, v), atol=1e-13)
+        np.testing.assert_array_equal(S, -S.T)
+        np.testing.assert_allclose(unskew(S), w, atol=1e-15)
+    a, b, c = sp.symbols("a b c")
+    S = skew([a, b, c])
+    assert isinstance(S, sp.MatrixBase) and S + S.T == sp.zeros(3, 3)
+    assert unskew(S) == sp.Matrix([a, b, c])
+    assert skew(sp.Matrix([a, 0, 0]))[2, 1] == a
+
+
+# ---------------------------------------------------------------- rotation checks
+def test_is_and_check_rotation():
+    rng = np.random.default_rng(4)
+    for _ in range(200):
+        R = random_rotation(rng)
+        assert is_rotation(R)
+        np.testing.assert_array_equal(check_rotation(R), R)
+        assert not is_rotation(-R)  # det = -1
+        assert not is_rotation(R + 1e-3 * rng.normal(size=(3, 3)))
+        assert is_rotation(R + 1e-8 * rng.normal(size=(3, 3)))
+        assert not is_rotation(R + 1e-3 * rng.normal(size=(3, 3)), tol=1e-6)
+    assert is_rotation(sp.Matrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]]))
+    assert not is_rotation(np.eye(2)) and not is_rotation("abc")
+
+
+def test_rotation_errors():
+    with pytest.raises(ValueError, match=r"Expected a rotation matrix .* det R = 8"):
+        check_rotation(2 * np.eye(3))
+    with pytest.raises(ValueError, match="a reflection: det R = -1"):
+        rot_to_euler("ZYZ", np.diag([1.0, 1.0, -1.0]))
+    with pytest.raises(ValueError, match=r"Expected a 3x3 rotation matrix, got shape \(2, 2\)"):
+        rot_to_axis_angle(np.eye(2))
+    with pytest.raises(ValueError, match="symbolic one .symbols q"):
+        rot_to_rpy(rot_z(sp.Symbol("q")))
+    with pytest.raises(ValueError, match="finite entries"):
+        check_rotation(np.full((3, 3), np.nan))
+    with pytest.raises(ValueError, match="numeric 3x3 rotation matrix"):
+        check_rotation([["a", "b", "c"]] * 3)
+    with pytest.raises(ValueError, match="skew-symmetric"):
+        unskew(np.eye(3))
+    with pytest.raises(ValueError, match="skew-symmetric"):
+        unskew(sp.eye(3))
+    with pytest.raises(ValueError, match="3 components"):
+        skew([1.0, 2.0])
+    with pytest.raises(ValueError, match="rotation axis 'x', 'y' or 'z'"):
+        rot("w", 0.1)
+    for bad in ("0.1", None, float("nan"), 1j, [0.1]):
+        with pytest.raises(ValueError, match="Expected a (real|finite) angle"):
+            rot_x(bad)
+
+
+@pytest.mark.parametrize("bad, why", [
+    ("ZZY", "two consecutive axes are equal"),
+    ("XXX", "two consecutive axes are equal"),
+    ("abc", "three letters among X, Y, Z"),
+    ("XYZW", "three letters"),
+    ("zyz", "upper case"),
+    ("rpy", "upper case"),
+    (123, "type int, not a string"),
+])
+def test_unknown_sequences(bad, why):
+    with pytest.raises(ValueError, match="Expected an Euler sequence among ZYZ") as err:
+        euler_to_rot(bad, [0.1, 0.2, 0.3])
+    assert why in str(err.value)
+    with pytest.raises(ValueError, match=why):
+        rot_to_euler(bad, np.eye(3))
+    with pytest.raises(ValueError, match=why):
+        check_euler_sequence(bad)
+
+
+# ------------------------------------------------------------------- Euler / RPY
+def test_sequence_list():
+    assert set(EULER_SEQUENCES) == set(ALL) and len(EULER_SEQUENCES) == 13
+
+
+@pytest.mark.parametrize("seq", ALL)
+def test_euler_to_rot_is_the_explicit_product(seq):
+    rng = np.random.default_rng(5)
+    for phi in rng.uniform(-2 * PI, 2 * PI, size=(200, 3)):
+        R = euler_to_rot(seq, phi)
+        assert_rotation(R)
+        np.testing.assert_allclose(R, explicit(seq, phi), atol=1e-13)
+
+
+@pytest.mark.parametrize("seq", ALL)
+def test_symbolic_euler_matches_numeric(seq):
+    rng = np.random.default_rng(6)
+    q = sp.symbols("q1:4")
+    S = euler_to_rot(seq, q)
+    assert isinstance(S, sp.MatrixBase)
+    for phi in rng.uniform(-PI, PI, size=(3, 3)):
+        num = np.array(S.subs(dict(zip(q, phi))), dtype=float)
+        np.testing.assert_allclose(num, explicit(seq, phi), atol=1e-13)
+    mixed = euler_to_rot(seq, [q[0], 0, sp.pi / 2])  # exact numbers stay exact
+    assert all(not e.atoms(sp.Float) for e in mixed)
+
+
+def test_rpy_relations():
+    rng = np.random.default_rng(7)
+    for roll, pitch, yaw in rng.uniform(-PI, PI, size=(200, 3)):
+        R = rpy_to_rot(roll, pitch, yaw)
+        np.testing.assert_allclose(R, euler_to_rot("ZYX", [yaw, pitch, roll]), atol=1e-15)
+        np.testing.assert_allclose(R, Rz(yaw) @ Ry(pitch) @ Rx(roll), atol=1e-13)
+        rpy, zyx = rot_to_rpy(R), rot_to_euler("ZYX", R)
+        for a, b in zip(rpy.solutions, zyx.solutions):
+            np.testing.assert_allclose(a, b[::-1], atol=1e-12)
+
+
+def _check_regular(seq, sol, R, atol=1e-10):
+    assert not sol.singular and sol.sign == 0 and sol.value is None
+    assert len(sol.solutions) == 2
+    first, second = sol.solutions
+    for s in sol.solutions:
+        np.testing.assert_allclose(explicit(seq, s), R, atol=atol)
+        assert np.all(s > -PI - 1e-12) and np.all(s <= PI + 1e-12)
+    mid1, mid2 = first[1], second[1]
+    if seq in PROPER:
+        assert 0 <= mid1 <= PI and same_angle(mid2, -mid1)
+    else:
+        assert -PI / 2 <= mid1 <= PI / 2 and same_angle(mid2, PI - mid1)
+    ends = (0, 2) if seq != "RPY" else (2, 0)
+    for k in ends:
+        assert same_angle(second[k], first[k] + PI)
+    # distinct as angle triples (mod 2 pi)
+    assert any(not same_angle(a, b, 1e-6) for a, b in zip(first, second))
+
+
+@pytest.mark.parametrize("seq", ALL)
+def test_rot_to_euler_round_trip_random(seq):
+    rng = np.random.default_rng(8)
+    for phi in rng.uniform(-PI, PI, size=(300, 3)):
+        R = explicit(seq, phi)
+        sol = rot_to_euler(seq, R)
+        _check_regular(seq, sol, R)
+        assert any(np.allclose([math.remainder(a - b, 2 * PI) for a, b in zip(s, phi)], 0,
+                               atol=1e-9) for s in sol.solutions)
+    for _ in range(100):  # rotations that do not come from angles
+        R = random_rotation(rng)
+        _check_regular(seq, rot_to_euler(seq, R), R)
+
+
+@pytest.mark.parametrize("seq", ALL)
+def test_rot_to_euler_near_singular(seq):
+    rng = np.random.default_rng(9)
+    for mid in singular_middles(seq):
+        for offset in (1e-7, -1e-7, 1e-5, -3e-4, 1e-2):
+            for a, c in rng.uniform(-PI, PI, size=(20, 2)):
+                phi = [a, mid + offset, c]
+                R = explicit(seq, phi)
+                _check_regular(seq, rot_to_euler(seq, R), R, atol=1e-12)
+
+
+@pytest.mark.parametrize("seq", ALL)
+def test_rot_to_euler_exactly_singular(seq):
+    rng = np.random.default_rng(10)
+    for mid in singular_middles(seq):
+        for a, c in rng.uniform(-PI, PI, size=(50, 2)):
+            R = explicit(seq, [a, mid, c])
+            sol = rot_to_euler(seq, R)
+            assert sol.singular and len(sol.solutions) == 1 and sol.sign in (1, -1)
+            rep = sol.first
+            assert rep[2] == 0.0 and same_angle(rep[1], mid, 1e-15)
+            np.testing.assert_allclose(explicit(seq, rep), R, atol=1e-12)
+            assert same_angle(sol.value, a + sol.sign * c)  # the determined combination
+            for t in rng.uniform(-PI, PI, 5):  # the whole family gives R
+                np.testing.assert_allclose(
+                    explicit(seq, [sol.value - sol.sign * t, rep[1], t]), R, atol=1e-12)
+    # exam case: pitch = pi/2, only roll - yaw is determined
+    sol = rot_to_rpy(rpy_to_rot(0.7, PI / 2, 0.2))
+    assert sol.singular and sol.sign == -1 and sol.value == pytest.approx(0.5)
+    sol = rot_to_rpy(rpy_to_rot(0.7, -PI / 2, 0.2))
+    assert sol.singular and sol.sign == 1 and sol.value == pytest.approx(0.9)
+
+
+def test_rot_to_euler_accepts_nearly_orthonormal_and_sympy():
+    R = euler_to_rot("ZYZ", [0.3, 1.1, -0.4])
+    sol = rot_to_euler("ZYZ", np.round(R, 7), rot_tol=1e-6)
+    np.testing.assert_allclose(sol.first, [0.3, 1.1, -0.4], atol=1e-6)
+    sol = rot_to_euler("ZYX", rot_z(sp.pi / 4))
+    np.testing.assert_allclose(sol.first, [PI / 4, 0, 0], atol=1e-15)
+    with pytest.raises(ValueError, match="Expected a rotation matrix"):
+        rot_to_euler("ZYZ", np.round(R, 2))
+    with pytest.raises(AttributeError):
+        sol.singular = True  # frozen
+    with pytest.raises(ValueError):
+        sol.first[0] = 1.0  # read-only arrays
+
+
+# -------------------------------------------------------------------- axis-angle
+def test_rodrigues_vs_matrix_exponential():
+    rng = np.random.default_rng(11)
+    for _ in range(300):
+        axis = rng.normal(size=3) * rng.uniform(0.1, 5)
+        theta = rng.uniform(-2 * PI, 2 * PI)
+        R = axis_angle_to_rot(axis, theta)
+        assert_rotation(R)
+        K = skew(axis / np.linalg.norm(axis) * theta)
+        np.testing.assert_allclose(R, expm_taylor(K), atol=1e-12)
+        np.testing.assert_allclose(R, expm_eig(K), atol=1e-12)
+        r = axis / np.linalg.norm(axis)
+        np.testing.assert_allclose(R @ r, r, atol=1e-12)  # the axis is fixed
+
+
+def test_axis_angle_round_trip_random():
+    rng = np.random.default_rng(12)
+    for _ in range(300):
+        r = rng.normal(size=3)
+        r /= np.linalg.norm(r)
+        theta = rng.uniform(1e-3, PI - 1e-3)
+        R = axis_angle_to_rot(r, theta)
+        aa = rot_to_axis_angle(R)
+        assert aa.axis_defined and not aa.half_turn and len(aa.solutions) == 2
+        np.testing.assert_allclose(aa.axis, r, atol=1e-12)
+        assert aa.angle == pytest.approx(theta, abs=1e-12)
+        (r1, t1), (r2, t2) = aa.solutions
+        np.testing.assert_allclose(r2, -r1, atol=0)
+        assert t2 == -t1
+        for axis, t in aa.solutions:
+            np.testing.assert_allclose(expm_taylor(skew(axis * t)), R, atol=1e-12)
+        np.testing.assert_allclose(aa.rotation_vector, theta * r, atol=1e-12)
+    for _ in range(100):
+        R = random_rotation(rng)
+        aa = rot_to_axis_angle(R)
+        for axis, t in aa.solutions:
+            np.testing.assert_allclose(axis_angle_to_rot(axis, t), R, atol=1e-12)
+
+
+def test_axis_angle_small_and_zero():
+    rng = np.random.default_rng(13)
+    for theta in (1e-8, 3e-7, 1e-5, 1e-3):
+        for _ in range(20):
+            r = rng.normal(size=3)
+            r /= np.linalg.norm(r)
+            R = axis_angle_to_rot(r, theta)
+            aa = rot_to_axis_angle(R)
+            assert aa.axis_defined and aa.angle == pytest.approx(theta, rel=1e-6)
+            np.testing.assert_allclose(aa.axis, r, atol=1e-16 / theta + 1e-12)
+            np.testing.assert_allclose(axis_angle_to_rot(aa.axis, aa.angle), R, atol=1e-14)
+    aa = rot_to_axis_angle(np.eye(3))
+    assert not aa.axis_defined and aa.angle == 0.0 and len(aa.solutions) == 1
+    np.testing.assert_allclose(axis_angle_to_rot(aa.axis, aa.angle), np.eye(3))
+
+
+def test_axis_angle_half_turn():
+    rng = np.random.default_rng(14)
+    for _ in range(200):
+        r = rng.normal(size=3)
+        r /= np.linalg.norm(r)
+        R = 2 * np.outer(r, r) - np.eye(3)  # half turn, written independently
+        aa = rot_to_axis_angle(R)
+        assert aa.half_turn and aa.angle == PI and len(aa.solutions) == 2
+        (r1, t1), (r2, t2) = aa.solutions
+        assert t1 == t2 == PI
+        assert np.allclose(r1, r) or np.allclose(r1, -r)
+        np.testing.assert_allclose(r2, -r1)
+        assert r1[np.flatnonzero(np.abs(r1) > 1e-9)[0]] > 0  # documented sign convention
+        for axis, t in aa.solutions:
+            np.testing.assert_allclose(axis_angle_to_rot(axis, t), R, atol=1e-13)
+        for eps in (1e-6, 1e-3):  # just below pi: regular, axis sign matters
+            Rn = axis_angle_to_rot(r, PI - eps)
+            an = rot_to_axis_angle(Rn)
+            assert not an.half_turn and an.angle == pytest.approx(PI - eps, abs=1e-12)
+            np.testing.assert_allclose(an.axis, r, atol=1e-10)
+    for axis in np.eye(3):  # coordinate half turns
+        aa = rot_to_axis_angle(rot("xyz"[int(np.argmax(axis))], PI))
+        np.testing.assert_allclose(aa.axis, axis, atol=1e-15)
+
+
+def test_axis_angle_symbolic_and_errors():
+    t = sp.Symbol("t")
+    S = axis_angle_to_rot([0, 0, 5], t)
+    assert sp.simplify(S - rot_z(t)) == sp.zeros(3, 3)
+    S = axis_angle_to_rot([1, 2, 2], t)
+    num = np.array(S.subs(t, 0.7), dtype=float)
+    np.testing.assert_allclose(num, axis_angle_to_rot([1, 2, 2], 0.7), atol=1e-14)
+    for zero in ([0, 0, 0], np.zeros(3)):
+        with pytest.raises(ValueError, match="Expected a non-zero rotation axis"):
+            axis_angle_to_rot(zero, 0.3)
+    with pytest.raises(ValueError, match="non-zero rotation axis"):
+        axis_angle_to_rot([0, 0, 0], t)
+    with pytest.raises(ValueError, match="3 components"):
+        axis_angle_to_rot([1, 0], 0.3)
+    with pytest.raises(ValueError, match="Expected a rotation matrix"):
+        rot_to_axis_angle(np.ones((3, 3)))
+
+
+def test_rot_angle_between():
+    rng = np.random.default_rng(15)
+    for _ in range(300):
+        R1 = random_rotation(rng)
+        r = rng.normal(size=3)
+        theta = rng.uniform(0, PI)
+        R2 = R1 @ expm_taylor(skew(r / np.linalg.norm(r) * theta))
+        assert rot_angle_between(R1, R2) == pytest.approx(theta, abs=1e-9)
+        assert rot_angle_between(R2, R1) == pytest.approx(theta, abs=1e-9)
+    assert rot_angle_between(np.eye(3), np.eye(3)) == 0.0
+    with pytest.raises(ValueError, match="Expected a rotation matrix"):
+        rot_angle_between(np.eye(3), 2 * np.eye(3))
+
+
+def test_rate_names_are_reexported():
+    from grader.robotics import angular_rates
+
+    for name in ("euler_rate_matrix", "euler_rate_determinant", "euler_rate_singularities",
+                 "omega_from_euler_rates", "euler_rates_from_omega",
+                 "RepresentationSingularityError", "EulerRateSingularity"):
+        assert name in ro.__all__ and getattr(ro, name) is getattr(angular_rates, name)
+    with pytest.raises(AttributeError):
+        ro.no_such_name  # noqa: B018
