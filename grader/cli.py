@@ -1,0 +1,328 @@
+"""The ``rob1`` command: thin wiring of the library, and presentation.
+
+Every command calls into the layers below and turns their exceptions into one clean
+message. Exit codes (DESIGN.md, contract 5): 0 success; 1 the work ran but found
+problems; 2 usage errors (bad flags, missing files, unknown ids).
+
+Heavy modules (numpy, sympy, jinja2, the bank) are imported inside the commands, so
+``rob1 --help`` starts at once.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+app = typer.Typer(
+    name="rob1",
+    help="Exercise generator, reference solvers and autograder for Robotics 1.\n\n"
+    "Quick start: rob1 generate sample-midterm --variants 3 --out midterm",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+    rich_markup_mode=None,  # plain click help: rich would add ~90 ms to every start
+    context_settings={"help_option_names": ["-h", "--help"]},
+)
+
+JsonOpt = Annotated[bool, typer.Option("--json", help="Print the result as JSON (for scripts).")]
+BankOpt = Annotated[
+    Optional[Path],
+    typer.Option("--bank", envvar="ROB1_BANK", help="Exercise bank folder (default: the bundled bank).",
+                 show_default=False),
+]
+
+
+class UsageError(Exception):
+    """Raised by commands for exit code 2."""
+
+
+def _bank(path: Path | None):
+    from grader.bank import Bank
+
+    try:
+        return Bank(path) if path else Bank.bundled()
+    except FileNotFoundError as exc:
+        raise UsageError(str(exc)) from None
+
+
+def _fail(code: int, message: str) -> typer.Exit:
+    from grader.output import error
+
+    error(message)
+    return typer.Exit(code)
+
+
+def _run(fn, *args, **kwargs):
+    """Call a command body, mapping expected failures to exit codes."""
+    from grader.bank import SchemaError
+
+    try:
+        return fn(*args, **kwargs)
+    except UsageError as exc:
+        raise _fail(2, str(exc)) from None
+    except KeyError as exc:  # unknown template / exam ids
+        raise _fail(2, str(exc.args[0]) if exc.args else str(exc)) from None
+    except SchemaError as exc:
+        raise _fail(1, str(exc)) from None
+
+
+def _report_bank_errors(bank) -> None:
+    from grader.output import warn
+
+    for err in bank.errors:
+        warn(f"skipped: {err}")
+
+
+# -- list ----------------------------------------------------------------------------
+
+@app.command("list")
+def list_templates(
+    topic: Annotated[Optional[str], typer.Option(help="Only templates of this topic.")] = None,
+    bank: BankOpt = None,
+    json_: JsonOpt = False,
+) -> None:
+    """List the templates of the bank by topic, with their parameters.
+
+    Example: rob1 list --topic encoders
+    """
+    _run(_list, topic, bank, json_)
+
+
+def _list(topic, bank_path, json_):
+    from grader.output import emit_json, table
+
+    bank = _bank(bank_path)
+    templates = sorted(bank.templates.values(), key=lambda t: (t.topic, t.section, t.id))
+    if topic:
+        from grader.bank import TOPICS
+
+        if topic not in TOPICS:
+            raise UsageError(f"unknown topic '{topic}'; topics: {', '.join(TOPICS)}")
+        templates = [t for t in templates if t.topic == topic]
+    _report_bank_errors(bank)
+    if json_:
+        emit_json([{
+            "id": t.id, "title": t.title, "topic": t.topic, "section": t.section, "difficulty": t.difficulty,
+            "points": t.points, "parts": [p.key for p in t.parts],
+            "params": {p.name: p.describe() for p in t.params},
+        } for t in templates])
+    else:
+        table(["topic", "section", "id", "title", "parts", "parameters"],
+              [(t.topic, t.section, t.id, t.title, len(t.parts), ", ".join(p.name for p in t.params))
+               for t in templates], title=f"{len(templates)} templates in {bank.root}")
+    if bank.errors:
+        raise typer.Exit(1)
+
+
+# -- solve ---------------------------------------------------------------------------
+
+@app.command()
+def solve(
+    template: Annotated[str, typer.Argument(help="Template id (see rob1 list).")],
+    set_: Annotated[list[str], typer.Option("--set", help="Fix a parameter: --set name=value (repeatable).")] = [],
+    seed: Annotated[int, typer.Option(help="Seed for the parameters not fixed with --set.")] = 0,
+    bank: BankOpt = None,
+    json_: JsonOpt = False,
+) -> None:
+    """Solve one template: its parameters, every answer, and the worked steps.
+
+    Example: rob1 solve absolute-encoder-reduction --set bits=12 --set eta=100 --set L=0.5
+    """
+    _run(_solve, template, set_, seed, bank, json_)
+
+
+def _parse_sets(template, items: list[str]) -> dict:
+    fixed = {}
+    for item in items:
+        name, sep, value = item.partition("=")
+        name = name.strip()
+        if not sep or not name:
+            raise UsageError(f"--set expects name=value, got {item!r}")
+        try:
+            spec = template.param(name)
+        except KeyError as exc:
+            raise UsageError(exc.args[0]) from None
+        try:
+            fixed[name] = spec.coerce(value.strip())
+        except ValueError as exc:
+            raise UsageError(str(exc)) from None
+    return fixed
+
+
+def _solve(template_id, sets, seed, bank_path, json_):
+    from grader.bank import template_variant
+    from grader.output import emit_json, table
+    from grader.render import expected_plain
+
+    bank = _bank(bank_path)
+    template = bank.template(template_id)
+    fixed = _parse_sets(template, sets)
+    try:
+        q = template_variant(template, seed, fixed)
+    except (ValueError, ArithmeticError) as exc:
+        raise UsageError(f"these parameters have no answer: {exc}") from None
+    if json_:
+        emit_json({
+            "template": template.id, "seed": seed, "params": q.params, "statement": q.statement,
+            "parts": [{"key": p.label, "prompt": p.prompt, "kind": p.kind, "expected": p.expected, "unit": p.unit,
+                       "points": p.points} for p in q.parts],
+            "steps": [{"title": s.title, "formula": s.formula, "result": s.result, "note": s.note} for s in q.steps],
+        })
+        return
+    print(f"{template.title}  [{template.id}, seed {seed}]\n")
+    print(q.statement + "\n")
+    table(["parameter", "value"], [(k, v) for k, v in q.params.items()])
+    print()
+    table(["part", "answer", "question"], [(p.label, expected_plain(p.kind, p.expected, p.unit), p.prompt)
+                                           for p in q.parts], title="Answers")
+    print("\nWorked solution")
+    for i, s in enumerate(q.steps, 1):
+        line = f"{i}. {s.title}: {s.formula} {s.result}".rstrip()
+        print(line + (f"  ({s.note})" if s.note else ""))
+
+
+# -- generate ------------------------------------------------------------------------
+
+@app.command()
+def generate(
+    exam: Annotated[str, typer.Argument(help="Exam id in the bank, or the path of an exam .yaml file.")],
+    out: Annotated[Path, typer.Option("--out", "-o", help="Output folder (must not exist, unless --force).")],
+    variants: Annotated[Optional[int], typer.Option(help="Number of anonymous variants.", min=1, max=10000)] = None,
+    roster: Annotated[Optional[Path], typer.Option(help="CSV roster with a 'student' column (and 'name').")] = None,
+    secret_file: Annotated[Optional[Path], typer.Option(
+        help="Exam secret; created if the file does not exist. Default: OUT/exam.secret.")] = None,
+    date: Annotated[Optional[str], typer.Option(help="Date printed on the sheets (default: today).")] = None,
+    force: Annotated[bool, typer.Option(help="Replace the sheets, keys and submissions in an existing folder.")] = False,
+    bank: BankOpt = None,
+    json_: JsonOpt = False,
+) -> None:
+    """Generate exam variants: sheets, answer keys, blank submissions and a manifest.
+
+    Example: rob1 generate sample-midterm --roster class.csv --out midterm
+    """
+    _run(_generate, exam, out, variants, roster, secret_file, date, force, bank, json_)
+
+
+def _generate(exam_ref, out, n_variants, roster, secret_file, date, force, bank_path, json_):
+    import shutil
+
+    from grader.bank import load_secret, new_secret
+    from grader.bank.roster import RosterError, read_roster
+    from grader.output import Progress, emit_json
+    from grader.render.folder import write_exam_folder
+
+    if (n_variants is None) == (roster is None):
+        raise UsageError("give either --variants N or --roster FILE")
+    bank = _bank(bank_path)
+    exam = bank.exam(exam_ref)
+    students = None
+    if roster is not None:
+        if not roster.is_file():
+            raise UsageError(f"no roster file at {roster}")
+        try:
+            students = read_roster(roster)
+        except RosterError as exc:
+            raise UsageError(str(exc)) from None
+    if out.exists() and any(out.iterdir()):
+        if not force:
+            raise UsageError(f"{out} exists and is not empty; choose another --out or add --force")
+        for sub in ("sheets", "keys", "submissions"):
+            shutil.rmtree(out / sub, ignore_errors=True)
+    out.mkdir(parents=True, exist_ok=True)
+    secret_path = secret_file or out / "exam.secret"
+    created = not secret_path.exists()
+    if created:
+        secret_path.parent.mkdir(parents=True, exist_ok=True)
+        secret_path.write_text(new_secret() + "\n", encoding="utf-8")
+        secret_path.chmod(0o600)
+    try:
+        secret = load_secret(secret_path)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
+    date = date or _dt.date.today().isoformat()
+    total = len(students) if students is not None else n_variants
+    generated = write_exam_folder(bank, exam, out, secret=secret, students=students, variants=n_variants,
+                                  date=date, progress=Progress("generating", total))
+    summary = {"exam": exam.id, "out": str(out), "variants": len(generated), "secret": str(secret_path),
+               "secret_created": created, "manifest": str(out / "manifest.json"),
+               "seeds": {g.name: g.variant.seed for g in generated}}
+    if json_:
+        emit_json(summary)
+        return
+    print(f"{len(generated)} variants of {exam.id} written to {out}/ (sheets/, keys/, submissions/, manifest.json)")
+    print(f"exam secret: {secret_path}{' (new: keep it private, grading needs it)' if created else ''}")
+
+
+# -- grade ---------------------------------------------------------------------------
+
+@app.command()
+def grade(
+    exam: Annotated[str, typer.Argument(help="Exam id in the bank, or the path of an exam .yaml file.")],
+    paths: Annotated[list[Path], typer.Argument(help="Submission files or folders (searched recursively).")],
+    secret_file: Annotated[Optional[Path], typer.Option(
+        help="The exam secret the sheets were generated with (checks each student's variant).")] = None,
+    out: Annotated[Path, typer.Option("--out", "-o", help="Gradebook CSV to write.")] = Path("gradebook.csv"),
+    bank: BankOpt = None,
+    json_: JsonOpt = False,
+) -> None:
+    """Grade submission files into a CSV gradebook; problems are listed by file.
+
+    Exit code 1 when any file could not be graded or had problems.
+
+    Example: rob1 grade sample-midterm midterm/submissions --secret-file midterm/exam.secret
+    """
+    _run(_grade, exam, paths, secret_file, out, bank, json_)
+
+
+def _grade(exam_ref, paths, secret_file, out, bank_path, json_):
+    from grader.bank import load_secret
+    from grader.grading import grade_batch, gradebook_csv, submission_files, write_atomic
+    from grader.output import emit_json, table, warn
+
+    bank = _bank(bank_path)
+    exam = bank.exam(exam_ref)
+    missing = [str(p) for p in paths if not p.exists()]
+    if missing:
+        raise UsageError(f"no such file or folder: {', '.join(missing)}")
+    secret = None
+    if secret_file is not None:
+        if not secret_file.is_file():
+            raise UsageError(f"no secret file at {secret_file}")
+        try:
+            secret = load_secret(secret_file)
+        except ValueError as exc:
+            raise UsageError(str(exc)) from None
+    files = submission_files(paths)
+    result = grade_batch(bank, exam, files, secret)
+    keys = [p.key for p in bank.variant(exam, 0).parts]
+    write_atomic(out, gradebook_csv(result.graded, keys))
+    if json_:
+        emit_json({
+            "exam": exam.id, "gradebook": str(out), "files": len(files),
+            "graded": [{
+                "student": g.student, "variant": g.seed, "file": str(g.path), "total": g.total,
+                "max": g.max_points, "percent": g.percent,
+                "parts": [{"key": p.key, "answer": p.answer, "points": p.points, "earned": p.earned,
+                           **p.verdict.to_dict()} for p in g.parts],
+            } for g in result.graded],
+            "problems": [{"file": str(p.path), "student": p.student, "message": p.message} for p in result.problems],
+        })
+    else:
+        table(["student", "variant", "total", "max", "percent"],
+              [(g.student, g.seed, g.total, g.max_points, f"{g.percent:.1f}") for g in result.graded],
+              title=f"{exam.id}: {len(result.graded)} graded of {len(files)} files -> {out}")
+        for p in result.problems:
+            warn(f"problem: {p}")
+    if result.problems:
+        raise typer.Exit(1)
+
+
+def main() -> None:
+    app()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,166 @@
+"""Grading a submission against its variant, and a batch of them against an exam."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from grader.answers import Verdict, grade_answer
+from grader.bank import Bank, Exam, Variant, student_seed
+
+from .submission import Submission, SubmissionError, load_submission
+
+__all__ = ["BatchResult", "GradedSubmission", "PartResult", "Problem", "grade_batch", "grade_submission",
+           "submission_files"]
+
+SUFFIXES = (".yaml", ".yml", ".json")
+
+
+@dataclass(frozen=True)
+class PartResult:
+    key: str
+    answer: str | None
+    """what the student wrote, untouched (None: no answer)"""
+    verdict: Verdict
+    points: float
+    earned: float
+    expected: Any
+    kind: str
+    unit: str = ""
+
+
+@dataclass(frozen=True)
+class GradedSubmission:
+    student: str
+    exam: str
+    seed: int
+    parts: tuple[PartResult, ...]
+    path: Path | None = None
+    notes: tuple[str, ...] = ()
+
+    @property
+    def total(self) -> float:
+        return round(sum(p.earned for p in self.parts), 4)
+
+    @property
+    def max_points(self) -> float:
+        return round(sum(p.points for p in self.parts), 4)
+
+    @property
+    def percent(self) -> float:
+        return round(100.0 * self.total / self.max_points, 2) if self.max_points else 0.0
+
+
+@dataclass(frozen=True)
+class Problem:
+    path: Path | None
+    message: str
+    student: str | None = None
+
+    def __str__(self) -> str:
+        who = f" ({self.student})" if self.student else ""
+        return f"{self.path or '<submission>'}{who}: {self.message}"
+
+
+@dataclass
+class BatchResult:
+    graded: list[GradedSubmission] = field(default_factory=list)
+    problems: list[Problem] = field(default_factory=list)
+
+
+def grade_submission(submission: Submission, variant: Variant) -> GradedSubmission:
+    """Grade every part of ``variant`` from the answers in ``submission``.
+
+    A part with no answer (absent or blank) scores 0. Answer keys that the variant does
+    not have, and parts the submission leaves out entirely, are noted.
+    """
+    keys = [p.key for p in variant.parts]
+    notes = list(submission.notes)
+    unknown = [k for k in submission.answers if k not in keys]
+    if unknown:
+        notes.append(f"unknown part key(s) {', '.join(unknown)}: not graded (the keys are {', '.join(keys)})")
+    absent = [k for k in keys if k not in submission.answers]
+    if absent:
+        notes.append(f"no entry for {', '.join(absent)} (counted as unanswered)")
+    results = []
+    for part in variant.parts:
+        text = submission.answers.get(part.key)
+        if text is None or not text.strip():
+            verdict = Verdict(False, 0.0, "No answer.", None, None, readable=False)
+        else:
+            verdict = grade_answer(part.kind, part.expected, text, **(part.options or {}))
+            if not verdict.readable:
+                notes.append(f"{part.key}: the answer could not be read: {verdict.message}")
+        earned = round(part.points * verdict.score, 4)
+        results.append(PartResult(part.key, text, verdict, part.points, earned, part.expected, part.kind, part.unit))
+    return GradedSubmission(submission.student, variant.exam_id, variant.seed, tuple(results), submission.path,
+                            tuple(notes))
+
+
+def submission_files(paths: Iterable[str | Path]) -> list[Path]:
+    """The submission files among ``paths``: files as given, folders searched recursively."""
+    found: list[Path] = []
+    for p in map(Path, paths):
+        if p.is_dir():
+            found.extend(sorted(f for f in p.rglob("*") if f.is_file() and f.suffix.lower() in SUFFIXES))
+        else:
+            found.append(p)
+    return found
+
+
+class _Variants:
+    """Variants of one exam by seed, built once each."""
+
+    def __init__(self, bank: Bank, exam: Exam):
+        self.bank, self.exam, self.cache = bank, exam, {}
+
+    def get(self, seed: int, student: str | None) -> Variant:
+        if seed not in self.cache:
+            self.cache[seed] = self.bank.variant(self.exam, seed)
+        return self.cache[seed]
+
+
+def _seed_for(sub: Submission, exam: Exam, secret: bytes | None) -> int:
+    if secret is not None:
+        own = student_seed(secret, exam.id, sub.student)
+        if sub.variant is not None and sub.variant != own:
+            raise SubmissionError(
+                f"the variant {sub.variant} is not the one of student '{sub.student}' under this exam's secret; "
+                "check the student id, or that --secret-file is the secret the sheets were generated with"
+            )
+        return own
+    if sub.variant is None:
+        raise SubmissionError("no variant number in the file, and no exam secret (--secret-file) to derive it")
+    return sub.variant
+
+
+def grade_batch(bank: Bank, exam: Exam, files: Iterable[str | Path], secret: bytes | None = None) -> BatchResult:
+    """Grade every file; a bad file becomes a :class:`Problem` and never stops the batch."""
+    result = BatchResult()
+    variants = _Variants(bank, exam)
+    seen: dict[str, Path | None] = {}
+    for path in files:
+        path = Path(path)
+        student = None
+        try:
+            sub = load_submission(path)
+            student = sub.student
+            if sub.exam != exam.id:
+                raise SubmissionError(f"this submission is for exam '{sub.exam}', not '{exam.id}'")
+            if sub.student in seen:
+                raise SubmissionError(f"student '{sub.student}' already has a submission ({seen[sub.student]}); "
+                                      "this one was not graded")
+            seen[sub.student] = path
+            graded = grade_submission(sub, variants.get(_seed_for(sub, exam, secret), sub.student))
+        except SubmissionError as exc:
+            result.problems.append(Problem(path, str(exc), student))
+            continue
+        except Exception as exc:  # a bug must not stop the batch; it is reported with the file
+            result.problems.append(Problem(path, f"internal error while grading ({type(exc).__name__}: {exc})", student))
+            continue
+        result.graded.append(graded)
+        result.problems.extend(Problem(path, note, graded.student) for note in graded.notes)
+    result.graded.sort(key=lambda g: g.student)
+    return result

@@ -1,0 +1,184 @@
+"""Submission files (DESIGN.md, contract 3), read defensively.
+
+A submission is YAML or JSON with ``student``, ``exam``, optionally ``variant`` (the
+seed) and ``answers``: part key -> the student's answer. Answers are kept as the exact
+text the student wrote: YAML scalars are not converted (``1:30`` stays ``1:30`` rather
+than becoming 90, ``yes`` stays ``yes``), and JSON numbers keep their digits.
+"""
+
+from __future__ import annotations
+
+import codecs
+import json
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+__all__ = ["MAX_SUBMISSION_BYTES", "Submission", "SubmissionError", "load_submission", "parse_submission"]
+
+MAX_SUBMISSION_BYTES = 256_000
+MAX_ANSWERS = 500
+_FIELDS = {"student", "exam", "variant", "answers"}
+_SEED = re.compile(r"^\d{1,20}$")
+
+
+class SubmissionError(ValueError):
+    """A submission file that cannot be graded; the message says why and how to fix it."""
+
+
+@dataclass(frozen=True)
+class Submission:
+    student: str
+    exam: str
+    answers: dict[str, str]
+    variant: int | None = None
+    path: Path | None = None
+    notes: tuple[str, ...] = field(default=())
+    """things worth telling the instructor that did not stop grading"""
+
+
+def _decode(raw: bytes) -> str:
+    for bom, encoding in ((codecs.BOM_UTF8, "utf-8-sig"), (codecs.BOM_UTF16_LE, "utf-16"), (codecs.BOM_UTF16_BE, "utf-16")):
+        if raw.startswith(bom):
+            return raw.decode(encoding)
+    try:
+        return raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise SubmissionError(
+            f"the file is not UTF-8 text (byte {exc.start} cannot be read); save it as UTF-8"
+        ) from None
+
+
+def _raw_yaml(node: yaml.Node, depth: int = 0, seen: set[int] | None = None) -> Any:
+    """YAML nodes to Python with every scalar kept as its text.
+
+    Aliases are refused: the composer shares aliased nodes, so a few lines of
+    ``&a``/``*a`` could otherwise expand into billions of values.
+    """
+    seen = set() if seen is None else seen
+    if depth > 20:
+        raise SubmissionError("the file is nested too deeply")
+    if id(node) in seen:
+        raise SubmissionError("YAML aliases (& and *) are not allowed in submissions; write each answer out")
+    seen.add(id(node))
+    if isinstance(node, yaml.ScalarNode):
+        return node.value
+    if isinstance(node, yaml.SequenceNode):
+        return [_raw_yaml(n, depth + 1, seen) for n in node.value]
+    if isinstance(node, yaml.MappingNode):
+        out: dict[str, Any] = {}
+        for k, v in node.value:
+            if not isinstance(k, yaml.ScalarNode):
+                raise SubmissionError(f"line {k.start_mark.line + 1}: a key must be plain text")
+            if k.value in out:
+                raise SubmissionError(f"line {k.start_mark.line + 1}: the key '{k.value}' appears twice; keep one")
+            out[k.value] = _raw_yaml(v, depth + 1, seen)
+        return out
+    raise SubmissionError("the file holds YAML this tool does not read (aliases or tags)")
+
+
+def _load_yaml(text: str) -> Any:
+    try:
+        loader = yaml.SafeLoader(text)
+        try:
+            node = loader.get_single_node()
+        finally:
+            loader.dispose()
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark else ""
+        problem = getattr(exc, "problem", None) or "it cannot be read"
+        raise SubmissionError(f"not valid YAML ({where}{problem})") from None
+    if node is None:
+        raise SubmissionError("the file is empty")
+    return _raw_yaml(node)
+
+
+def _load_json(text: str) -> Any:
+    def pairs(items):
+        out = {}
+        for k, v in items:
+            if k in out:
+                raise SubmissionError(f"the key '{k}' appears twice; keep one")
+            out[k] = v
+        return out
+
+    def constant(name):
+        raise SubmissionError(f"'{name}' is not valid JSON; write it as a string")
+
+    try:
+        return json.loads(text, parse_float=str, parse_int=str, parse_constant=constant, object_pairs_hook=pairs)
+    except json.JSONDecodeError as exc:
+        raise SubmissionError(f"not valid JSON (line {exc.lineno}, column {exc.colno}: {exc.msg})") from None
+    except RecursionError:
+        raise SubmissionError("the file is nested too deeply") from None
+
+
+def _text(value: Any, what: str) -> str:
+    if isinstance(value, bool):  # JSON true/false
+        return "true" if value else "false"
+    if value is None:
+        return ""
+    if isinstance(value, str):
+        return value
+    if isinstance(value, list):
+        return "[" + ", ".join(_text(v, what) for v in value) + "]"
+    raise SubmissionError(f"{what} must be a single value or a list, not a mapping")
+
+
+def parse_submission(text: str, fmt: str, path: Path | None = None) -> Submission:
+    """Read a submission from text (``fmt`` is ``"yaml"`` or ``"json"``)."""
+    if not text.strip():
+        raise SubmissionError("the file is empty")
+    data = _load_json(text) if fmt == "json" else _load_yaml(text)
+    if not isinstance(data, dict):
+        raise SubmissionError("the file must hold a mapping with student, exam and answers")
+    notes = []
+    unknown = sorted(set(data) - _FIELDS)
+    if unknown:
+        notes.append(f"unknown field(s) {', '.join(unknown)} ignored; the fields are student, exam, variant, answers")
+    for required in ("student", "exam", "answers"):
+        if required not in data:
+            raise SubmissionError(f"the field '{required}' is missing")
+    student = _text(data["student"], "student").strip()
+    exam = _text(data["exam"], "exam").strip()
+    if not student:
+        raise SubmissionError("the field 'student' is empty; write the student id")
+    if len(student) > 100 or not student.isprintable():
+        raise SubmissionError("the student id must be at most 100 printable characters")
+    variant = None
+    raw_variant = data.get("variant")
+    if raw_variant not in (None, ""):
+        seed = _text(raw_variant, "variant").strip()
+        if not _SEED.match(seed):
+            raise SubmissionError(f"the variant must be the number printed on the sheet, got {seed[:40]!r}")
+        variant = int(seed)
+    raw_answers = data["answers"]
+    if raw_answers in (None, ""):
+        raw_answers = {}
+    if not isinstance(raw_answers, dict):
+        raise SubmissionError("'answers' must map part keys (like 1.a) to answers")
+    if len(raw_answers) > MAX_ANSWERS:
+        raise SubmissionError(f"'answers' has {len(raw_answers)} entries; at most {MAX_ANSWERS} are read")
+    answers = {str(k).strip(): _text(v, f"the answer to {k}") for k, v in raw_answers.items()}
+    return Submission(student, exam, answers, variant, path, tuple(notes))
+
+
+def load_submission(path: str | Path) -> Submission:
+    """Read a ``.yaml``, ``.yml`` or ``.json`` submission file, or raise
+    :class:`SubmissionError` saying what is wrong with it."""
+    path = Path(path)
+    fmt = {".yaml": "yaml", ".yml": "yaml", ".json": "json"}.get(path.suffix.lower())
+    if fmt is None:
+        raise SubmissionError("submissions are .yaml, .yml or .json files")
+    try:
+        size = path.stat().st_size
+        if size > MAX_SUBMISSION_BYTES:
+            raise SubmissionError(f"the file is {size:,} bytes; submissions are at most {MAX_SUBMISSION_BYTES:,}")
+        raw = path.read_bytes()
+    except OSError as exc:
+        raise SubmissionError(f"the file cannot be read ({exc.strerror})") from None
+    return parse_submission(_decode(raw), fmt, path)

@@ -1,0 +1,70 @@
+"""Presentation helpers of the command line: rich tables on a terminal, plain text when
+piped, JSON on request. Imported only by :mod:`grader.cli`."""
+
+from __future__ import annotations
+
+import json
+import sys
+from collections.abc import Sequence
+from typing import Any
+
+
+def is_terminal() -> bool:
+    return sys.stdout.isatty()
+
+
+def emit_json(data: Any) -> None:
+    sys.stdout.write(json.dumps(data, indent=2, ensure_ascii=False, default=_default) + "\n")
+
+
+def _default(value: Any) -> Any:
+    if hasattr(value, "tolist"):
+        return value.tolist()
+    return str(value)
+
+
+def table(headers: Sequence[str], rows: Sequence[Sequence[Any]], title: str | None = None) -> None:
+    """A table: boxed with rich on a terminal, tab-separated with a header row otherwise."""
+    if is_terminal():
+        from rich.console import Console
+        from rich.table import Table
+
+        t = Table(title=title, show_lines=False)
+        for h in headers:
+            t.add_column(h)
+        for r in rows:
+            t.add_row(*(str(c) for c in r))
+        Console().print(t)
+        return
+    if title:
+        print(f"# {title}")
+    print("\t".join(headers))
+    for r in rows:
+        print("\t".join(str(c) for c in r))
+
+
+def error(message: str) -> None:
+    sys.stderr.write(f"rob1: error: {message}\n")
+
+
+def warn(message: str) -> None:
+    sys.stderr.write(f"rob1: {message}\n")
+
+
+class Progress:
+    """A progress bar on a terminal's stderr; silent otherwise."""
+
+    def __init__(self, label: str, total: int):
+        self.enabled = sys.stderr.isatty() and total > 1
+        self.label, self.total = label, total
+
+    def __call__(self, done: int, total: int | None = None) -> None:
+        if not self.enabled:
+            return
+        total = total or self.total
+        width = 30
+        filled = int(width * done / total)
+        sys.stderr.write(f"\r{self.label} [{'#' * filled}{'.' * (width - filled)}] {done}/{total}")
+        if done >= total:
+            sys.stderr.write("\n")
+        sys.stderr.flush()

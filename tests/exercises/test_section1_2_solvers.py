@@ -1,0 +1,126 @@
+"""Exercise solvers of sections 1-2, each checked by a route independent of grader.robotics:
+closed forms written out here, brute-force searches, and bit-level decoding."""
+
+import math
+
+import numpy as np
+import pytest
+
+from grader.bank import Bank, template_variant
+
+BANK = Bank.bundled()
+SEEDS = range(60)
+
+
+def answers(template_id, seed):
+    q = template_variant(BANK.template(template_id), seed)
+    return q.params, {p.label: p.expected for p in q.parts}
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_absolute_encoder_reduction(seed):
+    p, a = answers("absolute-encoder-reduction", seed)
+    res_m = 2 * math.pi / 2 ** p["bits"]
+    res_l = res_m / p["eta"]
+    assert a["a"] == pytest.approx(res_m)
+    assert a["b"] == pytest.approx(res_l * 180 / math.pi)
+    assert a["c"] == pytest.approx(p["L"] * res_l * 1000)
+    n = next(n for n in range(64) if 2 * math.pi / 2**n <= res_l * (1 + 1e-12))  # brute force
+    assert a["d"] == n
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_incremental_encoder_sizing(seed):
+    p, a = answers("incremental-encoder-sizing", seed)
+    req = p["dx_mm"] / 1000 / p["L"]
+    pulses = next(n for n in range(1, 10**7) if 2 * math.pi / (4 * n * p["eta"]) <= req * (1 + 1e-12))
+    assert a["a"] == pytest.approx(req)
+    assert a["b"] == pulses
+    assert a["c"] == pytest.approx(p["L"] * 2 * math.pi / (4 * pulses * p["eta"]) * 1000)
+    assert a["c"] <= p["dx_mm"] * (1 + 1e-9)
+    assert a["d"] == 4 * pulses
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_multiturn_encoder_sizing(seed):
+    p, a = answers("multiturn-encoder-sizing", seed)
+    eta, rng, res = p["eta"], math.radians(p["range_deg"]), math.radians(p["res_link_deg"])
+    ns = next(n for n in range(64) if 2 * math.pi / (2**n * eta) <= res * (1 + 1e-12))
+    turns = math.ceil(round(eta * rng / (2 * math.pi), 9))
+    nt = next(n for n in range(64) if 2**n >= turns)
+    assert (a["a"], a["b"], a["c"], a["d"]) == (ns, turns, nt, ns + nt)
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_gray_reading(seed):
+    q = template_variant(BANK.template("gray-code-multiturn"), seed)
+    p = q.params
+    word = q.statement.split("`")[1]  # the word as printed on the sheet
+    ns, nt = p["single_bits"], p["turn_bits"]
+    assert len(word) == ns + nt
+    bits = [int(word[0])]
+    for g in word[1:]:
+        bits.append(bits[-1] ^ int(g))
+    value = int("".join(map(str, bits)), 2)
+    a = {x.label: x.expected for x in q.parts}
+    assert a["a"] == value
+    assert a["b"] == value >> ns == p["turns"]
+    angle = 2 * math.pi * (value >> ns) + (value % 2**ns) * 2 * math.pi / 2**ns
+    assert a["c"] == pytest.approx(angle)
+    assert a["d"] == pytest.approx(math.degrees(angle / p["eta"]))
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_harmonic_drive_chain(seed):
+    p, a = answers("harmonic-drive-chain", seed)
+    n_fs = p["n_cs"] - 2
+    eta = n_fs / (p["n_cs"] - n_fs) * p["r2_mm"] / p["r1_mm"]
+    assert a["a"] == pytest.approx(n_fs / 2)
+    assert a["b"] == pytest.approx(eta)
+    assert a["c"] == pytest.approx(eta * p["w_link_deg"] / 360 * 60)  # deg/s -> rev/min
+    assert a["d"] == pytest.approx(p["tau_link"] / eta)
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_optimal_reduction_ratio(seed):
+    p, a = answers("optimal-reduction-ratio", seed)
+    J_m, J_l, tau, eta, acc = p["J_m"], p["J_l"], p["tau_max"], p["eta"], p["acc"]
+    etas = np.linspace(1, 2000, 400001)
+    best = etas[np.argmax(etas * tau / (J_l + etas**2 * J_m))]
+    assert a["a"] == pytest.approx(best, abs=0.01)
+    assert a["b"] == pytest.approx(best * tau / (J_l + best**2 * J_m), rel=1e-6)
+    assert a["c"] == pytest.approx((J_m + J_l / eta**2) * eta * acc)
+    assert a["d"] == pytest.approx(tau / ((J_m + J_l / eta**2) * eta))
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_two_stage_transmission(seed):
+    p, a = answers("two-stage-transmission", seed)
+    e1, e2 = p["eta1"], p["eta2"]
+    # independent route: Newton's law body by body, gear forces eliminated by virtual work
+    w_l = p["acc"]
+    w_1, w_m = w_l * e2, w_l * e2 * e1
+    tau = (p["J_m"] * w_m * w_m + p["J_1"] * w_1 * w_1 + p["J_l"] * w_l * w_l + p["tau_load"] * w_l) / w_m
+    assert a["a"] == e1 * e2
+    assert a["b"] == pytest.approx(p["J_m"] + p["J_1"] / e1**2 + p["J_l"] / (e1 * e2) ** 2)
+    assert a["c"] == pytest.approx(w_m)
+    assert a["d"] == pytest.approx(tau)
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_dc_motor_steady_state(seed):
+    p, a = answers("dc-motor-steady-state", seed)
+    V, R, k, tau = p["V"], p["R"], p["k"], p["tau_load"]
+    # solve the two linear equations [R k; k 0] [i; w] = [V; tau] numerically
+    i, w = np.linalg.solve([[R, k], [k, 0.0]], [V, tau])
+    assert a["a"] == pytest.approx(i)
+    assert a["b"] == pytest.approx(w * 60 / (2 * math.pi))
+    assert a["c"] == pytest.approx(k * w)
+    assert a["d"] == pytest.approx(V / k * 60 / (2 * math.pi))
+
+
+def test_every_solver_returns_steps_with_its_numbers():
+    for t in BANK.templates.values():
+        q = template_variant(t, 0)
+        assert len(q.steps) >= len(q.parts) - 1
+        assert all(s.title and (s.formula or s.result) for s in q.steps)

@@ -1,0 +1,141 @@
+"""The whole path through the command line: generate variants, answer them from the
+keys (right, wrong and hostile), grade, and check every score exactly."""
+
+import csv
+import json
+import subprocess
+import sys
+
+import yaml
+from typer.testing import CliRunner
+
+from grader.cli import app
+
+runner = CliRunner()
+
+
+def run(*args):
+    result = runner.invoke(app, list(args))
+    return result.exit_code, result.stdout, result.stderr
+
+
+def generate(tmp_path, *extra):
+    out = tmp_path / "exam"
+    code, stdout, stderr = run("generate", "sample-midterm", "--out", str(out), "--date", "2026-12-13", *extra)
+    assert code == 0, stderr
+    return out, json.loads((out / "manifest.json").read_text())
+
+
+def write(path, student, seed, answers):
+    path.write_text(yaml.safe_dump({"student": student, "exam": "sample-midterm", "variant": seed, "answers": answers}))
+
+
+def key_answers(entry):
+    return {p["key"]: repr(p["expected"]) for q in entry["questions"] for p in q["parts"]}
+
+
+def test_generate_answer_and_grade_exactly(tmp_path):
+    roster = tmp_path / "class.csv"
+    roster.write_text("student,name\ns001,Ada Lovelace\ns002,Alan Turing\ns003,Grace Hopper\ns004,Edsger Dijkstra\n")
+    out, manifest = generate(tmp_path, "--roster", str(roster))
+    entries = {e["student"]: e for e in manifest["variants"]}
+    assert sorted(entries) == ["s001", "s002", "s003", "s004"]
+    for e in entries.values():
+        for f in ("sheet", "key", "submission"):
+            assert (out / e[f]).is_file()
+    sheet = (out / entries["s001"]["sheet"]).read_text()
+    assert "s001" in sheet and str(entries["s001"]["seed"]) in sheet and "`1.a`" in sheet
+    assert "**Answer:**" not in sheet and "Worked solution" in (out / entries["s001"]["key"]).read_text()
+    assert (out / "exam.secret").read_text().strip() not in sheet
+
+    subs = tmp_path / "subs"
+    subs.mkdir()
+    # s001: every answer from the key
+    write(subs / "s001.yaml", "s001", entries["s001"]["seed"], key_answers(entries["s001"]))
+    # s002: key answers but 1.a wrong, 2.a unreadable, 3.a missing
+    a = key_answers(entries["s002"])
+    a["1.a"], a["2.a"] = "12345", "2*(3"
+    del a["3.a"]
+    write(subs / "s002.yaml", "s002", entries["s002"]["seed"], a)
+    # s003: tries s001's variant (with s001's answers): refused, not silently graded
+    write(subs / "s003.yaml", "s003", entries["s001"]["seed"], key_answers(entries["s001"]))
+    # s004: hostile answers everywhere, no variant (derived from the secret)
+    (subs / "s004.json").write_text(json.dumps({"student": "s004", "exam": "sample-midterm", "answers": {
+        k: "__import__('os').system('touch CANARY')" for k in key_answers(entries["s004"])}}))
+    (subs / "broken.yaml").write_text("student: [\n")
+    (subs / "other.yaml").write_text("student: s9\nexam: final\nanswers: {}\n")
+
+    book = tmp_path / "grades.csv"
+    code, stdout, stderr = run("grade", "sample-midterm", str(subs), "--secret-file", str(out / "exam.secret"),
+                               "--out", str(book), "--json")
+    assert code == 1  # problems were found
+    report = json.loads(stdout)
+    graded = {g["student"]: g for g in report["graded"]}
+    assert sorted(graded) == ["s001", "s002", "s004"]
+    assert graded["s001"]["total"] == graded["s001"]["max"] == 45
+    part_points = {p["key"]: p["points"] for p in graded["s002"]["parts"]}
+    assert graded["s002"]["total"] == 45 - part_points["1.a"] - part_points["2.a"] - part_points["3.a"]
+    assert graded["s004"]["total"] == 0
+    problems = {(p["file"].rsplit("/", 1)[-1], p["message"].split(" ")[0]) for p in report["problems"]}
+    files_with_problems = {f for f, _ in problems}
+    assert {"s002.yaml", "s003.yaml", "s004.json", "broken.yaml", "other.yaml"} <= files_with_problems
+    messages = " ".join(p["message"] for p in report["problems"])
+    assert "not the one of student 's003'" in messages
+    assert "for exam 'final'" in messages and "not valid YAML" in messages and "no entry for 3.a" in messages
+    assert not (tmp_path / "CANARY").exists()
+
+    rows = {r["student"]: r for r in csv.DictReader(book.open())}
+    assert rows["s001"]["total"] == "45" and rows["s001"]["percent"] == "100.00"
+    assert rows["s002"]["1.a"] == "0" and float(rows["s002"]["1.b"]) == part_points["1.b"]
+
+    # a re-run gives the same gradebook, byte for byte
+    before = book.read_bytes()
+    run("grade", "sample-midterm", str(subs), "--secret-file", str(out / "exam.secret"), "--out", str(book))
+    assert book.read_bytes() == before
+
+
+def test_generation_is_reproducible_and_refuses_to_overwrite(tmp_path):
+    out, manifest = generate(tmp_path, "--variants", "3")
+    code, _, stderr = run("generate", "sample-midterm", "--out", str(out), "--variants", "3")
+    assert code == 2 and "--force" in stderr
+    first = {p.relative_to(out): p.read_bytes() for p in out.rglob("*") if p.is_file()}
+    code, _, _ = run("generate", "sample-midterm", "--out", str(out), "--variants", "3", "--force", "--date", "2026-12-13")
+    assert code == 0
+    again = {p.relative_to(out): p.read_bytes() for p in out.rglob("*") if p.is_file()}
+    assert again == first
+
+
+def test_solve_and_list_json():
+    code, stdout, _ = run("solve", "absolute-encoder-reduction", "--set", "bits=12", "--set", "eta=100",
+                          "--set", "L=0.5", "--json")
+    assert code == 0
+    data = json.loads(stdout)
+    assert data["params"] == {"bits": 12, "eta": 100, "L": 0.5}
+    expected = {p["key"]: p["expected"] for p in data["parts"]}
+    assert expected["a"] == 2 * 3.141592653589793 / 4096 and expected["d"] == 19
+    code, stdout, _ = run("list", "--json", "--topic", "encoders")
+    assert code == 0 and {t["topic"] for t in json.loads(stdout)} == {"encoders"}
+
+
+def test_usage_errors_exit_2():
+    assert run("solve", "no-such-template")[0] == 2
+    assert run("solve", "absolute-encoder-reduction", "--set", "bits")[0] == 2
+    assert run("solve", "absolute-encoder-reduction", "--set", "bits=many")[0] == 2
+    assert run("solve", "absolute-encoder-reduction", "--set", "nope=1")[0] == 2
+    assert run("grade", "sample-midterm", "/no/such/folder")[0] == 2
+    assert run("generate", "sample-midterm", "--out", "x")[0] == 2  # neither --variants nor --roster
+    assert run("list", "--topic", "astrology")[0] == 2
+    assert run("frobnicate")[0] == 2
+
+
+def test_help_does_not_import_sympy_or_numpy():
+    code = ("import sys, grader.cli\n"
+            "try:\n    grader.cli.app(['--help'])\nexcept SystemExit:\n    pass\n"
+            "print(sorted(m for m in ('sympy', 'numpy', 'jinja2', 'yaml') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip().endswith("[]")
+
+
+def test_python_m_grader_runs_the_same_app():
+    out = subprocess.run([sys.executable, "-m", "grader", "--help"], capture_output=True, text=True, check=True)
+    assert "generate" in out.stdout and "grade" in out.stdout
