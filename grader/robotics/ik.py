@@ -166,8 +166,9 @@ def ik_planar_2r(x: float, y: float, l1: float, l2: float, *, tol: float = 1e-12
     Returns
     -------
     tuple of ndarray, shape (2,)
-        ``(q1, q2)`` [rad]: two solutions, ``sin q2 > 0`` first (elbow down for a target
-        in front, Siciliano et al. 2.12), one on the boundary ``r = l1 + l2`` or ``|l1 - l2|``.
+        ``(q1, q2)`` [rad]: two solutions, ``sin q2 > 0`` first (elbow on the clockwise
+        side of the base-target line, "elbow down" in Siciliano et al. 2.12.1), then
+        ``sin q2 < 0``; one on the boundary ``r = l1 + l2`` or ``r = |l1 - l2|``.
 
     Raises
     ------
@@ -324,7 +325,8 @@ class IKResult:
 
     ``status`` is one of ``"converged"`` (``||e|| <= tol``), ``"max_iter"``,
     ``"small_step"`` (``||dq|| <= step_tol`` with ``||e|| > tol``), ``"stalled"``
-    (gradient: ``e`` in ``N(J^T)``), ``"diverged"`` (non-finite values).
+    (gradient: ``e`` in ``N(J^T)``), ``"diverged"`` (non-finite values), and
+    ``"singular"`` in the result carried by a :class:`SingularJacobianError`.
     """
 
     method: str
@@ -587,8 +589,11 @@ def dls(J: Any, v: Any, damping: float) -> Any:
 
     ``damping`` is ``lambda`` itself (not ``lambda^2``): ``dq`` minimises
     ``||J dq - v||^2 + lambda ||dq||^2`` and equals ``(J^T J + lambda I)^{-1} J^T v``;
-    ``dq -> J^+ v`` as ``lambda -> 0``. ``v`` may be (m,) or (m, k). A sympy ``J`` (or a
-    symbolic ``lambda``) gives a sympy Matrix.
+    ``dq -> J^+ v`` as ``lambda -> 0``. ``v`` may be (m,) or (m, k). Numeric input is
+    evaluated through the SVD, ``V diag(sigma_i / (sigma_i^2 + lambda)) U^T v`` (the same
+    matrix, stable for rank-deficient ``J`` and tiny ``lambda``; singular values at
+    rounding level, ``<= max(m, n) eps sigma_max``, count as zero as in :func:`pinv`).
+    A sympy ``J`` (or a symbolic ``lambda``) gives a sympy Matrix.
 
     Examples
     --------
@@ -611,11 +616,16 @@ def dls(J: Any, v: Any, damping: float) -> Any:
     if vv.shape[:1] != (a.shape[0],) or vv.ndim > 2 or not np.all(np.isfinite(vv)):
         raise ValueError(f"Expected a finite v of shape ({a.shape[0]},) or ({a.shape[0]}, k), "
                          f"got shape {vv.shape}")
-    m_mat = a @ a.T + lam * np.eye(a.shape[0])
     if lam == 0 and np.linalg.matrix_rank(a) < a.shape[0]:
         raise ValueError("Expected J of full row rank for damping = 0 (J J^T is singular); "
                          "use damping > 0 or pinv")
-    return a.T @ np.linalg.solve(m_mat, vv)
+    # same matrix through the SVD J = U S V^T: J^T (J J^T + lambda I)^{-1} = V S (S^2 + lambda)^{-1} U^T
+    u, sv, vt = np.linalg.svd(a, full_matrices=False)
+    if sv.size:                                     # rounding-level sigmas are zeros (as in pinv)
+        sv = np.where(sv > max(a.shape) * np.finfo(float).eps * sv[0], sv, 0.0)
+    gain = sv / (sv**2 + lam)
+    coeff = u.T @ vv
+    return vt.T @ (gain[:, None] * coeff if coeff.ndim == 2 else gain * coeff)
 
 
 def weighted_pinv(J: Any, W: Any) -> np.ndarray:
