@@ -95,7 +95,7 @@ def euler_rate_matrix(seq: str, angles, frame: str = "base"):
     e1, e2, e3 = (E[:, _AXIS[a]] for a in axes)
     R1, R2, R3 = (rot(a, p) for a, p in zip(axes, mphi))
     if frame == "base":
-        cols = [e1, R1 @ e2, R2 @ R1 @ e3]
+        cols = [e1, R1 @ e2, R1 @ R2 @ e3]
     else:
         cols = [R3.T @ R2.T @ e1, R3.T @ e2, e3]
     if seq == "RPY":  # moving ZYX has angles (yaw, pitch, roll)
@@ -108,7 +108,7 @@ def euler_rate_determinant(seq: str, angles):
 
     ``-sin(phi2)`` for proper sequences, ``+cos(phi2)`` for XYZ, YZX, ZXY, ``-cos(phi2)``
     for XZY, YXZ, ZYX, ``cos(pitch)`` for RPY (erratum 25). Only the middle angle matters.
-    Numeric angles give a float, a sympy middle angle a sympy expression.
+    Numeric angles give a float, any sympy angle a sympy expression.
 
     >>> euler_rate_determinant("RPY", sp.symbols("r p y"))
     cos(p)
@@ -209,15 +209,18 @@ def euler_rates_from_omega(seq: str, angles, omega, frame: str = "base", tol: fl
     """Angle rates ``phi_dot = T(phi)^-1 omega`` [rad/s] for a given angular velocity.
 
     Raises :class:`RepresentationSingularityError` (a ``ValueError``) when
-    ``|det T(phi)| < tol`` (numeric) or ``det T(phi)`` is identically zero (sympy).
+    ``|det T(phi)| < tol`` (numeric, or sympy without symbols) or ``det T(phi)``
+    simplifies to zero.
     Symbolic inputs give ``adj(T) omega / det T``, simplified, valid where ``det T != 0``.
 
     >>> print(euler_rates_from_omega("ZYZ", [0.0, 0.5, 0.0], [0.0, 1.0, 0.0]).round(6))
     [0. 1. 0.]
     >>> euler_rates_from_omega("RPY", [0.0, math.pi / 2, 0.0], [0.0, 0.0, 1.0])
+    ... # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    grader.robotics.angular_rates.RepresentationSingularityError: Expected angles away from a representation singularity of RPY (cos(pitch) = 0), got pitch = 1.5708 rad where det T = 6.12e-17: the angle rates are not determined by omega there
+    grader...RepresentationSingularityError: Expected angles away from a representation
+    singularity of RPY (cos(pitch) = 0), got pitch = 1.5708 rad where det T = 6.12e-17: ...
     """
     det = euler_rate_determinant(seq, angles)
     T = euler_rate_matrix(seq, angles, frame)
@@ -226,7 +229,7 @@ def euler_rates_from_omega(seq: str, angles, omega, frame: str = "base", tol: fl
     mid = _check_angles3(angles)[1]
     if isinstance(T, sp.MatrixBase) or isinstance(w, list):
         det = sp.simplify(_to_sym(det))
-        if not det.is_zero:
+        if not (det.is_zero or (det.is_number and abs(complex(det)) < tol)):
             T, w = sp.Matrix(T), sp.Matrix(_exact(list(omega)))
             return (T.adjugate() * w / det).applyfunc(sp.simplify)
         shown = f"{info.angle_name} = {mid}"

@@ -48,7 +48,9 @@ __all__ = [
     "rpy_to_rot",
     "skew",
     "unskew",
-    # re-exported from .angular_rates
+]
+# Re-exported (lazily, see __getattr__ at the end) from .angular_rates, which imports this module.
+_RATE_NAMES = frozenset({
     "EulerRateSingularity",
     "RepresentationSingularityError",
     "euler_rate_determinant",
@@ -56,13 +58,13 @@ __all__ = [
     "euler_rate_singularities",
     "euler_rates_from_omega",
     "omega_from_euler_rates",
-]
+})
+__all__ += sorted(_RATE_NAMES)
 
 PROPER_SEQUENCES = ("ZYZ", "ZXZ", "XYX", "XZX", "YXY", "YZY")
 TAIT_BRYAN_SEQUENCES = ("XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX")
 EULER_SEQUENCES = PROPER_SEQUENCES + TAIT_BRYAN_SEQUENCES + ("RPY",)
 _AXIS = {"X": 0, "Y": 1, "Z": 2}
-_RATE_NAMES = frozenset(__all__[__all__.index("EulerRateSingularity"):])
 
 
 # --------------------------------------------------------------------------- inputs
@@ -301,7 +303,8 @@ def check_rotation(R, tol: float = 1e-6) -> np.ndarray:
     >>> check_rotation(2 * np.eye(3))
     Traceback (most recent call last):
     ...
-    ValueError: Expected a rotation matrix (R^T R = I and det R = +1 within tol=1e-06), got max|R^T R - I| = 3 and det R = 8
+    ValueError: Expected a rotation matrix (R^T R = I and det R = +1 within tol=1e-06),
+    got max|R^T R - I| = 3 and det R = 8
     """
     A = _numeric_matrix(R)
     orth, det = _rotation_defects(A)

@@ -210,6 +210,8 @@ def test_rates_from_omega_raises_at_singularity(seq):
             euler_rates_from_omega(seq, [0.2, v, -0.4], [0.1, 0.2, 0.3])
         with pytest.raises(ValueError, match="representation singularity"):
             euler_rates_from_omega(seq, [sp.Symbol("a"), exact, 0], [1, 0, 0])
+        with pytest.raises(RepresentationSingularityError):  # float angle, symbolic omega
+            euler_rates_from_omega(seq, [0.2, v, -0.4], sp.symbols("w1:4"))
     with pytest.raises(ArithmeticError):
         euler_rates_from_omega(seq, [0.2, s.values[0] + 1e-12, -0.4], [0.1, 0.2, 0.3])
 

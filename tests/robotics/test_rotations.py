@@ -426,11 +426,11 @@ def test_axis_angle_half_turn():
         assert r1[np.flatnonzero(np.abs(r1) > 1e-9)[0]] > 0  # documented sign convention
         for axis, t in aa.solutions:
             np.testing.assert_allclose(axis_angle_to_rot(axis, t), R, atol=1e-13)
-        for eps in (1e-6, 1e-3):  # just below pi: regular, axis sign matters
+        for eps in (1e-8, 1e-6, 1e-3):  # just below pi: regular, axis sign matters
             Rn = axis_angle_to_rot(r, PI - eps)
             an = rot_to_axis_angle(Rn)
             assert not an.half_turn and an.angle == pytest.approx(PI - eps, abs=1e-12)
-            np.testing.assert_allclose(an.axis, r, atol=1e-10)
+            np.testing.assert_allclose(an.axis, r, atol=1e-12)  # needs the R + R^T route
     for axis in np.eye(3):  # coordinate half turns
         aa = rot_to_axis_angle(rot("xyz"[int(np.argmax(axis))], PI))
         np.testing.assert_allclose(aa.axis, axis, atol=1e-15)
