@@ -22,6 +22,7 @@ __all__ = [
     "harmonic_drive_ratio",
     "max_link_acceleration",
     "motor_torque_for_acceleration",
+    "motor_torque_through_stages",
     "optimal_link_acceleration",
     "optimal_ratio",
     "optimal_ratio_with_load",
@@ -148,6 +149,31 @@ def motor_torque_for_acceleration(
     motor_side = J_m * eta * link_acceleration + b_m * eta * link_speed
     link_side = J_l * link_acceleration + b_l * link_speed + tau_load
     return motor_side + link_side / eta
+
+
+def motor_torque_through_stages(
+    J_m: float,
+    stages: Sequence[tuple[float, float]],
+    link_acceleration: float,
+    *,
+    link_speed: float = 0.0,
+    tau_load: float = 0.0,
+    b_m: float = 0.0,
+    b_l: float = 0.0,
+) -> float:
+    """Motor torque for a link acceleration through several stages [N m].
+
+    ``stages`` lists ``(eta_k, J_k)`` from the motor outwards, the last ``J_k`` being
+    the link. With ``eta = prod eta_k`` and ``J_eq`` from :func:`reflected_inertia`::
+
+        tau_m = J_eq eta a_l + b_m eta w_l + (b_l w_l + tau_load) / eta
+
+    >>> motor_torque_through_stages(1e-4, [(5, 2e-3), (10, 0.25)], link_acceleration=2.0)
+    0.02
+    """
+    eta = chain_ratio(r for r, _ in stages)
+    J_eq = reflected_inertia(J_m, stages)
+    return J_eq * eta * link_acceleration + b_m * eta * link_speed + (b_l * link_speed + tau_load) / eta
 
 
 def max_link_acceleration(tau_m: float, J_m: float, J_l: float, eta: float, tau_load: float = 0.0) -> float:

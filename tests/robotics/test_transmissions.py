@@ -79,6 +79,29 @@ def test_motor_torque_with_friction_by_power_balance(i):
 
 
 @pytest.mark.parametrize("i", range(200))
+def test_torque_through_stages_by_power_balance(i):
+    J_m = 10 ** rng.uniform(-6, -3)
+    stages = [(rng.uniform(1.5, 30), 10 ** rng.uniform(-5, 0)) for _ in range(rng.integers(1, 4))]
+    a, w, tau_L, b_m, b_l = rng.uniform(-10, 10), rng.uniform(-3, 3), rng.uniform(0, 5), rng.uniform(0, 1e-3), rng.uniform(0, 1)
+    tau = tr.motor_torque_through_stages(J_m, stages, a, link_speed=w, tau_load=tau_L, b_m=b_m, b_l=b_l)
+    # independent route: input power = d/dt kinetic energy of every body + friction + load power
+    eta_cum = 1.0
+    for eta, _ in stages:
+        eta_cum *= eta
+    w_m, a_m = eta_cum * w, eta_cum * a
+    power = J_m * a_m * w_m + b_m * w_m**2 + b_l * w**2 + tau_L * w
+    ratio = 1.0
+    for eta, J in stages:
+        ratio *= eta
+        power += J * (a_m / ratio) * (w_m / ratio)
+    assert tau * w_m == pytest.approx(power, rel=1e-9, abs=1e-12)
+    if len(stages) == 1:
+        eta, J = stages[0]
+        assert tau == pytest.approx(tr.motor_torque_for_acceleration(J_m, J, eta, a, link_speed=w, tau_load=tau_L,
+                                                                     b_m=b_m, b_l=b_l))
+
+
+@pytest.mark.parametrize("i", range(200))
 def test_dc_motor_steady_state_satisfies_both_equations(i):
     V, R, k_t, k_v = rng.uniform(5, 48), rng.uniform(0.2, 5), rng.uniform(0.01, 0.5), rng.uniform(0.01, 0.5)
     tau_L, b = rng.uniform(0, 0.5), rng.uniform(0, 1e-3)
