@@ -1,10 +1,16 @@
-"""Numeric evaluation of a parsed answer, vectorised over points, with a time bound.
+"""Numeric evaluation of a parsed answer, with a time bound.
 
-Values are numpy float arrays (or 0-d), so one walk of the tree evaluates an
-expression at many sample points at once. A node whose result is not finite where its
-inputs were (``1/0``, ``sqrt(-1)``, ``log(0)``, an overflow) raises :class:`Undefined`
-naming the node, so that callers can either report it ("Your answer divides by zero
-at column 3") or skip that sample point.
+Two paths share one walk of the tree:
+
+- **scalar** (no variables, or variables bound to floats): Python floats and :mod:`math`,
+  the fastest way to grade a number;
+- **vectorised** (variables bound to equal-length numpy arrays): every sample point at
+  once, as the expression kinds need.
+
+Lists evaluate to numpy arrays with the sample axis last: a vector of ``n`` entries at
+``k`` points has shape ``(n, k)``. In strict mode a node whose value is not finite where
+its inputs were (``1/0``, ``sqrt(-1)``, an overflow) raises :class:`Undefined` naming
+the node; with ``strict=False`` such points come back as ``nan`` for the caller to skip.
 """
 
 from __future__ import annotations
@@ -17,7 +23,7 @@ import numpy as np
 
 from .errors import AnswerError
 from .functions import CONSTANTS
-from .nodes import BinOp, Call, Degrees, Name, Neg, Node, Num
+from .nodes import BinOp, Call, Degrees, ListNode, Name, Neg, Node, Num, SetNode
 
 __all__ = ["Undefined", "evaluate"]
 
@@ -31,11 +37,26 @@ class Undefined(ArithmeticError):
         self.reason = reason
 
 
+def _cot(x):
+    return 1.0 / math.tan(x)
+
+
 def _sign(x):
-    return np.sign(x)
+    return float((x > 0) - (x < 0))
 
 
-_FUNCS = {
+_MATH = {
+    "sin": math.sin, "cos": math.cos, "tan": math.tan,
+    "cot": _cot, "sec": lambda x: 1.0 / math.cos(x), "csc": lambda x: 1.0 / math.sin(x),
+    "asin": math.asin, "acos": math.acos, "atan": math.atan,
+    "arcsin": math.asin, "arccos": math.acos, "arctan": math.atan,
+    "atan2": math.atan2, "arctan2": math.atan2,
+    "sinh": math.sinh, "cosh": math.cosh, "tanh": math.tanh,
+    "sqrt": math.sqrt, "exp": math.exp, "log": math.log, "ln": math.log, "log10": math.log10, "log2": math.log2,
+    "abs": abs, "sign": _sign,
+}
+
+_NUMPY = {
     "sin": np.sin, "cos": np.cos, "tan": np.tan,
     "cot": lambda x: 1.0 / np.tan(x), "sec": lambda x: 1.0 / np.cos(x), "csc": lambda x: 1.0 / np.sin(x),
     "asin": np.arcsin, "acos": np.arccos, "atan": np.arctan,
@@ -43,54 +64,108 @@ _FUNCS = {
     "atan2": np.arctan2, "arctan2": np.arctan2,
     "sinh": np.sinh, "cosh": np.cosh, "tanh": np.tanh,
     "sqrt": np.sqrt, "exp": np.exp, "log": np.log, "ln": np.log, "log10": np.log10, "log2": np.log2,
-    "abs": np.abs, "sign": _sign,
+    "abs": np.abs, "sign": np.sign,
 }
 
 _DEG = math.pi / 180.0
 
+_REASONS = {"+": "the sum is too large", "-": "the difference is too large", "*": "the product overflows",
+            "/": "it divides by zero", "^": "the power is undefined or too large"}
+
 
 class _Evaluator:
-    def __init__(self, env: Mapping[str, object], deadline: float):
+    def __init__(self, env: Mapping[str, object], deadline: float, strict: bool):
         self.env = env
         self.deadline = deadline
+        self.strict = strict
         self.steps = 0
 
-    def tick(self) -> None:
-        self.steps += 1
-        if self.steps & 63 == 0 and time.perf_counter() > self.deadline:
-            raise AnswerError("Your answer takes too long to evaluate")
-
     def run(self, node: Node):
-        self.tick()
+        self.steps += 1
+        if self.steps & 255 == 0 and time.perf_counter() > self.deadline:
+            raise AnswerError("Your answer takes too long to evaluate")
         if isinstance(node, Num):
-            return np.float64(node.value)
+            return node.value
         if isinstance(node, Name):
-            if node.name in self.env:
-                return self.env[node.name]
-            return np.float64(CONSTANTS[node.name])
+            value = self.env.get(node.name)
+            return CONSTANTS[node.name] if value is None else value
+        if isinstance(node, BinOp):
+            return self.binop(node, self.run(node.left), self.run(node.right))
+        if isinstance(node, Call):
+            return self.call(node, [self.run(a) for a in node.args])
         if isinstance(node, Neg):
             return -self.run(node.operand)
         if isinstance(node, Degrees):
             return self.run(node.operand) * _DEG
-        if isinstance(node, Call):
-            args = [self.run(a) for a in node.args]
-            out = _FUNCS[node.func](*args)
-            return self.check(node, out, args, f"{node.func}(...) has no finite value there")
-        left, right = self.run(node.left), self.run(node.right)
-        op = node.op
-        if op == "+":
-            return left + right
-        if op == "-":
-            return left - right
-        if op == "*":
-            return self.check(node, left * right, (left, right), "the product overflows")
-        if op == "/":
-            return self.check(node, left / right, (left, right), "it divides by zero")
-        return self.check(node, np.power(left, right), (left, right), "the power is undefined or too large")
+        if isinstance(node, ListNode):
+            return self.stack(node)
+        if isinstance(node, SetNode):
+            return tuple(self.run(item) for item in node.items)
+        raise TypeError(f"unknown node {node!r}")
 
-    @staticmethod
-    def check(node: Node, out, inputs, reason: str):
-        if np.all(np.isfinite(out)):
+    def stack(self, node: ListNode):
+        values = [np.asarray(self.run(item), dtype=float) for item in node.items]
+        if not values:
+            return np.zeros((0,))
+        if isinstance(node.items[0], ListNode):
+            lengths = {v.shape[0] if v.ndim else 1 for v in values}
+            if len(lengths) > 1:
+                raise AnswerError("The rows of your matrix have different lengths "
+                                  f"({', '.join(str(len(r.items)) for r in node.items)})", node.column)
+        try:
+            return np.stack(np.broadcast_arrays(*values))
+        except ValueError:
+            raise AnswerError("The entries of your vector or matrix do not fit together", node.column) from None
+
+    def call(self, node: Call, args):
+        if any(isinstance(a, np.ndarray) for a in args):
+            out = _NUMPY[node.func](*args)
+            return self.check(node, out, args, f"{node.func}(...) has no finite value there")
+        try:
+            out = _MATH[node.func](*args)
+        except (ValueError, OverflowError, ZeroDivisionError):
+            if self.strict:
+                raise Undefined(node, f"{node.func}(...) has no finite value there") from None
+            return math.nan
+        if self.strict and not math.isfinite(out):
+            raise Undefined(node, f"{node.func}(...) has no finite value there")
+        return out
+
+    def binop(self, node: BinOp, left, right):
+        op = node.op
+        if isinstance(left, float) and isinstance(right, float):
+            try:
+                if op == "+":
+                    out = left + right
+                elif op == "-":
+                    out = left - right
+                elif op == "*":
+                    out = left * right
+                elif op == "/":
+                    out = left / right
+                else:
+                    out = math.pow(left, right)
+            except (ValueError, OverflowError, ZeroDivisionError):
+                if self.strict:
+                    raise Undefined(node, _REASONS[op]) from None
+                return math.nan
+            if self.strict and not math.isfinite(out):
+                raise Undefined(node, _REASONS[op])
+            return out
+        if op == "+":
+            out = np.add(left, right)
+        elif op == "-":
+            out = np.subtract(left, right)
+        elif op == "*":
+            out = np.multiply(left, right)
+        elif op == "/":
+            out = np.divide(left, right)
+        else:
+            out = np.power(left, right)
+        return self.check(node, out, (left, right), _REASONS[op])
+
+    def check(self, node: Node, out, inputs, reason: str):
+        if not self.strict or np.all(np.isfinite(out)):
             return out
         finite_in = np.ones(np.shape(out), dtype=bool)
         for x in inputs:
@@ -100,21 +175,22 @@ class _Evaluator:
         return out
 
 
-def evaluate(node: Node, env: Mapping[str, object] | None = None, max_seconds: float = 0.5):
-    """Evaluate a tree with variables bound in ``env`` (floats or equal-shape arrays).
-
-    Raises :class:`Undefined` where the result is not finite, and :class:`AnswerError`
-    when evaluation exceeds ``max_seconds``.
+def evaluate(node: Node, env: Mapping[str, object] | None = None, max_seconds: float = 0.5, strict: bool = True):
+    """Evaluate a tree with variables bound in ``env`` (floats, or equal-length arrays).
 
     >>> from grader.answers.parser import parse_tree
-    >>> float(evaluate(parse_tree("2*pi/4096")))
+    >>> evaluate(parse_tree("2*pi/4096"))
     0.0015339807878856412
     >>> evaluate(parse_tree("2*q1", ["q1"]), {"q1": np.array([1.0, 2.0])})
     array([2., 4.])
+    >>> evaluate(parse_tree("[1, 2] * 3"))
+    array([3., 6.])
+    >>> evaluate(parse_tree("1/q", ["q"]), {"q": np.array([0.0, 2.0])}, strict=False)
+    array([inf, 0.5])
     """
     with np.errstate(all="ignore"):
-        ev = _Evaluator(env or {}, time.perf_counter() + max_seconds)
-        out = ev.run(node)
-        if not np.all(np.isfinite(out)):  # e.g. 1e308 + 1e308
+        env = {k: (float(v) if isinstance(v, int) else v) for k, v in (env or {}).items()}
+        out = _Evaluator(env, time.perf_counter() + max_seconds, strict).run(node)
+        if strict and not isinstance(out, tuple) and not np.all(np.isfinite(out)):
             raise Undefined(node, "the value is too large")
         return out

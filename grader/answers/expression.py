@@ -9,8 +9,9 @@ from functools import cached_property
 from .errors import AnswerError
 from .evaluate import Undefined, evaluate
 from .limits import DEFAULT_LIMITS, Limits
-from .nodes import Name, Node, to_text
+from .nodes import Name, Node, children, to_text
 from .parser import parse_tree
+from .structure import Shape, shape_of
 
 __all__ = ["Expression", "parse"]
 
@@ -37,9 +38,24 @@ class Expression:
             n = stack.pop()
             if isinstance(n, Name):
                 found.add(n.name)
-            stack.extend(getattr(n, f) for f in ("operand", "left", "right") if hasattr(n, f))
-            stack.extend(getattr(n, "args", ()))
+            stack.extend(children(n))
         return frozenset(found) - {"pi", "e"}
+
+    @cached_property
+    def shape(self) -> Shape:
+        """Number, vector, matrix or set (checked when the answer is parsed)."""
+        return shape_of(self.node, self.text)
+
+    def latex(self) -> str:
+        """The answer as LaTeX (through sympy, built node by node)."""
+        import sympy as sp
+
+        from .tosympy import to_sympy
+
+        value = to_sympy(self.node)
+        if isinstance(value, list):
+            return r"\left\{" + ", ".join(sp.latex(v) for v in value) + r"\right\}"
+        return sp.latex(value)
 
     def evaluate(self, env: Mapping[str, object] | None = None, max_seconds: float = 0.5):
         """Numeric value(s); see :func:`grader.answers.evaluate.evaluate`."""
@@ -53,6 +69,8 @@ class Expression:
         """
         if self.names:
             raise AnswerError(f"Your answer should be a number, but it uses {', '.join(sorted(self.names))}")
+        if self.shape.kind != "scalar":
+            raise AnswerError(f"Your answer should be a number, but it is {self.shape.describe()}")
         try:
             return float(self.evaluate(None, max_seconds))
         except Undefined as exc:
@@ -67,4 +85,6 @@ def parse(text: str, variables: Iterable[str] = (), limits: Limits = DEFAULT_LIM
     >>> round(parse("30 deg").value(), 6)
     0.523599
     """
-    return Expression(parse_tree(text, variables, limits), text)
+    expr = Expression(parse_tree(text, variables, limits), text)
+    expr.shape  # noqa: B018 -- checks that vectors and matrices are combined sensibly
+    return expr

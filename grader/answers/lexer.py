@@ -36,6 +36,7 @@ class Token:
     kind: str  # "number", "name", "op", "end"
     text: str
     column: int  # 1-based, in the student's original text
+    space_before: bool = False  # white space separates it from the previous token
 
 
 def _describe(ch: str) -> str:
@@ -62,12 +63,14 @@ def tokenize(text: str, limits: Limits = DEFAULT_LIMITS) -> list[Token]:
         )
     tokens: list[Token] = []
     pos, n = 0, len(text)
+    space = False
     while pos < n:
         ch = text[pos]
         if ch in _ALIASES:
             alias = _ALIASES[ch]
             kind = "name" if alias.isalpha() else "op"
-            tokens.append(Token(kind, alias, pos + 1))
+            tokens.append(Token(kind, alias, pos + 1, space))
+            space = False
             pos += 1
             continue
         m = _TOKEN.match(text, pos)
@@ -81,7 +84,9 @@ def tokenize(text: str, limits: Limits = DEFAULT_LIMITS) -> list[Token]:
                 hint = "; names are plain letters and digits, like q1 or theta"
             raise AnswerError(f"Your answer contains {_describe(ch)}, which is not allowed{hint}", pos + 1, text)
         kind = m.lastgroup
-        if kind != "space":
+        if kind == "space":
+            space = True
+        else:
             value = m.group()
             if kind == "number" and len(value) > limits.max_literal_digits:
                 raise AnswerError(
@@ -89,7 +94,8 @@ def tokenize(text: str, limits: Limits = DEFAULT_LIMITS) -> list[Token]:
                     f"the limit is {limits.max_literal_digits}",
                     pos + 1, text,
                 )
-            tokens.append(Token(kind, value, pos + 1))
+            tokens.append(Token(kind, value, pos + 1, space))
+            space = False
         pos = m.end()
-    tokens.append(Token("end", "", n + 1))
+    tokens.append(Token("end", "", n + 1, space))
     return tokens

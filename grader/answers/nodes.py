@@ -60,7 +60,37 @@ class Degrees:
     depth: int = 1
 
 
-Node = Num | Name | Neg | BinOp | Call | Degrees
+@dataclass(frozen=True, slots=True)
+class ListNode:
+    """``[a, b, c]``: a vector, or a matrix when its items are lists (rows)."""
+
+    items: tuple[Node, ...]
+    column: int
+    depth: int = 1
+
+
+@dataclass(frozen=True, slots=True)
+class SetNode:
+    """``{a, b}``: values whose order does not matter."""
+
+    items: tuple[Node, ...]
+    column: int
+    depth: int = 1
+
+
+Node = Num | Name | Neg | BinOp | Call | Degrees | ListNode | SetNode
+NODE_TYPES = (Num, Name, Neg, BinOp, Call, Degrees, ListNode, SetNode)
+
+
+def children(node: Node) -> tuple[Node, ...]:
+    """The direct sub-trees of a node."""
+    if isinstance(node, (Neg, Degrees)):
+        return (node.operand,)
+    if isinstance(node, BinOp):
+        return (node.left, node.right)
+    if isinstance(node, (Call, ListNode, SetNode)):
+        return tuple(node.args if isinstance(node, Call) else node.items)
+    return ()
 
 _PREC = {"+": 1, "-": 1, "*": 2, "/": 2, "^": 4}
 _NEG_PREC = 3
@@ -104,6 +134,10 @@ def to_text(node: Node) -> str:
         return _wrap(node.operand, 2) + " deg"
     if isinstance(node, Call):
         return f"{node.func}({', '.join(to_text(a) for a in node.args)})"
+    if isinstance(node, ListNode):
+        return "[" + ", ".join(to_text(a) for a in node.items) + "]"
+    if isinstance(node, SetNode):
+        return "{" + ", ".join(to_text(a) for a in node.items) + "}"
     p = _PREC[node.op]
     if node.op == "^":  # right-associative
         return f"{_wrap(node.left, p + 1)}^{_wrap(node.right, p)}"

@@ -9,27 +9,36 @@ Grammar (``^`` and ``**`` are the same operator; ``deg`` and ``°`` mark degrees
     primary := number | constant | variable | function "(" expr ("," expr)* ")"
              | function "^" number "(" expr ")"            -- sin^2(x) = sin(x)^2
              | "(" expr ")"
+             | "[" items "]"                               -- vector; matrix if items are rows
+             | "{" items "}"                               -- set
 
 Implicit multiplication is read only where it is unambiguous: before a name or an
 opening parenthesis (``2pi``, ``3(q1+q2)``, ``2 q1``, ``(a)(b)``), never between two
-numbers. Names come from a whitelist (:mod:`.functions`) and the part's declared
+numbers. Brackets with commas separate items by commas (``[[1, 2], [3, 4]]``); brackets
+with semicolons or without commas follow MATLAB: rows end at ``;`` and white space
+separates items (``[1 2; 3 4]``, ``[1 -2]`` is two items, ``[1 - 2]`` one).
+When the variables include ``q1, q2, ...``, the course shorthands ``c1 = cos(q1)``,
+``s23 = sin(q2 + q3)`` are read as what they stand for (unless declared themselves). Names come from a whitelist (:mod:`.functions`) and the part's declared
 variables; anything else is an error that says what was expected and where.
 The parser bounds length, nesting depth, tree depth and node count.
 """
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterable
 
 from .errors import AnswerError
 from .functions import CONSTANTS, FUNCTIONS, MISTAKEN_NAMES
 from .lexer import Token, tokenize
 from .limits import DEFAULT_LIMITS, Limits
-from .nodes import BinOp, Call, Degrees, Name, Neg, Node, Num
+from .nodes import NODE_TYPES, BinOp, Call, Degrees, ListNode, Name, Neg, Node, Num, SetNode
 
 __all__ = ["parse_tree"]
 
 _MAX_TREE_DEPTH = 200
+_SHORTHAND = re.compile(r"^([cs])([1-9]+)$")
+_OPENERS, _CLOSERS = "([{", ")]}"
 
 
 class _Parser:
@@ -41,6 +50,7 @@ class _Parser:
         self.limits = limits
         self.nesting = 0
         self.nodes = 0
+        self.matlab = False  # inside [...] where white space separates items
 
     # -- helpers -----------------------------------------------------------------
     def peek(self) -> Token:
@@ -61,7 +71,7 @@ class _Parser:
                 f"Your answer is too long: more than {self.limits.max_nodes} numbers, names "
                 "and operations", column, self.text,
             )
-        children = [f for f in fields if isinstance(f, (Num, Name, Neg, BinOp, Call, Degrees))]
+        children = [f for f in fields if isinstance(f, NODE_TYPES)]
         children += [a for f in fields if isinstance(f, tuple) for a in f]
         depth = 1 + max((c.depth for c in children), default=0)
         if depth > _MAX_TREE_DEPTH:
@@ -104,6 +114,8 @@ class _Parser:
     def expr(self) -> Node:
         node = self.term()
         while (tok := self.peek()).kind == "op" and tok.text in "+-":
+            if self.matlab and tok.space_before and not self.tokens[self.i + 1].space_before:
+                return node  # [1 -2]: a new item that starts with a sign
             self.advance()
             node = self.make(BinOp, tok.text, node, self.term(), column=tok.column)
         return node
@@ -118,9 +130,13 @@ class _Parser:
             elif tok.kind == "name" and tok.text == "deg":
                 self.advance()
                 node = self.make(Degrees, node, column=tok.column)
-            elif tok.kind == "name" or (tok.kind == "op" and tok.text == "("):
+            elif tok.kind == "name" or (tok.kind == "op" and tok.text in "(["):
+                if self.matlab and tok.space_before:
+                    return node  # [a b]: the next item
                 node = self.make(BinOp, "*", node, self.unary(), column=tok.column)
             elif tok.kind == "number":
+                if self.matlab and tok.space_before:
+                    return node
                 raise self.error(
                     f"Put an operator before the number '{tok.text}' (for example '*')", tok
                 )
@@ -161,15 +177,98 @@ class _Parser:
             return self.name(tok)
         if tok.kind == "op" and tok.text == "(":
             self.enter(tok)
+            saved, self.matlab = self.matlab, False
             inner = self.expr()
             self.expect(")", tok)
+            self.matlab = saved
             self.leave()
             return inner
+        if tok.kind == "op" and tok.text == "[":
+            return self.bracket(tok)
+        if tok.kind == "op" and tok.text == "{":
+            return self.braces(tok)
         if tok.kind == "end":
             raise self.error("Your answer ends too early: a number or a name is missing", tok)
         if tok.text in ")]}":
             raise self.error(f"Unexpected '{tok.text}': a number or a name is missing before it", tok)
         raise self.error(f"Unexpected '{tok.text}': a number or a name is missing before it", tok)
+
+    def separators(self) -> set[str]:
+        """The separators at the top level of the bracket that starts at the current token."""
+        found, depth = set(), 0
+        for tok in self.tokens[self.i:]:
+            if tok.kind == "end":
+                break
+            if tok.kind == "op":
+                if tok.text in _OPENERS:
+                    depth += 1
+                elif tok.text in _CLOSERS:
+                    if depth == 0:
+                        break
+                    depth -= 1
+                elif depth == 0 and tok.text in ",;":
+                    found.add(tok.text)
+        return found
+
+    def bracket(self, opening: Token) -> Node:
+        self.enter(opening)
+        saved = self.matlab
+        if self.peek().kind == "op" and self.peek().text == "]":
+            self.advance()
+            self.leave()
+            return self.make(ListNode, (), column=opening.column)
+        seps = self.separators()
+        self.matlab = ";" in seps or "," not in seps
+        rows: list[list[Node]] = [[]]
+        while True:
+            rows[-1].append(self.expr())
+            tok = self.peek()
+            if tok.kind == "op" and tok.text == ",":
+                self.advance()
+            elif tok.kind == "op" and tok.text == ";" and self.matlab:
+                self.advance()
+                rows.append([])
+            elif tok.kind == "op" and tok.text == "]":
+                break
+            elif self.matlab and tok.space_before and tok.kind != "end":
+                continue
+            else:
+                self.expect("]", opening)
+        self.advance()
+        self.matlab = saved
+        self.leave()
+        if len(rows) == 1 and not (";" in seps):
+            return self.make(ListNode, tuple(rows[0]), column=opening.column)
+        return self.make(ListNode, tuple(self.make(ListNode, tuple(r), column=opening.column) for r in rows),
+                         column=opening.column)
+
+    def braces(self, opening: Token) -> Node:
+        self.enter(opening)
+        saved, self.matlab = self.matlab, False
+        items: list[Node] = []
+        if not (self.peek().kind == "op" and self.peek().text == "}"):
+            items.append(self.expr())
+            while self.peek().kind == "op" and self.peek().text == ",":
+                self.advance()
+                items.append(self.expr())
+        self.expect("}", opening)
+        self.matlab = saved
+        self.leave()
+        return self.make(SetNode, tuple(items), column=opening.column)
+
+    def shorthand(self, tok: Token) -> Node | None:
+        """``c12`` -> ``cos(q1 + q2)`` when q1 and q2 are declared."""
+        m = _SHORTHAND.match(tok.text)
+        if not m:
+            return None
+        names = [f"q{d}" for d in m.group(2)]
+        if not all(n in self.variables for n in names):
+            return None
+        arg: Node = self.make(Name, names[0], column=tok.column)
+        for n in names[1:]:
+            arg = self.make(BinOp, "+", arg, self.make(Name, n, column=tok.column), column=tok.column)
+        func = "cos" if m.group(1) == "c" else "sin"
+        return self.make(Call, func, (arg,), column=tok.column)
 
     def name(self, tok: Token) -> Node:
         name = tok.text
@@ -183,6 +282,9 @@ class _Parser:
                 kind = "a constant" if name in CONSTANTS else "a variable"
                 raise self.error(f"'{name}' is {kind}, not a function: write {name}*(...)", nxt)
             return self.make(Name, name, column=tok.column)
+        expanded = self.shorthand(tok)
+        if expanded is not None:
+            return expanded
         raise self.error(self.unknown_name(name), tok)
 
     def unknown_name(self, name: str) -> str:
@@ -211,11 +313,13 @@ class _Parser:
             raise self.error(f"Put the argument of {func} in parentheses, as in {func}(x)", nxt)
         opening = self.advance()
         self.enter(opening)
+        saved, self.matlab = self.matlab, False
         args = [self.expr()]
         while (sep := self.peek()).kind == "op" and sep.text == ",":
             self.advance()
             args.append(self.expr())
         self.expect(")", opening)
+        self.matlab = saved
         self.leave()
         if len(args) != arity:
             raise self.error(

@@ -1,38 +1,15 @@
-"""Answer kinds: how a student's text is compared with the expected answer.
-
-One function per kind, ``grade_<kind>(expected, text, **options) -> Verdict``, and
-:func:`grade_answer` to call one by name. The kinds know nothing of robotics.
-Messages are for the student and never reveal the expected answer.
-"""
+"""Kinds ``number`` and ``integer``."""
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 
-from .errors import AnswerError
-from .expression import parse
-from .limits import DEFAULT_LIMITS, Limits
-from .verdict import Verdict
+from ..errors import AnswerError
+from ..limits import DEFAULT_LIMITS, Limits
+from ..verdict import Verdict
+from .common import DEFAULT_RTOL, read, tolerance_text, unreadable
 
-__all__ = ["DEFAULT_RTOL", "KINDS", "grade_answer", "grade_integer", "grade_number", "is_close"]
-
-DEFAULT_RTOL = 5e-3
-"""Default relative tolerance of ``number``: an answer right to three significant figures passes."""
-
-
-def _as_text(text: object) -> str:
-    if isinstance(text, bool) or text is None:
-        raise AnswerError("Your answer should be a number")
-    if isinstance(text, (int, float)):
-        return repr(text)
-    if not isinstance(text, str):
-        raise AnswerError(f"Your answer must be text, got {type(text).__name__}")
-    return text
-
-
-def _unreadable(exc: AnswerError) -> Verdict:
-    return Verdict(False, 0.0, str(exc), None, None, readable=False)
+__all__ = ["grade_integer", "grade_number", "is_close", "near_miss_hint"]
 
 
 def is_close(value: float, expected: float, rtol: float = DEFAULT_RTOL, atol: float = 0.0,
@@ -51,11 +28,20 @@ def is_close(value: float, expected: float, rtol: float = DEFAULT_RTOL, atol: fl
     return abs(diff) <= atol + rtol * abs(expected)
 
 
-def _percent(rtol: float) -> str:
-    return f"{rtol * 100:.3g}%"
+def agrees_to_sigfigs(value: float, expected: float, sigfigs: int) -> bool:
+    """``value`` is ``expected`` rounded to ``sigfigs`` significant figures, within half a
+    unit of the last figure.
+
+    >>> agrees_to_sigfigs(0.00153, 0.0015339, 3), agrees_to_sigfigs(0.0015, 0.0015339, 3)
+    (True, False)
+    """
+    if expected == 0:
+        return value == 0
+    unit = 10 ** (math.floor(math.log10(abs(expected))) - sigfigs + 1)
+    return abs(value - expected) <= 0.5 * unit * (1 + 1e-9)
 
 
-def _near_miss_hint(value: float, expected: float, rtol: float, atol: float, period: float | None) -> str:
+def near_miss_hint(value: float, expected: float, rtol: float, atol: float, period: float | None) -> str:
     """A generic hint for a wrong number: sign, power of ten, rounding."""
     if expected != 0 and is_close(-value, expected, rtol, atol, period):
         return " Check the sign."
@@ -64,16 +50,22 @@ def _near_miss_hint(value: float, expected: float, rtol: float, atol: float, per
         k = round(ratio)
         if k != 0 and abs(ratio - k) < 1e-3 and abs(k) <= 9:
             return f" It is off by a factor of 10^{k}: check the units."
+        if abs(abs(value / expected) - 180 / math.pi) < 1e-2 * 180 / math.pi:
+            return " It looks like degrees where radians were asked."
+        if abs(abs(expected / value) - 180 / math.pi) < 1e-2 * 180 / math.pi:
+            return " It looks like radians where degrees were asked."
     if is_close(value, expected, 10 * rtol, 10 * atol, period):
         return " It is close: check your rounding and use more significant figures."
     return ""
 
 
 def grade_number(expected: float, text: object, *, rtol: float = DEFAULT_RTOL, atol: float = 0.0,
-                 period: float | None = None, limits: Limits = DEFAULT_LIMITS) -> Verdict:
-    """A real number, exact forms accepted (``pi/4``, ``2*pi/4096``, ``30 deg``).
+                 period: float | None = None, sigfigs: int | None = None,
+                 limits: Limits = DEFAULT_LIMITS) -> Verdict:
+    """A real number; exact forms accepted (``pi/4``, ``2*pi/4096``, ``30 deg``).
 
-    Correct when ``|x - expected| <= atol + rtol |expected|`` (modulo ``period`` if given).
+    Correct when ``|x - expected| <= atol + rtol |expected|`` (modulo ``period`` if given);
+    with ``sigfigs`` the answer must also be right to that many significant figures.
 
     >>> grade_number(2 * math.pi / 4096, "2pi/4096").correct
     True
@@ -81,17 +73,20 @@ def grade_number(expected: float, text: object, *, rtol: float = DEFAULT_RTOL, a
     'Your answer -0.5 is not the expected value (tolerance 0.5%). Check the sign.'
     """
     try:
-        expr = parse(_as_text(text), (), limits)
+        expr = read(text, (), limits)
         value = expr.value(limits.max_seconds)
     except AnswerError as exc:
-        return _unreadable(exc)
+        return unreadable(exc)
     expected = float(expected)
-    if is_close(value, expected, rtol, atol, period):
+    close = is_close(value, expected, rtol, atol, period)
+    if close and sigfigs is not None and not period and not agrees_to_sigfigs(value, expected, sigfigs):
+        return Verdict(False, 0.0, f"Your answer {value:.6g} is near the expected value but not right to "
+                       f"{sigfigs} significant figures.", expr.reading, value)
+    if close:
         return Verdict(True, 1.0, "Correct.", expr.reading, value)
-    tol = _percent(rtol) if rtol else f"{atol:g}"
-    hint = _near_miss_hint(value, expected, rtol, atol, period)
-    return Verdict(False, 0.0, f"Your answer {value:.6g} is not the expected value (tolerance {tol}).{hint}",
-                   expr.reading, value)
+    hint = near_miss_hint(value, expected, rtol, atol, period)
+    return Verdict(False, 0.0, f"Your answer {value:.6g} is not the expected value "
+                   f"(tolerance {tolerance_text(rtol, atol)}).{hint}", expr.reading, value)
 
 
 def grade_integer(expected: int, text: object, *, limits: Limits = DEFAULT_LIMITS) -> Verdict:
@@ -103,10 +98,10 @@ def grade_integer(expected: int, text: object, *, limits: Limits = DEFAULT_LIMIT
     'Your answer 6.32 is not a whole number; this part asks for an integer.'
     """
     try:
-        expr = parse(_as_text(text), (), limits)
+        expr = read(text, (), limits)
         value = expr.value(limits.max_seconds)
     except AnswerError as exc:
-        return _unreadable(exc)
+        return unreadable(exc)
     nearest = round(value)
     if abs(value - nearest) > 1e-9 * max(1.0, abs(value)):
         return Verdict(False, 0.0, f"Your answer {value:.6g} is not a whole number; this part asks for an integer.",
@@ -114,22 +109,3 @@ def grade_integer(expected: int, text: object, *, limits: Limits = DEFAULT_LIMIT
     if nearest == int(expected):
         return Verdict(True, 1.0, "Correct.", expr.reading, nearest)
     return Verdict(False, 0.0, f"Your answer {nearest} is not the expected value.", expr.reading, nearest)
-
-
-KINDS: dict[str, Callable[..., Verdict]] = {
-    "number": grade_number,
-    "integer": grade_integer,
-}
-
-
-def grade_answer(kind: str, expected, text: object, **options) -> Verdict:
-    """Grade ``text`` against ``expected`` with the answer kind named ``kind``.
-
-    >>> grade_answer("integer", 4096, "2^12").correct
-    True
-    """
-    try:
-        grade = KINDS[kind]
-    except KeyError:
-        raise ValueError(f"Expected an answer kind among {sorted(KINDS)}, got {kind!r}") from None
-    return grade(expected, text, **options)

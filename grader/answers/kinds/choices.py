@@ -1,0 +1,74 @@
+"""Kinds ``choice`` and ``boolean``: words, not formulas."""
+
+from __future__ import annotations
+
+import re
+import string
+from collections.abc import Sequence
+
+from ..errors import AnswerError
+from ..verdict import Verdict
+from .common import as_text, unreadable
+
+__all__ = ["grade_boolean", "grade_choice"]
+
+_TRUE = {"yes", "y", "true", "t", "1", "si", "sì", "ja", "oui"}
+_FALSE = {"no", "n", "false", "f", "0", "nein", "non"}
+
+
+def _words(text: str) -> str:
+    return " ".join(text.casefold().split())
+
+
+def grade_boolean(expected: bool, text: object) -> Verdict:
+    """Yes or no (also true/false, y/n, 1/0).
+
+    >>> grade_boolean(True, "Yes").correct, grade_boolean(False, "true").correct
+    (True, False)
+    """
+    try:
+        raw = _words(as_text(text) if not isinstance(text, bool) else str(text)).strip(".! ")
+    except AnswerError as exc:
+        return unreadable(exc)
+    if len(raw) > 20 or raw not in _TRUE | _FALSE:
+        return unreadable(AnswerError("Answer yes or no (or true/false)"))
+    value = raw in _TRUE
+    reading = "yes" if value else "no"
+    if value == bool(expected):
+        return Verdict(True, 1.0, "Correct.", reading, value)
+    return Verdict(False, 0.0, f"Your answer '{reading}' is not right.", reading, value)
+
+
+def grade_choice(expected: str | int, text: object, *, choices: Sequence[str]) -> Verdict:
+    """One of ``choices``, by its letter (``b``, ``(b)``, ``B)``) or by its words.
+    ``expected`` is the letter, the index (from 0) or the words of the right choice.
+
+    >>> opts = ["elbow up", "elbow down"]
+    >>> grade_choice("b", "Elbow down", choices=opts).correct, grade_choice(1, "(b)", choices=opts).correct
+    (True, True)
+    """
+    letters = string.ascii_lowercase[: len(choices)]
+    labels = [_words(c) for c in choices]
+    if isinstance(expected, int):
+        want = expected
+    elif _words(str(expected)) in labels:
+        want = labels.index(_words(str(expected)))
+    elif len(str(expected)) == 1 and str(expected).lower() in letters:
+        want = letters.index(str(expected).lower())
+    else:
+        raise ValueError(f"Expected the right choice as a letter, index or one of {list(choices)}, got {expected!r}")
+    try:
+        raw = _words(as_text(text))
+    except AnswerError as exc:
+        return unreadable(exc)
+    m = re.fullmatch(r"\(?([a-z])[).]?", raw)
+    if m and m.group(1) in letters:
+        got = letters.index(m.group(1))
+    elif raw.strip(".") in labels:
+        got = labels.index(raw.strip("."))
+    else:
+        return unreadable(AnswerError(f"Answer with one of the letters {', '.join(letters)} (or the words of a choice)"))
+    reading = f"{letters[got]}) {choices[got]}"
+    if got == want:
+        return Verdict(True, 1.0, "Correct.", reading, letters[got])
+    return Verdict(False, 0.0, f"Your choice {letters[got]}) is not right.", reading, letters[got])

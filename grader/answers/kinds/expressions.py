@@ -1,0 +1,125 @@
+"""Kinds ``expression`` and ``symbolic_matrix``: formulas in declared variables,
+compared by evaluation at random points of their domains (:mod:`..equivalence`)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..equivalence import compare, describe_point, exact_difference_is_zero, normalise_domains
+from ..errors import AnswerError
+from ..limits import DEFAULT_LIMITS, Limits
+from ..verdict import Verdict
+from .common import listing, read, unreadable
+
+__all__ = ["grade_expression", "grade_symbolic_matrix"]
+
+_MODES = {(False, False): "equal", (True, False): "sign", (False, True): "factor", (True, True): "factor"}
+
+
+def _try_exact(expr, expected) -> bool | None:
+    import sympy as sp
+
+    from ..tosympy import to_sympy
+
+    if not isinstance(expected, sp.Basic):
+        return None
+    return exact_difference_is_zero(to_sympy(expr.node), expected)
+
+
+def grade_expression(expected, text: object, *, variables=None, rtol: float = 1e-6, atol: float = 1e-10,
+                     up_to_sign: bool = False, up_to_factor: bool = False, points: int = 12,
+                     limits: Limits = DEFAULT_LIMITS) -> Verdict:
+    """A formula in the declared ``variables`` (name -> (low, high) domain, or a list of
+    names), right when it equals ``expected`` at random points of the domains.
+
+    The course shorthands are understood when ``q1, q2, ...`` are declared
+    (``c12 = cos(q1 + q2)``). ``up_to_sign`` also accepts ``-expected``; ``up_to_factor``
+    any non-zero constant multiple.
+
+    >>> import sympy as sp
+    >>> q1, q2 = sp.symbols("q1 q2")
+    >>> grade_expression(-sp.sin(q1) - sp.sin(q1 + q2), "-s1 - s12", variables=["q1", "q2"]).correct
+    True
+    >>> grade_expression(sp.cos(q1), "sin(q1)", variables=["q1"]).message
+    'Your expression is not equivalent to the expected one (it differs at q1 = 1.32, for example).'
+    """
+    domains = normalise_domains(variables)
+    try:
+        expr = read(text, domains, limits)
+        if expr.shape.kind != "scalar":
+            raise AnswerError(f"Your answer should be one expression, but it is {expr.shape.describe()}")
+    except AnswerError as exc:
+        return unreadable(exc)
+    mode = _MODES[(up_to_sign, up_to_factor)]
+    try:
+        cmp = compare(expr.node, expected, domains, rtol=rtol, atol=atol, points=points, mode=mode,
+                      max_seconds=limits.max_seconds)
+    except AnswerError as exc:
+        return unreadable(exc)
+    if cmp.valid_points < max(3, points // 2):
+        exact = _try_exact(expr, expected)
+        if exact:
+            return Verdict(True, 1.0, "Correct.", expr.reading)
+        if cmp.student_undefined:
+            return Verdict(False, 0.0, "Your expression is undefined at most points where the expected one is "
+                           "defined: check divisions, square roots and logarithms.", expr.reading)
+        return Verdict(False, 0.0, "Your expression could not be checked at enough points of the domain; "
+                       "write it another way.", expr.reading)
+    if cmp.equal:
+        return Verdict(True, 1.0, "Correct.", expr.reading)
+    hint = ""
+    if cmp.factor is not None and abs(cmp.factor + 1) < 1e-6:
+        hint = " It has the wrong sign."
+    elif cmp.factor is not None and cmp.factor != 0:
+        hint = f" It is off by a constant factor (about {cmp.factor:.3g})."
+    where = f" (it differs at {describe_point(cmp.witness)}, for example)" if cmp.witness else ""
+    return Verdict(False, 0.0, f"Your expression is not equivalent to the expected one{where}.{hint}", expr.reading)
+
+
+def grade_symbolic_matrix(expected, text: object, *, variables=None, rtol: float = 1e-6, atol: float = 1e-10,
+                          points: int = 12, limits: Limits = DEFAULT_LIMITS) -> Verdict:
+    """A matrix (or vector) of formulas, entry by entry, with partial credit.
+
+    >>> import sympy as sp
+    >>> q1 = sp.Symbol("q1")
+    >>> J = sp.Matrix([[-sp.sin(q1)], [sp.cos(q1)]])
+    >>> grade_symbolic_matrix(J, "[-s1; c1]", variables=["q1"]).correct
+    True
+    """
+    import sympy as sp
+
+    domains = normalise_domains(variables)
+    exp = expected.tolist() if isinstance(expected, (sp.MatrixBase, np.ndarray)) else expected
+    if exp and not isinstance(exp[0], (list, tuple)):
+        exp = [[e] for e in exp]
+    rows, cols = len(exp), len(exp[0]) if exp else 0
+    try:
+        expr = read(text, domains, limits)
+        shape = expr.shape
+        if shape.kind == "vector":
+            got = (shape.dims[0], 1) if cols == 1 else (1, shape.dims[0])
+        elif shape.kind == "matrix":
+            got = shape.dims
+        else:
+            raise AnswerError(f"Your answer should be a matrix in brackets, like [a b; c d]; it is {shape.describe()}")
+    except AnswerError as exc:
+        return unreadable(exc)
+    if got != (rows, cols):
+        return Verdict(False, 0.0, f"Your matrix is {got[0]}x{got[1]}; a {rows}x{cols} matrix is expected "
+                       "(rows x columns).", expr.reading)
+    try:
+        cmp = compare(expr.node, exp if shape.kind == "matrix" else [e[0] for e in exp] if cols == 1 else exp[0],
+                      domains, rtol=rtol, atol=atol, points=points, max_seconds=limits.max_seconds)
+    except AnswerError as exc:
+        return unreadable(exc)
+    ok = np.asarray(cmp.equal, dtype=bool).reshape(rows, cols)
+    if cmp.valid_points < max(3, points // 2):
+        return Verdict(False, 0.0, "Your matrix is undefined at most points of the domain: check divisions and "
+                       "square roots.", expr.reading)
+    if ok.all():
+        return Verdict(True, 1.0, "Correct.", expr.reading)
+    wrong = [f"({i + 1}, {j + 1})" for i, j in zip(*np.nonzero(~ok))]
+    shown = wrong[:6] + (["..."] if len(wrong) > 6 else [])
+    what = "Entry" if len(wrong) == 1 else "Entries"
+    tail = "is not equivalent to the expected entry" if len(wrong) == 1 else "are not equivalent to the expected entries"
+    return Verdict(False, float(ok.mean()), f"{what} {listing(shown)} {tail}.", expr.reading)
