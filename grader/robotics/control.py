@@ -183,7 +183,7 @@ def rotated_gain(R, K_task) -> np.ndarray:
      [-1.  2.]]
     """
     R = np.asarray(R, dtype=float)
-    if R.ndim != 2 or R.shape[0] != R.shape[1] or not np.allclose(R.T @ R, np.eye(R.shape[0]), atol=1e-9):
+    if R.ndim != 2 or R.shape[0] != R.shape[1] or not np.abs(R.T @ R - np.eye(R.shape[0])).max() <= 1e-9:
         raise ValueError(f"Expected an orthonormal square frame matrix R, got {R!r}")
     K = _gain("K_task", K_task, R.shape[0])
     return R @ K @ R.T

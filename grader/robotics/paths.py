@@ -5,7 +5,8 @@ A path is a curve ``p(s)`` for ``s in [0, L]``, with ``s`` the arc length [m], s
 (``||p''(s)|| = 1/radius of curvature``, orthogonal to ``p'``). A timing law ``s(t)``
 turns a path into a trajectory (:mod:`.cartesian`). Every path has
 
-- ``position(s)``, ``tangent(s)`` (``p'``), ``curvature_vector(s)`` (``p''``):
+- ``position(s)``, ``tangent(s)`` (``p'``), ``curvature_vector(s)`` (``p''``), or all
+  three at once with ``evaluate(s)``:
   vectorised, a scalar ``s`` gives shape ``(dim,)``, an array of shape ``S`` gives
   ``S + (dim,)``; ``s`` outside ``[0, L]`` (beyond a ``1e-9`` relative slack) raises;
 - ``frame(s)``: orthonormal path frame ``R = [t n]`` (2-D, ``n`` the left normal) or
@@ -99,6 +100,11 @@ class Path:
     def _out(self, index: int, s):
         flat, shape = self._check(s)
         return self._eval(flat)[index].reshape(shape + (self.dim,))
+
+    def evaluate(self, s) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(p(s), p'(s), p''(s))`` in one call (one arc-length inversion for an ellipse)."""
+        flat, shape = self._check(s)
+        return tuple(x.reshape(shape + (self.dim,)) for x in self._eval(flat))
 
     def position(self, s) -> np.ndarray:
         """Point ``p(s)`` [m], shape ``S + (dim,)``."""

@@ -10,8 +10,10 @@ the laws of :mod:`.control`:
   and the optional frame rate ``w(t)`` of the rotated-error law (erratum 47);
 - :func:`simulate_second_order_control`: eq. (83) as corrected by erratum 45.
 
-A singular Jacobian met during the run raises
-:class:`~grader.robotics.control.SingularJacobianError` naming the time and ``q``.
+A singular Jacobian met during the run (``sigma_min <= rcond sigma_max``, or for a
+square ``J`` a sign change of ``det J`` between two evaluations: a step across a
+singularity) raises :class:`~grader.robotics.control.SingularJacobianError` naming
+the time and ``q``.
 """
 
 from __future__ import annotations
@@ -101,11 +103,28 @@ def _call_vec(name: str, fun: Callable, arg, m: int | None = None) -> np.ndarray
     return out
 
 
-def _guarded_jacobian(J: Callable, q: np.ndarray, t: float, rcond: float) -> np.ndarray:
-    try:
-        return _jacobian(J(q), rcond)
-    except SingularJacobianError as exc:
-        raise SingularJacobianError(f"Singular Jacobian at t = {t:.6g}, q = {np.round(q, 6).tolist()}: {exc}") from exc
+class _JacobianGuard:
+    """Evaluates ``J(q)``; raises if it is singular or if ``det J`` (square ``J``) changed
+    sign since the previous evaluation, i.e. the motion stepped across a singularity."""
+
+    def __init__(self, J: Callable, rcond: float):
+        self.J, self.rcond = J, rcond
+        self.last: tuple[float, float] | None = None  # (t, sign of det J)
+
+    def __call__(self, q: np.ndarray, t: float) -> np.ndarray:
+        where = f"t = {t:.6g}, q = {np.round(q, 6).tolist()}"
+        try:
+            Jq = _jacobian(self.J(q), self.rcond)
+        except SingularJacobianError as exc:
+            raise SingularJacobianError(f"Singular Jacobian at {where}: {exc}") from exc
+        if Jq.shape[0] == Jq.shape[1]:
+            sign = float(np.sign(np.linalg.det(Jq)))
+            if self.last is not None and sign != self.last[1]:
+                raise SingularJacobianError(
+                    f"Singular Jacobian crossed between t = {self.last[0]:.6g} and {where}: det J changed sign "
+                    "(the reference leaves the reachable region or passes through a singularity)")
+            self.last = (t, sign)
+        return Jq
 
 
 def simulate_joint_control(q_d: Callable, q_dot_d: Callable, K, q0, t_final: float, dt: float) -> ControlRun:
@@ -148,9 +167,10 @@ def simulate_kinematic_control(f: Callable, J: Callable, p_d: Callable, p_dot_d:
     q0 = np.atleast_1d(np.asarray(q0, dtype=float))
     m = _call_vec("f", f, q0).shape[0]
     gain = K if callable(K) else (lambda t, _K=_gain("K", K, m): _K)
+    guard = _JacobianGuard(J, rcond)
 
     def rhs(t, q):
-        Jq = _guarded_jacobian(J, q, t, rcond)
+        Jq = guard(q, t)
         e = _call_vec("p_d", p_d, t, m) - _call_vec("f", f, q, m)
         v = _call_vec("p_dot_d", p_dot_d, t, m) + _gain("K", gain(t), m) @ e
         if frame_rate is not None:
@@ -183,10 +203,11 @@ def simulate_second_order_control(f: Callable, J: Callable, J_dot: Callable, p_d
     if qd0.shape != q0.shape:
         raise ValueError(f"Expected q_dot0 of the shape of q0 {q0.shape}, got {qd0.shape}")
     m = _call_vec("f", f, q0).shape[0]
+    guard = _JacobianGuard(J, rcond)
 
     def rhs(t, x):
         q, qd = x[:n], x[n:]
-        Jq = _guarded_jacobian(J, q, t, rcond)
+        Jq = guard(q, t)
         qdd = cartesian_control_acceleration(Jq, J_dot(q, qd), qd, _call_vec("f", f, q, m), p_d(t), p_dot_d(t),
                                              p_ddot_d(t), K_P, K_D, rcond=rcond)
         return np.concatenate([qd, qdd])
