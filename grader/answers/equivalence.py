@@ -192,10 +192,16 @@ def compare(node: Node, expected, domains: Domains, *, rtol: float = 1e-6, atol:
     return Comparison(per_entry if per_entry.shape else bool(per_entry), n, student_undefined, factor, witness)
 
 
-def exact_difference_is_zero(student, expected, seconds: float = 2.0) -> bool | None:
+def exact_difference_is_zero(node: Node, expected, seconds: float = 2.0) -> bool | None:
     """``simplify(student - expected) == 0`` in a child process with a time limit:
-    True, False, or None when it did not finish (the bounded CAS fallback)."""
+    True, False, or None when it did not finish (the bounded CAS fallback).
+
+    The student's tree is turned into sympy inside the child, so that even building
+    it (``9^9^9`` is an exact integer for sympy) is under the time limit.
+    """
     import multiprocessing as mp
+
+    from .tosympy import to_sympy
 
     ctx = mp.get_context("fork")
     queue = ctx.Queue()
@@ -204,7 +210,7 @@ def exact_difference_is_zero(student, expected, seconds: float = 2.0) -> bool | 
         import sympy as sp
 
         try:
-            q.put(bool(sp.simplify(student - expected) == 0))
+            q.put(bool(sp.simplify(to_sympy(node) - expected) == 0))
         except Exception:  # noqa: BLE001 -- any failure means "no answer"
             q.put(None)
 

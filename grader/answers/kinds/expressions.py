@@ -19,11 +19,9 @@ _MODES = {(False, False): "equal", (True, False): "sign", (False, True): "factor
 def _try_exact(expr, expected) -> bool | None:
     import sympy as sp
 
-    from ..tosympy import to_sympy
-
     if not isinstance(expected, sp.Basic):
         return None
-    return exact_difference_is_zero(to_sympy(expr.node), expected)
+    return exact_difference_is_zero(expr.node, expected)
 
 
 def grade_expression(expected, text: object, *, variables=None, rtol: float = 1e-6, atol: float = 1e-10,
@@ -57,8 +55,8 @@ def grade_expression(expected, text: object, *, variables=None, rtol: float = 1e
     except AnswerError as exc:
         return unreadable(exc)
     if cmp.valid_points < max(3, points // 2):
-        exact = _try_exact(expr, expected)
-        if exact:
+        # Too few points: exact check only when the expected side is what is undefined
+        if not cmp.student_undefined and _try_exact(expr, expected):
             return Verdict(True, 1.0, "Correct.", expr.reading)
         if cmp.student_undefined:
             return Verdict(False, 0.0, "Your expression is undefined at most points where the expected one is "

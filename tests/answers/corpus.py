@@ -1,0 +1,73 @@
+"""Shared corpora of the answer-engine tests and benchmark: true identities and near
+misses in the variables q1, q2, q3 (and lengths l1, l2 > 0), as students write them."""
+
+VARIABLES = {"q1": (-3.1, 3.1), "q2": (-3.1, 3.1), "q3": (-3.1, 3.1), "l1": (0.2, 2.0), "l2": (0.2, 2.0)}
+
+# (expected, an equal form a student might write)
+IDENTITIES = [
+    ("sin(q1)^2 + cos(q1)^2", "1"),
+    ("cos(q1 + q2)", "c12"),
+    ("cos(q1 + q2)", "c1 c2 - s1 s2"),
+    ("sin(q1 + q2)", "s1 c2 + c1 s2"),
+    ("sin(q1 - q2)", "sin(q1)cos(q2) - cos(q1)sin(q2)"),
+    ("cos(q1 - q2)", "cos(q1)cos(q2) + sin(q1)sin(q2)"),
+    ("sin(2 q1)", "2 sin(q1) cos(q1)"),
+    ("cos(2 q1)", "cos(q1)^2 - sin(q1)^2"),
+    ("cos(2 q1)", "2cos(q1)^2 - 1"),
+    ("cos(2 q1)", "1 - 2 sin^2(q1)"),
+    ("tan(q1)", "sin(q1)/cos(q1)"),
+    ("sin(q1) sin(q2)", "(cos(q1 - q2) - cos(q1 + q2))/2"),
+    ("-l1*sin(q1) - l2*sin(q1 + q2)", "-l1 s1 - l2 s12"),
+    ("-l1*sin(q1) - l2*sin(q1 + q2)", "-(l1 sin(q1) + l2 (s1 c2 + c1 s2))"),
+    ("l1*cos(q1) + l2*cos(q1 + q2)", "l1 c1 + l2 (c1 c2 - s1 s2)"),
+    ("l1*l2*sin(q2)", "l1 l2 s2"),
+    ("l1*l2*sin(q2)", "(l1 c1 + l2 c12)(l2 s12) - (l1 s1 + l2 s12)(l2 c12)"),  # det of the 2R Jacobian
+    ("sin(q1 + q2 + q3)", "s123"),
+    ("cos(q1 + q2 + q3)", "c12 c3 - s12 s3"),
+    ("-l2*sin(q1 + q2)", "-l2 (s1 c2 + c1 s2)"),
+    ("cos(q1)*cos(q2 + q3)", "c1 c23"),
+    ("sin(q2 + q3)", "s2 c3 + c2 s3"),
+    ("(q1 + q2)^2", "q1^2 + 2 q1 q2 + q2^2"),
+    ("exp(q1 + q2)", "exp(q1) exp(q2)"),
+    ("sqrt(l1^2 + l2^2 + 2 l1 l2 cos(q2))", "sqrt((l1 c1 + l2 c12)^2 + (l1 s1 + l2 s12)^2)"),
+    ("atan2(sin(q1), cos(q1))", "q1"),
+    ("cos(q1)^3", "(3 cos(q1) + cos(3 q1))/4"),
+    ("1/(1 + tan(q1)^2)", "cos(q1)^2"),
+    ("sin(q1 + pi/2)", "cos(q1)"),
+    ("cos(q1 - pi)", "-cos(q1)"),
+    ("2*sin(q1/2)*cos(q1/2)", "sin(q1)"),
+    ("l1*l2*sin(q2)*(l1*cos(q2) + l2)", "l1 l2 s2 (l1 c2 + l2)"),
+    ("sin(q1)*cos(q1)", "sin(2q1)/2"),
+    ("q1/2", "0.5 q1"),
+    ("sinh(q1)", "(exp(q1) - exp(-q1))/2"),
+    ("30 deg", "pi/6"),
+]
+
+# (expected, a wrong form: sign flips, sin for cos, a missing factor 2, a swapped index...)
+NEAR_MISSES = [
+    ("cos(q1 + q2)", "c1 c2 + s1 s2"),
+    ("cos(q1 + q2)", "-c12"),
+    ("sin(q1 + q2)", "c12"),
+    ("sin(q1 + q2)", "s13"),
+    ("sin(2 q1)", "sin(q1) cos(q1)"),
+    ("cos(2 q1)", "cos(q1)^2 + sin(q1)^2"),
+    ("-l1*sin(q1) - l2*sin(q1 + q2)", "-l1 s1 + l2 s12"),
+    ("-l1*sin(q1) - l2*sin(q1 + q2)", "-l1 c1 - l2 c12"),
+    ("-l1*sin(q1) - l2*sin(q1 + q2)", "-l2 s1 - l1 s12"),
+    ("l1*cos(q1) + l2*cos(q1 + q2)", "l1 c1 + l2 c2"),
+    ("l1*l2*sin(q2)", "l1 l2 s1"),
+    ("l1*l2*sin(q2)", "2 l1 l2 s2"),
+    ("l1*l2*sin(q2)", "l1 l2 c2"),
+    ("sin(q1 + q2 + q3)", "s12 c3 - c12 s3"),
+    ("cos(q1)*cos(q2 + q3)", "c1 c2 c3"),
+    ("sin(q2 + q3)", "s2 + s3"),
+    ("(q1 + q2)^2", "q1^2 + q2^2"),
+    ("tan(q1)", "cos(q1)/sin(q1)"),
+    ("sqrt(l1^2 + l2^2 + 2 l1 l2 cos(q2))", "sqrt(l1^2 + l2^2 - 2 l1 l2 cos(q2))"),
+    ("sin(q1 + pi/2)", "sin(q1)"),
+    ("q1/2", "0.49 q1"),
+    ("cos(q1)^2", "cos(q1^2)"),
+    ("exp(q1 + q2)", "exp(q1) + exp(q2)"),
+    ("30 deg", "30"),
+    ("l1*cos(q1) + l2*cos(q1 + q2)", "l1 cos(q1) + l2 cos(q1 + q2) + 1e-3"),
+]
