@@ -129,6 +129,11 @@ def compare(node: Node, expected, domains: Domains, *, rtol: float = 1e-6, atol:
     ``mode``: ``"equal"``, ``"sign"`` (equal up to a sign) or ``"factor"`` (up to a
     non-zero constant factor).
     """
+    with np.errstate(all="ignore"):
+        return _compare(node, expected, domains, rtol, atol, points, mode, max_seconds)
+
+
+def _compare(node, expected, domains, rtol, atol, points, mode, max_seconds) -> Comparison:
     names = tuple(domains)
     want = expected_function(expected, names)
     rng = np.random.default_rng(_seed(expected, names))
@@ -137,32 +142,33 @@ def compare(node: Node, expected, domains: Domains, *, rtol: float = 1e-6, atol:
     got_a, got_b, envs = [], [], []
     student_undefined = False
     total = 0
-    with np.errstate(all="ignore"):
-        for _ in range(6):
-            k = 2 * points
-            x = lo[:, None] + (hi - lo)[:, None] * rng.random((len(names), k)) if names else np.zeros((0, k))
-            env = {n: x[i] for i, n in enumerate(names)}
-            b = want(env, k)
-            a = evaluate(node, env if names else {}, max_seconds, strict=False)
-            a = np.broadcast_to(np.asarray(a, dtype=float), b.shape)
-            ok_b = np.isfinite(b).reshape(-1, k).all(axis=0)
-            ok_a = np.isfinite(a).reshape(-1, k).all(axis=0)
-            student_undefined |= bool(np.any(ok_b & ~ok_a))
-            keep = ok_a & ok_b
-            got_a.append(a[..., keep])
-            got_b.append(b[..., keep])
-            envs.append(x[:, keep])
-            total += int(keep.sum())
-            if total >= points or not names:
-                break
+    for _ in range(6):
+        k = 2 * points
+        x = lo[:, None] + (hi - lo)[:, None] * rng.random((len(names), k)) if names else np.zeros((0, k))
+        env = {n: x[i] for i, n in enumerate(names)}
+        b = want(env, k)
+        a = evaluate(node, env if names else {}, max_seconds, strict=False)
+        a = np.broadcast_to(np.asarray(a, dtype=float), b.shape)
+        ok_b = np.isfinite(b).reshape(-1, k).all(axis=0)
+        ok_a = np.isfinite(a).reshape(-1, k).all(axis=0)
+        student_undefined |= bool(np.any(ok_b & ~ok_a))
+        keep = ok_a & ok_b
+        got_a.append(a[..., keep])
+        got_b.append(b[..., keep])
+        envs.append(x[:, keep])
+        total += int(keep.sum())
+        if total >= points or not names:
+            break
     a = np.concatenate(got_a, axis=-1)[..., :points]
     b = np.concatenate(got_b, axis=-1)[..., :points]
     xs = np.concatenate(envs, axis=-1)[:, :points]
     n = a.shape[-1]
     if n == 0:
         return Comparison(False, 0, student_undefined)
-    scale = np.sqrt(np.mean(b**2, axis=-1, keepdims=True))
-    tol = atol + rtol * np.maximum(np.abs(b), 1e-2 * scale)
+    # symmetric in the two sides: the scale of a point is the larger of |a| and |b|,
+    # floored at 1% of the RMS value so that zero crossings do not demand exactness
+    scale = np.maximum(np.sqrt(np.mean(b**2, axis=-1, keepdims=True)), np.sqrt(np.mean(a**2, axis=-1, keepdims=True)))
+    tol = atol + rtol * np.maximum(np.maximum(np.abs(a), np.abs(b)), 1e-2 * scale)
     factor = None
     if mode == "factor":
         big = np.abs(b) > 1e-3 * scale

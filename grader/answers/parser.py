@@ -13,8 +13,8 @@ Grammar (``^`` and ``**`` are the same operator; ``deg`` and ``°`` mark degrees
              | "{" items "}"                               -- set
 
 Implicit multiplication is read only where it is unambiguous: before a name or an
-opening parenthesis (``2pi``, ``3(q1+q2)``, ``2 q1``, ``(a)(b)``), never between two
-numbers. Brackets with commas separate items by commas (``[[1, 2], [3, 4]]``); brackets
+opening parenthesis (``2pi``, ``3(q1+q2)``, ``2 q1``, ``(a)(b)``, ``l2 (q1 + q2)``),
+never between two numbers, and not in ``q1(q2)``, which could mean a function. Brackets with commas separate items by commas (``[[1, 2], [3, 4]]``); brackets
 with semicolons or without commas follow MATLAB: rows end at ``;`` and white space
 separates items (``[1 2; 3 4]``, ``[1 -2]`` is two items, ``[1 - 2]`` one).
 When the variables include ``q1, q2, ...``, the course shorthands ``c1 = cos(q1)``,
@@ -278,7 +278,7 @@ class _Parser:
         if name == "deg":
             raise self.error("'deg' must follow a number, as in 30 deg", tok)
         if name in self.variables or name in CONSTANTS:
-            if nxt.kind == "op" and nxt.text == "(":
+            if nxt.kind == "op" and nxt.text == "(" and not nxt.space_before:  # q1(q2): a call or a product?
                 kind = "a constant" if name in CONSTANTS else "a variable"
                 raise self.error(f"'{name}' is {kind}, not a function: write {name}*(...)", nxt)
             return self.make(Name, name, column=tok.column)

@@ -2,6 +2,8 @@
 
 import math
 
+import numpy as np
+
 import pytest
 
 from grader.answers import grade_answer, is_close
@@ -67,3 +69,123 @@ class TestInteger:
 def test_unknown_kind_is_an_author_error():
     with pytest.raises(ValueError, match="Expected an answer kind"):
         grade_answer("numbr", 1, "1")
+
+
+class TestSigfigs:
+    def test_requires_the_figures(self):
+        assert grade_answer("number", 0.0015339, "0.00153", sigfigs=3).correct
+        v = grade_answer("number", 0.0015339, "0.0015", sigfigs=3, rtol=0.05)
+        assert not v.correct and "3 significant figures" in v.message
+
+    def test_degrees_for_radians_hint(self):
+        v = grade_answer("number", math.pi / 6, "30")
+        assert "degrees where radians" in v.message
+
+
+class TestVector:
+    def test_forms(self):
+        for text in ["[1, 2, 3]", "[1 2 3]", "[1; 2; 3]", "[[1], [2], [3]]", "[1,2,3]", "[2/2, 4/2, 3]"]:
+            assert grade_answer("vector", [1, 2, 3], text).correct, text
+
+    def test_shape_and_partial_credit(self):
+        assert "3 are expected" in grade_answer("vector", [1, 2, 3], "[1, 2]").message
+        v = grade_answer("vector", [1, 2, 3], "[1, 2, 4]")
+        assert v.score == pytest.approx(2 / 3) and "Entry 3" in v.message
+        assert "wrong sign" in grade_answer("vector", [1, 2, 3], "[-1, -2, -3]").message
+
+    def test_up_to_scale(self):
+        assert grade_answer("vector", [1, 1, 0], "[-2, -2, 0]", up_to_scale=True).correct
+        assert not grade_answer("vector", [1, 1, 0], "[1, 0, 0]", up_to_scale=True).correct
+        assert "zero" in grade_answer("vector", [1, 1, 0], "[0, 0, 0]", up_to_scale=True).message
+
+    def test_not_a_vector(self):
+        v = grade_answer("vector", [1, 2], "3")
+        assert not v.readable and "brackets" in v.message
+        assert not grade_answer("vector", [1, 2], "[q1, 2]").readable
+
+    def test_zero_entries_use_atol(self):
+        assert grade_answer("vector", [1.0, 0.0], "[1, 1e-12]").correct
+        assert not grade_answer("vector", [1.0, 0.0], "[1, 1e-3]").correct
+
+
+class TestMatrix:
+    def test_forms(self):
+        for text in ["[[1, 2], [3, 4]]", "[1 2; 3 4]", "[1, 2; 3, 4]"]:
+            assert grade_answer("matrix", [[1, 2], [3, 4]], text).correct, text
+
+    def test_messages(self):
+        assert "transpose" in grade_answer("matrix", [[1, 2], [3, 4]], "[1 3; 2 4]").message
+        assert "3x2 matrix is expected" in grade_answer("matrix", [[1, 2], [3, 4], [5, 6]], "[1 2; 3 4]").message
+        v = grade_answer("matrix", [[1, 2], [3, 4]], "[1 2; 3 5]")
+        assert v.score == 0.75 and "(2, 2)" in v.message
+        assert "different lengths" in grade_answer("matrix", [[1, 2], [3, 4]], "[1 2; 3]").message
+
+
+class TestRotation:
+    R = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+
+    def test_three_figures_pass(self):
+        c, s = math.cos(0.3), math.sin(0.3)
+        assert grade_answer("rotation", [[c, -s, 0], [s, c, 0], [0, 0, 1]], "[0.955 -0.296 0; 0.296 0.955 0; 0 0 1]").correct
+
+    def test_messages(self):
+        assert "not orthonormal" in grade_answer("rotation", self.R, "[1 1 0; 0 1 0; 0 0 1]").message
+        assert "reflection" in grade_answer("rotation", self.R, "[0 1 0; 1 0 0; 0 0 1]").message
+        assert "transpose" in grade_answer("rotation", self.R, "[0 1 0; -1 0 0; 0 0 1]").message
+        assert "3x3" in grade_answer("rotation", self.R, "[1 0; 0 1]").message
+
+
+class TestSets:
+    def test_order_duplicates_period(self):
+        assert grade_answer("set", [1.0, 2.0], "{2, 1, 2}").correct
+        assert grade_answer("set", [1.0, 2.0], "2, 1").correct
+        assert grade_answer("set", [0.0, math.pi], "{2pi, -pi}", period=2 * math.pi).correct
+        assert not grade_answer("set", [0.0, math.pi], "{2pi, -pi}").correct
+
+    def test_partial_credit(self):
+        v = grade_answer("set", [1.0, 2.0], "{1, 3}")
+        assert not v.correct and v.score == 0 and "1 of yours is not right" in v.message
+        assert grade_answer("set", [1.0, 2.0, 3.0], "{1, 2}").score == pytest.approx(2 / 3)
+
+    def test_vector_set(self):
+        sols = [[0.5, 1.0], [1.2, -1.0]]
+        assert grade_answer("vector_set", sols, "{[1.2, -1], [0.5, 1]}").correct
+        assert grade_answer("vector_set", sols, "[0.5 1; 1.2 -1]").correct
+        v = grade_answer("vector_set", sols, "{[0.5, 1]}")
+        assert v.score == 0.5 and "1 of the 2 expected solutions is missing" in v.message
+        assert grade_answer("vector_set", [[0.0, 3.0]], "{[2pi, 3]}", period=2 * math.pi).correct
+        assert "2 entries" in grade_answer("vector_set", sols, "{[1, 2, 3]}").message
+
+
+class TestSubspace:
+    def test_any_basis(self):
+        basis = [[1, 0, 0], [0, 1, 0]]
+        assert grade_answer("subspace", basis, "{[1, 1, 0], [1, -1, 0]}").correct
+        assert grade_answer("subspace", basis, "[[2, 0, 0], [0, 3, 0]]").correct
+
+    def test_failures(self):
+        basis = [[1, 0, 0], [0, 1, 0]]
+        assert "dimension 1" in grade_answer("subspace", basis, "[1, 0, 0]").message
+        assert "not the expected one" in grade_answer("subspace", basis, "{[1, 0, 0], [0, 0, 1]}").message
+        v = grade_answer("subspace", basis, "{[1, 0, 0], [0, 1, 0], [1, 1, 0]}")
+        assert v.score == 0.5 and "not independent" in v.message
+
+    def test_zero_subspace(self):
+        for text in ["{}", "[]", "0"]:
+            assert grade_answer("subspace", [], text).correct
+        assert not grade_answer("subspace", [], "[1, 0]").correct
+
+
+class TestChoiceBoolean:
+    def test_boolean(self):
+        for t in ["yes", "Yes", "TRUE", "y", "1"]:
+            assert grade_answer("boolean", True, t).correct
+        assert not grade_answer("boolean", True, "no").correct
+        assert not grade_answer("boolean", True, "maybe").readable
+
+    def test_choice(self):
+        opts = ["the motor side", "the link side"]
+        for t in ["b", "B", "(b)", "b)", "the link side", "The Link  Side"]:
+            assert grade_answer("choice", "b", t, choices=opts).correct, t
+        assert not grade_answer("choice", "b", "a", choices=opts).correct
+        assert not grade_answer("choice", "b", "c", choices=opts).readable
