@@ -122,6 +122,20 @@ def _seed(expected, names) -> int:
     return int.from_bytes(hashlib.sha256(repr((str(expected), tuple(names))).encode()).digest()[:8], "big")
 
 
+@lru_cache(maxsize=4096)
+def _prepared_cached(expected, names: tuple[str, ...]) -> tuple[_Compiled, int]:
+    return expected_function(expected, names), _seed(expected, names)
+
+
+def prepared(expected, names: tuple[str, ...]) -> tuple[_Compiled, int]:
+    """The compiled expected answer and the seed of its sample points, built once per
+    expected answer (printing a sympy expression for the seed costs more than grading)."""
+    try:
+        return _prepared_cached(expected, names)
+    except TypeError:  # unhashable (a list, a mutable Matrix): build it each time
+        return expected_function(expected, names), _seed(expected, names)
+
+
 def compare(node: Node, expected, domains: Domains, *, rtol: float = 1e-6, atol: float = 1e-10, points: int = 12,
             mode: str = "equal", max_seconds: float = 0.5) -> Comparison:
     """Compare a student's tree with the expected answer at random points.
@@ -135,8 +149,8 @@ def compare(node: Node, expected, domains: Domains, *, rtol: float = 1e-6, atol:
 
 def _compare(node, expected, domains, rtol, atol, points, mode, max_seconds) -> Comparison:
     names = tuple(domains)
-    want = expected_function(expected, names)
-    rng = np.random.default_rng(_seed(expected, names))
+    want, seed = prepared(expected, names)
+    rng = np.random.default_rng(seed)
     lo = np.array([domains[n][0] for n in names])
     hi = np.array([domains[n][1] for n in names])
     got_a, got_b, envs = [], [], []

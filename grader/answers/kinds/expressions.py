@@ -105,9 +105,11 @@ def grade_symbolic_matrix(expected, text: object, *, variables=None, rtol: float
     if got != (rows, cols):
         return Verdict(False, 0.0, f"Your matrix is {got[0]}x{got[1]}; a {rows}x{cols} matrix is expected "
                        "(rows x columns).", expr.reading)
+    # tuples, so that the compiled expected matrix is cached per variant
+    target = (tuple(tuple(r) for r in exp) if shape.kind == "matrix"
+              else tuple(e[0] for e in exp) if cols == 1 else tuple(exp[0]))
     try:
-        cmp = compare(expr.node, exp if shape.kind == "matrix" else [e[0] for e in exp] if cols == 1 else exp[0],
-                      domains, rtol=rtol, atol=atol, points=points, max_seconds=limits.max_seconds)
+        cmp = compare(expr.node, target, domains, rtol=rtol, atol=atol, points=points, max_seconds=limits.max_seconds)
     except AnswerError as exc:
         return unreadable(exc)
     ok = np.asarray(cmp.equal, dtype=bool).reshape(rows, cols)
