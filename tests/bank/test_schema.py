@@ -50,6 +50,10 @@ BROKEN = [
     ("    answer: res_motor", "    answer: res_motr", 16, "parts.a.answer", "has no answer 'res_motr'"),
     ("    points: 2", "    points: 0", 19, "parts.a.points", "positive points"),
     ("    rtol: 0.01", "    rtl: 0.01", 20, "parts.a.rtl", "did you mean 'rtol'"),
+    ("    rtol: 0.01", "    rtol: -1", 20, "parts.a.rtol", "tolerance >= 0"),
+    ("    rtol: 0.01", "    period: 0", 20, "parts.a.period", "positive period"),
+    ("    rtol: 0.01", "    period: 2 pie", 20, "parts.a.period", "constant like 2*pi"),
+    ("    kind: number", "    kind: expression", 14, "parts.a", "the field 'variables' is missing"),
     ("    unit: rad", "    unit: rad\n    unit: deg", 19, "parts.a.unit", "appears twice"),
     ("id: demo-encoder", "id: Demo Encoder", 1, "id", "lower-case letters"),
     ("title: Demo", "titel: Demo", 2, "titel", "did you mean 'title'"),
@@ -67,6 +71,11 @@ def test_errors_name_file_line_field(old, new, line, field, words):
     assert err.line == line, str(err)
     assert words in err.message
     assert str(err).startswith(f"bank/demo.yaml:{line}: {field}: ")
+
+
+def test_options_in_answer_syntax():
+    t = parse_template(GOOD.replace("    rtol: 0.01", "    period: 2*pi\n    sigfigs: 3"), "x.yaml")
+    assert t.parts[0].options == {"period": 2 * 3.141592653589793, "sigfigs": 3}
 
 
 def test_missing_field():
