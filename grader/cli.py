@@ -176,7 +176,7 @@ def _solve(template_id, sets, seed, bank_path, json_):
     print(q.statement + "\n")
     table(["parameter", "value"], [(k, v) for k, v in q.params.items()])
     print()
-    table(["part", "answer", "question"], [(p.label, expected_plain(p.kind, p.expected, p.unit), p.prompt)
+    table(["part", "answer", "question"], [(p.label, expected_plain(p.kind, p.expected, p.unit, p.options), p.prompt)
                                            for p in q.parts], title="Answers")
     print("\nWorked solution")
     for i, s in enumerate(q.steps, 1):

@@ -20,7 +20,11 @@ from typing import Any
 
 __all__ = ["MODULES", "Solution", "SolverSpec", "Step", "get_solver", "solver", "solvers"]
 
-MODULES = ("motors", "transmissions", "encoders")
+MODULES = (
+    "motors", "transmissions", "encoders",  # sections 1-2
+    "rotations", "kinematics", "jacobians", "ik", "statics",  # sections 3-8, 13.2
+    "trajectories", "cartesian", "control", "scaling",  # sections 9-12
+)
 """The modules of :mod:`grader.exercises` that hold solvers (a template names one)."""
 
 
@@ -93,7 +97,12 @@ def get_solver(name: str) -> SolverSpec:
     """
     module = name.partition(".")[0] if isinstance(name, str) else ""
     if module in MODULES:
-        importlib.import_module(f"{__package__}.{module}")
+        try:
+            importlib.import_module(f"{__package__}.{module}")
+        except ModuleNotFoundError as exc:
+            if exc.name != f"{__package__}.{module}":
+                raise
+    
     if name not in _REGISTRY:
         known = sorted(n for n in _REGISTRY if n.startswith(module + ".")) if module in MODULES else []
         hint = f"; {module} has {', '.join(known)}" if known else f"; solver modules are {', '.join(MODULES)}"
@@ -104,5 +113,9 @@ def get_solver(name: str) -> SolverSpec:
 def solvers() -> dict[str, SolverSpec]:
     """Every registered solver (imports all solver modules)."""
     for module in MODULES:
-        importlib.import_module(f"{__package__}.{module}")
+        try:
+            importlib.import_module(f"{__package__}.{module}")
+        except ModuleNotFoundError as exc:  # a module not written yet
+            if exc.name != f"{__package__}.{module}":
+                raise
     return dict(sorted(_REGISTRY.items()))

@@ -46,3 +46,43 @@ def latex_number(x: float, sig: int = 4) -> str:
         return plain_number(x, sig)
     mantissa = mantissa.rstrip("0").rstrip(".")
     return f"{mantissa} \\times 10^{{{exponent}}}"
+
+
+def _latex_entry(x, sig: int) -> str:
+    if isinstance(x, (int, float)) or hasattr(x, "dtype"):
+        return latex_number(float(x), sig) if not float(x).is_integer() else str(int(float(x)))
+    import sympy as sp
+
+    return sp.latex(x)
+
+
+def latex_matrix(rows, sig: int = 4) -> str:
+    """A matrix (numbers or sympy expressions) as a LaTeX ``bmatrix``.
+
+    >>> print(latex_matrix([[1, 0.5], [0, 2]]))
+    \\begin{bmatrix} 1 & 0.5 \\\\ 0 & 2 \\end{bmatrix}
+    """
+    if hasattr(rows, "tolist"):
+        rows = rows.tolist()
+    if rows and not isinstance(rows[0], (list, tuple)):
+        rows = [[r] for r in rows]
+    body = r" \\ ".join(" & ".join(_latex_entry(x, sig) for x in row) for row in rows)
+    return rf"\begin{{bmatrix}} {body} \end{{bmatrix}}"
+
+
+def latex_vector(values, sig: int = 4) -> str:
+    """A column vector as a LaTeX ``bmatrix``.
+
+    >>> print(latex_vector([1, -2.5]))
+    \\begin{bmatrix} 1 \\\\ -2.5 \\end{bmatrix}
+    """
+    return latex_matrix([[v] for v in (values.tolist() if hasattr(values, "tolist") else values)], sig)
+
+
+def latex_expr(expr) -> str:
+    """A sympy expression (or number) in LaTeX."""
+    if isinstance(expr, (int, float)):
+        return latex_number(expr)
+    import sympy as sp
+
+    return sp.latex(expr)

@@ -26,7 +26,7 @@ def _environment() -> jinja2.Environment:
         keep_trailing_newline=True,
     )
     env.filters["points"] = points
-    env.filters["expected"] = lambda part: expected_markdown(part.kind, part.expected, part.unit)
+    env.filters["expected"] = lambda part: expected_markdown(part.kind, part.expected, part.unit, part.options)
     return env
 
 
