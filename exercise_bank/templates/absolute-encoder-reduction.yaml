@@ -21,12 +21,23 @@ parts:
     kind: number
     unit: rad
     points: 2
+    mistakes:
+      - answer: res_motor_2n_minus_1
+        feedback: >-
+          You divided by 2^N - 1: an N-bit absolute encoder distinguishes 2^N positions per turn.
   b:
     prompt: The angular resolution of the link.
     answer: res_link_deg
     kind: number
     unit: deg
     points: 2
+    mistakes:
+      - answer: res_motor_deg
+        feedback: >-
+          This is the motor-side resolution: the encoder is on the motor, so divide by the reduction ratio for the link.
+      - answer: res_link_times_eta_deg
+        feedback: >-
+          You multiplied by the reduction ratio: the link turns eta times slower than the motor, so its resolution is eta times finer.
   c:
     prompt: The Cartesian resolution at the tip of the link.
     answer: res_tip_mm
@@ -40,3 +51,7 @@ parts:
     answer: bits_on_link
     kind: integer
     points: 2
+    mistakes:
+      - answer: bits_on_link_floor
+        feedback: >-
+          Bits are rounded up, never down: with one bit fewer the link resolution is not met.

@@ -30,6 +30,13 @@ parts:
     kind: number
     unit: rpm
     points: 2
+    mistakes:
+      - answer: speed_rad_s
+        feedback: >-
+          This is the speed in rad/s; the part asks for rpm (multiply by 60 / 2 pi).
+      - answer: speed_no_drop_rpm
+        feedback: >-
+          This is the no-load speed: under load the current through R lowers the speed, w = (V - R i) / k.
   c:
     prompt: The back electromotive force.
     answer: back_emf

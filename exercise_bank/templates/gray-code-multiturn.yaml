@@ -25,6 +25,10 @@ parts:
     answer: binary_value
     kind: integer
     points: 2
+    mistakes:
+      - answer: gray_as_binary
+        feedback: >-
+          This reads the Gray word as a plain binary number: convert Gray to binary first (b_MSB = g_MSB, b_i = b_(i+1) XOR g_i).
   b:
     prompt: The number of complete motor turns.
     answer: turns
@@ -42,3 +46,7 @@ parts:
     kind: number
     unit: deg
     points: 2
+    mistakes:
+      - answer: motor_angle_deg
+        feedback: >-
+          This is the motor angle: divide by the reduction ratio for the link.

@@ -22,11 +22,19 @@ parts:
     answer: eta_hd
     kind: number
     points: 2
+    mistakes:
+      - answer: eta_hd_cs_over_2
+        feedback: >-
+          N_CS / 2 uses the circular spline teeth: the flexspline has N_CS - 2 teeth, and the ratio is N_FS / 2.
   b:
     prompt: The reduction ratio of the whole transmission.
     answer: eta_total
     kind: number
     points: 1
+    mistakes:
+      - answer: eta_total_gear_inverted
+        feedback: >-
+          The gear ratio is r2 / r1 (driven over driving radius), not r1 / r2.
   c:
     prompt: "The motor speed when the link turns at ${{ w_link_deg }}^\\circ/\\mathrm{s}$."
     answer: motor_rpm

@@ -26,6 +26,13 @@ parts:
     answer: pulses
     kind: integer
     points: 3
+    mistakes:
+      - answer: pulses_x1
+        feedback: >-
+          This ignores the x4 quadrature counting: each pulse gives four counts.
+      - answer: pulses_no_eta
+        feedback: >-
+          This ignores the reduction: the encoder is on the motor, which turns eta times more than the link.
   c:
     prompt: The Cartesian resolution at the tip actually obtained with that encoder.
     answer: tip_actual_mm

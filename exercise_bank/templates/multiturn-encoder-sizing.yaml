@@ -20,16 +20,28 @@ parts:
     answer: single_bits
     kind: integer
     points: 2
+    mistakes:
+      - answer: single_bits_no_eta
+        feedback: >-
+          This sizes an encoder on the link: on the motor, the reduction already makes the link resolution eta times finer.
   b:
     prompt: The number of motor turns the encoder must count over the link range.
     answer: turns
     kind: integer
     points: 2
+    mistakes:
+      - answer: turns_no_eta
+        feedback: >-
+          These are link turns: the encoder is on the motor, which turns eta times more.
   c:
     prompt: The number of bits of the turn counter.
     answer: turn_bits
     kind: integer
     points: 2
+    mistakes:
+      - answer: turn_bits_floor
+        feedback: >-
+          The turn counter needs ceil(log2 N_r) bits: rounding down cannot count every turn.
   d:
     prompt: The total number of bits of the encoder.
     answer: total_bits

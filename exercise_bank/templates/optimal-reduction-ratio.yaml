@@ -28,6 +28,10 @@ parts:
     kind: number
     unit: rad/s^2
     points: 2
+    mistakes:
+      - answer: acc_opt_no_factor_2
+        feedback: >-
+          At the optimal ratio the torque is split equally between motor and link inertia: the acceleration is tau / (2 sqrt(J_m J_l)).
   c:
     prompt: >-
       With a ratio $\eta = {{ eta }}$ instead, the motor torque that gives the link
@@ -36,6 +40,10 @@ parts:
     kind: number
     unit: N m
     points: 2
+    mistakes:
+      - answer: tau_needed_link_only
+        feedback: >-
+          This leaves out the torque that accelerates the rotor itself, J_m eta times the link acceleration.
   d:
     prompt: With $\eta = {{ eta }}$, the largest link acceleration.
     answer: acc_max_eta

@@ -34,6 +34,10 @@ parts:
     kind: number
     unit: kg m^2
     points: 3
+    mistakes:
+      - answer: J_eq_last_ratio_only
+        feedback: >-
+          The link inertia is reflected through both stages: divide by (eta1 eta2)^2, not by eta2^2.
   c:
     prompt: The motor acceleration.
     answer: motor_acc

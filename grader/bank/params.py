@@ -7,6 +7,15 @@ Forms accepted in YAML (``docs/authoring.md``)::
     L:     {real: [0.3, 1.2], step: 0.05} # uniform on the grid low, low+step, ..., <= high
     J_m:   {real: [1.0e-5, 9.0e-5], round: 6}   # uniform, rounded to 6 decimals
     k:     {value: 0.05}                  # fixed (a bare scalar means the same)
+    L:     {derived: "l1 + l2", round: 3} # computed from the parameters before it
+
+and, at the template level, constraints that a draw must meet (drawn again until it
+does, a bounded number of times)::
+
+    constraints: ["l1 > l2", "L >= v_max^2 / a_max"]
+
+Derived values and constraints are written in answer syntax and evaluated by the
+project's own parser (:mod:`grader.answers`): nothing in a template is run as code.
 """
 
 from __future__ import annotations
@@ -19,7 +28,12 @@ from .rng import Stream
 
 __all__ = ["ParamSpec", "sample_params"]
 
-PARAM_FORMS = ("integer", "real", "choice", "value")
+PARAM_FORMS = ("integer", "real", "choice", "value", "derived")
+MAX_DRAWS = 1000
+
+
+class ConstraintError(ValueError):
+    """No draw met the template's constraints in :data:`MAX_DRAWS` tries."""
 
 
 @dataclass(frozen=True)
@@ -32,10 +46,15 @@ class ParamSpec:
     round: int | None = None
     choices: tuple[Any, ...] = ()
     value: Any = None
+    formula: Any = None
+    """for ``derived``: the parsed expression"""
 
-    def sample(self, stream: Stream) -> Any:
+    def sample(self, stream: Stream, env: dict[str, Any] | None = None) -> Any:
         if self.form == "value":
             return self.value
+        if self.form == "derived":
+            x = evaluate_formula(self.formula, env or {})
+            return round(x, self.round) if self.round is not None else x
         if self.form == "choice":
             return stream.choice(self.choices)
         if self.form == "integer":
@@ -55,6 +74,8 @@ class ParamSpec:
         """One line for listings, e.g. ``integer 10..16`` or ``choice 50, 80``."""
         if self.form == "value":
             return f"fixed {self.value}"
+        if self.form == "derived":
+            return f"= {self.formula.reading}"
         if self.form == "choice":
             return "choice " + ", ".join(str(c) for c in self.choices)
         step = f" step {self.step:g}" if self.step else ""
@@ -87,12 +108,61 @@ def _clean(x: float) -> float:
     return float(f"{x:.12g}")
 
 
-def sample_params(specs: tuple[ParamSpec, ...], stream: Stream, fixed: dict[str, Any] | None = None) -> dict[str, Any]:
+def numeric_env(values: dict[str, Any]) -> dict[str, float]:
+    """The parameters that are numbers, as floats (the variables of formulas)."""
+    return {k: float(v) for k, v in values.items() if isinstance(v, (int, float)) and not isinstance(v, bool)}
+
+
+def evaluate_formula(expr, env: dict[str, Any]) -> float:
+    """The value of a parsed formula with the parameters bound."""
+    from grader.answers import AnswerError
+    from grader.answers.evaluate import Undefined
+
+    try:
+        return float(expr.evaluate(numeric_env(env)))
+    except (AnswerError, Undefined) as exc:
+        raise ValueError(f"the formula {expr.text!r} has no value for {numeric_env(env)}: {exc}") from None
+
+
+@dataclass(frozen=True)
+class Constraint:
+    """``left OP right`` with OP one of ``<= >= < > !=``, both sides formulas."""
+
+    text: str
+    left: Any
+    op: str
+    right: Any
+
+    def holds(self, env: dict[str, Any]) -> bool:
+        a, b = evaluate_formula(self.left, env), evaluate_formula(self.right, env)
+        return {"<=": a <= b, ">=": a >= b, "<": a < b, ">": a > b, "!=": a != b}[self.op]
+
+
+def _draw(specs, stream: Stream, fixed: dict[str, Any]) -> dict[str, Any]:
+    values: dict[str, Any] = {}
+    for s in specs:
+        drawn = s.sample(stream, values)  # drawn even when fixed: the others stay as they were
+        values[s.name] = fixed.get(s.name, drawn)
+    return values
+
+
+def sample_params(specs: tuple[ParamSpec, ...], stream: Stream, fixed: dict[str, Any] | None = None,
+                  constraints: tuple[Constraint, ...] = ()) -> dict[str, Any]:
     """Draw every parameter in order; values in ``fixed`` replace the drawn ones.
 
     Every parameter is drawn even when fixed, so fixing one leaves the others as
-    they were for the same seed.
+    they were for the same seed. Draws that break a constraint are thrown away and
+    drawn again, at most :data:`MAX_DRAWS` times.
     """
     fixed = fixed or {}
-    drawn = {s.name: s.sample(stream) for s in specs}
-    return {name: fixed.get(name, value) for name, value in drawn.items()}
+    failures = dict.fromkeys((c.text for c in constraints), 0)
+    for _ in range(MAX_DRAWS):
+        values = _draw(specs, stream, fixed)
+        broken = [c for c in constraints if not c.holds(values)]
+        if not broken:
+            return values
+        for c in broken:
+            failures[c.text] += 1
+    worst = max(failures, key=failures.get)
+    raise ConstraintError(f"no draw met the constraints in {MAX_DRAWS} tries ('{worst}' failed "
+                          f"{failures[worst]} times); widen the parameter ranges or relax the constraint")

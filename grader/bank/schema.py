@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from .params import PARAM_FORMS, ParamSpec
+from .params import PARAM_FORMS, Constraint, ParamSpec
 from .yamlsafe import Located, SchemaError, load_yaml
 
 __all__ = ["Exam", "ExamQuestion", "PartSpec", "Template", "TOPICS", "parse_exam", "parse_template"]
@@ -127,6 +127,14 @@ REQUIRED_OPTIONS = {"expression": {"variables"}, "symbolic_matrix": {"variables"
 
 
 @dataclass(frozen=True)
+class Mistake:
+    """A predicted wrong answer: a solver output, and what to tell a student who gives it."""
+
+    answer: str
+    feedback: str
+
+
+@dataclass(frozen=True)
 class PartSpec:
     key: str
     prompt: str
@@ -136,6 +144,7 @@ class PartSpec:
     points: float
     unit: str = ""
     options: dict[str, Any] = field(default_factory=dict)
+    mistakes: tuple[Mistake, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -151,6 +160,7 @@ class Template:
     parts: tuple[PartSpec, ...]
     tags: tuple[str, ...] = ()
     source: Path | None = None
+    constraints: tuple[Constraint, ...] = ()
 
     @property
     def points(self) -> float:
@@ -204,7 +214,44 @@ def _mapping(doc: Located, where: str, value: Any) -> dict:
     return _get(doc, where, value, dict, "a mapping of fields")
 
 
-def _param(doc: Located, name: str, raw: Any) -> ParamSpec:
+def _formula(doc: Located, where: str, text: Any, numeric: set[str]):
+    """A formula in answer syntax over the numeric parameters defined so far."""
+    from grader.answers import AnswerError, parse
+
+    if not isinstance(text, str):
+        text = str(text)
+    try:
+        expr = parse(text, sorted(numeric))
+    except AnswerError as exc:
+        hint = f"; it may use {', '.join(sorted(numeric))}" if numeric else ""
+        raise doc.error(where, f"the formula {text!r} cannot be read: {exc}{hint} (numeric parameters defined "
+                        "above it)") from None
+    if expr.shape.kind != "scalar":
+        raise doc.error(where, f"the formula {text!r} must give a number")
+    return expr
+
+
+def _is_numeric(spec: ParamSpec) -> bool:
+    if spec.form in ("integer", "real", "derived"):
+        return True
+    values = spec.choices if spec.form == "choice" else (spec.value,)
+    return all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in values)
+
+
+_COMPARISON = re.compile(r"^(.*?)(<=|>=|!=|<|>)(.*)$")
+
+
+def _constraint(doc: Located, where: str, text: Any, numeric: set[str]) -> Constraint:
+    m = _COMPARISON.match(text) if isinstance(text, str) else None
+    if not m or any(op in m.group(3) for op in ("<", ">", "!=")):
+        raise doc.error(where, f"a constraint compares two formulas with one of <= >= < > !=, got {text!r}")
+    left = _formula(doc, where, m.group(1).strip(), numeric)
+    right = _formula(doc, where, m.group(3).strip(), numeric)
+    return Constraint(text, left, m.group(2), right)
+
+
+def _param(doc: Located, name: str, raw: Any, numeric: set[str] | None = None) -> ParamSpec:
+    numeric = numeric or set()
     where = f"params.{name}"
     if not _PARAM_NAME.match(name):
         raise doc.error(where, "parameter names are letters, digits and _, starting with a letter")
@@ -214,10 +261,16 @@ def _param(doc: Located, name: str, raw: Any) -> ParamSpec:
     if len(forms) != 1:
         raise doc.error(where, f"give exactly one of {', '.join(PARAM_FORMS)}, as in {{integer: [10, 16]}}")
     form = forms[0]
-    extra = {"integer": {"step"}, "real": {"step", "round"}, "choice": set(), "value": set()}[form]
+    extra = {"integer": {"step"}, "real": {"step", "round"}, "choice": set(), "value": set(), "derived": {"round"}}[form]
     _keys(doc, where, raw, {form}, extra)
     if form == "value":
         return ParamSpec(name, form, value=raw["value"])
+    if form == "derived":
+        formula = _formula(doc, f"{where}.derived", raw["derived"], numeric)
+        rnd = raw.get("round")
+        if rnd is not None and (isinstance(rnd, bool) or not isinstance(rnd, int) or not 0 <= rnd <= 12):
+            raise doc.error(f"{where}.round", f"expected 0 to 12 decimals, got {rnd!r}")
+        return ParamSpec(name, form, round=rnd, formula=formula)
     if form == "choice":
         choices = _get(doc, f"{where}.choice", raw["choice"], list, "a list of values")
         if not choices:
@@ -256,7 +309,7 @@ def _part(doc: Located, key: str, raw: Any, kinds: set[str]) -> PartSpec:
         raise doc.error(f"{where}.kind", f"unknown answer kind {kind!r}; {hint}use one of {', '.join(sorted(kinds))}")
     option_names = set(KIND_OPTIONS.get(kind, {}))
     required = REQUIRED_OPTIONS.get(kind, set())
-    _keys(doc, where, raw, {"prompt", "answer", "kind", "points"} | required, {"unit"} | option_names)
+    _keys(doc, where, raw, {"prompt", "answer", "kind", "points"} | required, {"unit", "mistakes"} | option_names)
     prompt = _get(doc, f"{where}.prompt", raw["prompt"], str, "text")
     answer = _get(doc, f"{where}.answer", raw["answer"], str, "the name of a solver output")
     points = _get(doc, f"{where}.points", raw["points"], (int, float), "a number of points")
@@ -269,7 +322,14 @@ def _part(doc: Located, key: str, raw: Any, kinds: set[str]) -> PartSpec:
             options[name] = KIND_OPTIONS[kind][name](raw[name])
         except ValueError as exc:
             raise doc.error(f"{where}.{name}", str(exc)) from None
-    return PartSpec(key, prompt, answer, kind, points, unit, options)
+    mistakes = []
+    for i, m in enumerate(_get(doc, f"{where}.mistakes", raw.get("mistakes", []), list, "a list of mistakes")):
+        mw = f"{where}.mistakes.{i}"
+        m = _mapping(doc, mw, m)
+        _keys(doc, mw, m, {"answer", "feedback"}, set())
+        mistakes.append(Mistake(_get(doc, f"{mw}.answer", m["answer"], str, "the name of a solver output"),
+                                _get(doc, f"{mw}.feedback", m["feedback"], str, "text for the student")))
+    return PartSpec(key, prompt, answer, kind, points, unit, options, tuple(mistakes))
 
 
 def parse_template(text: str, path: str | Path | None = None, kinds: set[str] | None = None) -> Template:
@@ -284,7 +344,7 @@ def parse_template(text: str, path: str | Path | None = None, kinds: set[str] | 
     doc = load_yaml(text, path)
     data = _mapping(doc, "", doc.data)
     _keys(doc, "", data, {"id", "title", "topic", "section", "difficulty", "solver", "statement", "parts"},
-          {"params", "tags"})
+          {"params", "tags", "constraints"})
     tid = _get(doc, "id", data["id"], str, "an id")
     if not _ID.match(tid):
         raise doc.error("id", f"ids are lower-case letters, digits and dashes (2-64 characters), got {tid!r}")
@@ -301,7 +361,16 @@ def parse_template(text: str, path: str | Path | None = None, kinds: set[str] | 
     statement = _get(doc, "statement", data["statement"], str, "text (Markdown with $...$ math)")
     tags = tuple(str(t) for t in _get(doc, "tags", data.get("tags", []), list, "a list of tags"))
     raw_params = _mapping(doc, "params", data.get("params", {}))
-    params = tuple(_param(doc, name, raw) for name, raw in raw_params.items())
+    params_list: list[ParamSpec] = []
+    numeric: set[str] = set()
+    for name, raw in raw_params.items():
+        spec = _param(doc, name, raw, numeric)
+        params_list.append(spec)
+        if _is_numeric(spec):
+            numeric.add(name)
+    params = tuple(params_list)
+    raw_constraints = _get(doc, "constraints", data.get("constraints", []), list, "a list of constraints")
+    constraints = tuple(_constraint(doc, f"constraints.{i}", c, numeric) for i, c in enumerate(raw_constraints))
     raw_parts = _mapping(doc, "parts", data["parts"])
     if not raw_parts:
         raise doc.error("parts", "a template needs at least one part")
@@ -320,9 +389,13 @@ def parse_template(text: str, path: str | Path | None = None, kinds: set[str] | 
         if part.answer not in spec.outputs:
             raise doc.error(f"parts.{part.key}.answer",
                             f"the solver {solver_name} has no answer '{part.answer}'; it gives {', '.join(spec.outputs)}")
+        for i, m in enumerate(part.mistakes):
+            if m.answer not in spec.outputs:
+                raise doc.error(f"parts.{part.key}.mistakes.{i}.answer",
+                                f"the solver {solver_name} has no output '{m.answer}'; it gives {', '.join(spec.outputs)}")
     _check_statement(doc, statement)
     return Template(tid, title, topic, section, difficulty, solver_name, params, statement, parts, tags,
-                    Path(path) if path else None)
+                    Path(path) if path else None, constraints)
 
 
 def _check_statement(doc: Located, statement: str) -> None:

@@ -32,6 +32,8 @@ class Part:
     points: float
     unit: str = ""
     options: dict[str, Any] | None = None
+    mistakes: tuple[tuple[Any, str], ...] = ()
+    """predicted wrong answers of this variant, with the feedback for each"""
 
 
 @dataclass(frozen=True)
@@ -76,7 +78,7 @@ class Variant:
 def build_question(template: Template, stream: Stream, number: int = 1, points: float | None = None,
                    fixed: dict[str, Any] | None = None) -> Question:
     """Draw, solve and render one question from ``stream``."""
-    params = sample_params(template.params, stream, fixed)
+    params = sample_params(template.params, stream, fixed, template.constraints)
     solution = get_solver(template.solver)(params)
     context = {**params, **solution.values}
     scale = 1.0 if points is None else points / template.points
@@ -85,6 +87,7 @@ def build_question(template: Template, stream: Stream, number: int = 1, points: 
             key=f"{number}.{spec.key}", label=spec.key, prompt=render_statement(spec.prompt, context),
             kind=spec.kind, expected=solution.answers[spec.answer], points=round(spec.points * scale, 4),
             unit=spec.unit, options=dict(spec.options),
+            mistakes=tuple((solution.answers[m.answer], m.feedback) for m in spec.mistakes),
         )
         for spec in template.parts
     )

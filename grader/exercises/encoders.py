@@ -15,7 +15,8 @@ DEG = 180.0 / math.pi
 @solver(
     "encoders.absolute_through_reduction",
     inputs=("bits", "eta", "L"),
-    outputs=("res_motor", "res_link_deg", "res_tip_mm", "bits_on_link"),
+    outputs=("res_motor", "res_link_deg", "res_tip_mm", "bits_on_link",
+             "res_motor_2n_minus_1", "res_motor_deg", "res_link_times_eta_deg", "bits_on_link_floor"),
 )
 def absolute_through_reduction(p):
     """Absolute encoder on the motor: resolution on the motor, the link, the link tip,
@@ -37,14 +38,17 @@ def absolute_through_reduction(p):
              rf"= \lceil {n(math.log2(2 * math.pi / res_l))} \rceil = {on_link}",
              note="Rounded up, never down: fewer bits would not meet the resolution."),
     ]
-    answers = {"res_motor": res_m, "res_link_deg": res_l * DEG, "res_tip_mm": tip * 1e3, "bits_on_link": on_link}
+    answers = {"res_motor": res_m, "res_link_deg": res_l * DEG, "res_tip_mm": tip * 1e3, "bits_on_link": on_link,
+               # predicted mistakes
+               "res_motor_2n_minus_1": 2 * math.pi / (2**N - 1), "res_motor_deg": res_m * DEG,
+               "res_link_times_eta_deg": res_m * eta * DEG, "bits_on_link_floor": on_link - 1}
     return Solution(answers, steps)
 
 
 @solver(
     "encoders.incremental_sizing",
     inputs=("eta", "L", "dx_mm"),
-    outputs=("res_link_req", "pulses", "tip_actual_mm", "counts"),
+    outputs=("res_link_req", "pulses", "tip_actual_mm", "counts", "pulses_x1", "pulses_no_eta"),
 )
 def incremental_sizing(p):
     """Incremental encoder (x4 quadrature) on the motor, sized for a Cartesian tip resolution."""
@@ -63,13 +67,17 @@ def incremental_sizing(p):
              rf"= {n(L)} \cdot \frac{{2\pi}}{{4 \cdot {pulses} \cdot {n(eta)}}} = {n(actual * 1e3)}\ \mathrm{{mm}}"),
         Step("Counts per motor turn", r"4 N_p", rf"= {counts}"),
     ]
-    return Solution({"res_link_req": req, "pulses": pulses, "tip_actual_mm": actual * 1e3, "counts": counts}, steps)
+    answers = {"res_link_req": req, "pulses": pulses, "tip_actual_mm": actual * 1e3, "counts": counts,
+               "pulses_x1": enc.pulses_for_resolution(req, eta=eta, counting=1),
+               "pulses_no_eta": enc.pulses_for_resolution(req, counting=4)}
+    return Solution(answers, steps)
 
 
 @solver(
     "encoders.multiturn_sizing",
     inputs=("eta", "range_deg", "res_link_deg"),
-    outputs=("single_bits", "turns", "turn_bits", "total_bits"),
+    outputs=("single_bits", "turns", "turn_bits", "total_bits", "single_bits_no_eta", "turns_no_eta",
+             "turn_bits_floor"),
 )
 def multiturn_sizing(p):
     """Multi-turn absolute encoder on the motor: single-turn bits, turns, turn bits, total."""
@@ -87,13 +95,16 @@ def multiturn_sizing(p):
              rf"= \lceil \log_2 {turns} \rceil = {nt}"),
         Step("Total bits", r"N = N_s + N_t", rf"= {ns} + {nt} = {ns + nt}"),
     ]
-    return Solution({"single_bits": ns, "turns": turns, "turn_bits": nt, "total_bits": ns + nt}, steps)
+    answers = {"single_bits": ns, "turns": turns, "turn_bits": nt, "total_bits": ns + nt,
+               "single_bits_no_eta": enc.bits_for_resolution(res), "turns_no_eta": enc.motor_turns(1, rng),
+               "turn_bits_floor": int(math.floor(math.log2(turns))) if turns > 1 else -1}
+    return Solution(answers, steps)
 
 
 @solver(
     "encoders.gray_reading",
     inputs=("single_bits", "turn_bits", "turns", "position", "eta"),
-    outputs=("binary_value", "turns", "motor_angle", "link_angle_deg"),
+    outputs=("binary_value", "turns", "motor_angle", "link_angle_deg", "gray_as_binary", "motor_angle_deg"),
 )
 def gray_reading(p):
     """Read a Gray-coded multi-turn word as motor and link angles (erratum 10)."""
@@ -118,6 +129,7 @@ def gray_reading(p):
              rf"= {n(angle)} / {n(eta)} = {n(angle / eta)}\ \mathrm{{rad}} = {n(link_deg)}^\circ"),
     ]
     return Solution(
-        {"binary_value": value, "turns": turns, "motor_angle": angle, "link_angle_deg": link_deg},
+        {"binary_value": value, "turns": turns, "motor_angle": angle, "link_angle_deg": link_deg,
+         "gray_as_binary": int(word, 2), "motor_angle_deg": angle * DEG},
         steps, values={"word": word},
     )

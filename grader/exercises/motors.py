@@ -15,7 +15,7 @@ RPM = 60.0 / (2.0 * math.pi)
 @solver(
     "motors.steady_state",
     inputs=("V", "R", "k", "tau_load"),
-    outputs=("current", "speed_rpm", "back_emf", "no_load_rpm"),
+    outputs=("current", "speed_rpm", "back_emf", "no_load_rpm", "speed_rad_s", "speed_no_drop_rpm"),
 )
 def steady_state(p):
     """Steady state of a DC motor with k_t = k_v = k under a constant load torque."""
@@ -30,5 +30,6 @@ def steady_state(p):
         Step("Back emf", r"v_{emf} = k_v\,\omega", rf"= {n(k)} \cdot {n(s.speed)} = {n(s.back_emf)}\ \mathrm{{V}}"),
         Step("No-load speed", r"\omega_0 = V / k_v", rf"= {n(V)} / {n(k)} = {n(w0)}\ \mathrm{{rad/s}} = {n(w0 * RPM)}\ \mathrm{{rpm}}"),
     ]
-    return Solution({"current": s.current, "speed_rpm": s.speed * RPM, "back_emf": s.back_emf, "no_load_rpm": w0 * RPM},
-                    steps)
+    answers = {"current": s.current, "speed_rpm": s.speed * RPM, "back_emf": s.back_emf, "no_load_rpm": w0 * RPM,
+               "speed_rad_s": s.speed, "speed_no_drop_rpm": w0 * RPM}
+    return Solution(answers, steps)

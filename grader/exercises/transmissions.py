@@ -15,7 +15,7 @@ RPM = 60.0 / (2.0 * math.pi)  # rad/s -> rpm
 @solver(
     "transmissions.harmonic_and_gears",
     inputs=("n_cs", "r1_mm", "r2_mm", "w_link_deg", "tau_link"),
-    outputs=("eta_hd", "eta_total", "motor_rpm", "tau_motor"),
+    outputs=("eta_hd", "eta_total", "motor_rpm", "tau_motor", "eta_hd_cs_over_2", "eta_total_gear_inverted"),
 )
 def harmonic_and_gears(p):
     """Harmonic drive (circular spline teeth) followed by a gear pair; motor speed and
@@ -39,14 +39,15 @@ def harmonic_and_gears(p):
         Step("Static motor torque (ideal transmission)", r"\tau_m = \frac{\tau_l}{\eta}",
              rf"= \frac{{{n(tau_l)}}}{{{n(eta)}}} = {n(tau_m)}\ \mathrm{{N\,m}}"),
     ]
-    return Solution({"eta_hd": eta_hd, "eta_total": eta, "motor_rpm": w_m * RPM, "tau_motor": tau_m}, steps,
-                    values={"n_fs": n_fs})
+    answers = {"eta_hd": eta_hd, "eta_total": eta, "motor_rpm": w_m * RPM, "tau_motor": tau_m,
+               "eta_hd_cs_over_2": n_cs / 2, "eta_total_gear_inverted": eta_hd * r1 / r2}
+    return Solution(answers, steps, values={"n_fs": n_fs})
 
 
 @solver(
     "transmissions.optimal_ratio",
     inputs=("J_m", "J_l", "tau_max", "eta", "acc"),
-    outputs=("eta_opt", "acc_max_opt", "tau_needed", "acc_max_eta"),
+    outputs=("eta_opt", "acc_max_opt", "tau_needed", "acc_max_eta", "tau_needed_link_only", "acc_opt_no_factor_2"),
 )
 def optimal_ratio(p):
     """Optimal reduction ratio, the acceleration it gives, and a non-optimal ratio for
@@ -69,14 +70,15 @@ def optimal_ratio(p):
              r"\ddot\theta_l = \frac{\eta\,\tau_m}{J_l + \eta^2 J_m}",
              rf"= \frac{{{n(eta)} \cdot {n(tau)}}}{{{n(J_l)} + {n(eta)}^2 \cdot {n(J_m)}}} = {n(acc_eta)}\ \mathrm{{rad/s^2}}"),
     ]
-    return Solution({"eta_opt": eta_opt, "acc_max_opt": acc_opt, "tau_needed": tau_need, "acc_max_eta": acc_eta},
-                    steps)
+    answers = {"eta_opt": eta_opt, "acc_max_opt": acc_opt, "tau_needed": tau_need, "acc_max_eta": acc_eta,
+               "tau_needed_link_only": J_l * acc / eta, "acc_opt_no_factor_2": 2 * acc_opt}
+    return Solution(answers, steps)
 
 
 @solver(
     "transmissions.two_stage_torque",
     inputs=("J_m", "eta1", "J_1", "eta2", "J_l", "tau_load", "acc"),
-    outputs=("eta_total", "J_eq", "motor_acc", "tau_motor"),
+    outputs=("eta_total", "J_eq", "motor_acc", "tau_motor", "J_eq_last_ratio_only"),
 )
 def two_stage_torque(p):
     """Motor torque through two stages with an intermediate inertia and a load torque
@@ -94,4 +96,6 @@ def two_stage_torque(p):
         Step("Motor torque", r"\tau_m = J_{eq}\ddot\theta_m + \frac{\tau_L}{\eta}",
              rf"= {n(J_eq)} \cdot {n(acc_m)} + \frac{{{n(tau_L)}}}{{{n(eta)}}} = {n(tau)}\ \mathrm{{N\,m}}"),
     ]
-    return Solution({"eta_total": eta, "J_eq": J_eq, "motor_acc": acc_m, "tau_motor": tau}, steps)
+    answers = {"eta_total": eta, "J_eq": J_eq, "motor_acc": acc_m, "tau_motor": tau,
+               "J_eq_last_ratio_only": J_m + J_1 / e1**2 + J_l / e2**2}  # erratum 5
+    return Solution(answers, steps)

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Iterable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -29,6 +29,8 @@ class PartResult:
     expected: Any
     kind: str
     unit: str = ""
+    mistake: str | None = None
+    """the feedback of the predicted mistake the answer matched, if any"""
 
 
 @dataclass(frozen=True)
@@ -70,6 +72,21 @@ class BatchResult:
     problems: list[Problem] = field(default_factory=list)
 
 
+def grade_part(part, text: str | None) -> tuple[Verdict, str | None]:
+    """The verdict on one answer, and the predicted mistake it matches (if it is wrong
+    in a way the template foresaw, its feedback is added to the message)."""
+    if text is None or not text.strip():
+        return Verdict(False, 0.0, "No answer.", None, None, readable=False), None
+    options = part.options or {}
+    verdict = grade_answer(part.kind, part.expected, text, **options)
+    if verdict.correct or not verdict.readable:
+        return verdict, None
+    for wrong, feedback in part.mistakes:
+        if grade_answer(part.kind, wrong, text, **options).correct:
+            return replace(verdict, message=f"{verdict.message} {feedback}"), feedback
+    return verdict, None
+
+
 def grade_submission(submission: Submission, variant: Variant) -> GradedSubmission:
     """Grade every part of ``variant`` from the answers in ``submission``.
 
@@ -87,14 +104,12 @@ def grade_submission(submission: Submission, variant: Variant) -> GradedSubmissi
     results = []
     for part in variant.parts:
         text = submission.answers.get(part.key)
-        if text is None or not text.strip():
-            verdict = Verdict(False, 0.0, "No answer.", None, None, readable=False)
-        else:
-            verdict = grade_answer(part.kind, part.expected, text, **(part.options or {}))
-            if not verdict.readable:
-                notes.append(f"{part.key}: the answer could not be read: {verdict.message}")
+        verdict, mistake = grade_part(part, text)
+        if text is not None and text.strip() and not verdict.readable:
+            notes.append(f"{part.key}: the answer could not be read: {verdict.message}")
         earned = round(part.points * verdict.score, 4)
-        results.append(PartResult(part.key, text, verdict, part.points, earned, part.expected, part.kind, part.unit))
+        results.append(PartResult(part.key, text, verdict, part.points, earned, part.expected, part.kind, part.unit,
+                                  mistake))
     return GradedSubmission(submission.student, variant.exam_id, variant.seed, tuple(results), submission.path,
                             tuple(notes))
 
