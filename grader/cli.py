@@ -320,6 +320,60 @@ def _grade(exam_ref, paths, secret_file, out, bank_path, json_):
         raise typer.Exit(1)
 
 
+# -- validate --------------------------------------------------------------------------
+
+@app.command()
+def validate(
+    paths: Annotated[Optional[list[Path]], typer.Argument(
+        help="Bank folders (with templates/ and exams/) to check; default: --bank or the bundled bank.")] = None,
+    samples: Annotated[int, typer.Option(help="Variants drawn per template.", min=1, max=100000)] = 200,
+    bank: BankOpt = None,
+    json_: JsonOpt = False,
+) -> None:
+    """Check a bank: schema, unique ids, statements that render, and for each template
+    SAMPLES variants with finite answers, passing solver self-checks, and varied.
+
+    Exit code 1 with a report when anything fails.
+
+    Example: rob1 validate exercise_bank --samples 200
+    """
+    _run(_validate, paths, samples, bank, json_)
+
+
+def _validate(paths, samples, bank_path, json_):
+    from grader.bank import Bank
+    from grader.bank.validate import ValidationReport, validate_bank
+    from grader.output import Progress, emit_json, table, warn
+
+    roots = list(paths or []) or [bank_path]
+    report = ValidationReport()
+    for root in roots:
+        b = _bank(root) if root is not None else Bank.bundled()
+        n = len(b.templates)
+        part = validate_bank(b, samples, progress=Progress(f"validating {b.root}", n))
+        report.templates += part.templates
+        report.errors += part.errors
+    ids: dict[str, str] = {}
+    for t in report.templates:
+        if t.id in ids:
+            report.errors.append(f"{t.source}: the id '{t.id}' is also used by {ids[t.id]}")
+        ids[t.id] = t.source
+    if json_:
+        emit_json(report.to_dict())
+    else:
+        table(["template", "samples", "distinct", "result"],
+              [(t.id, t.samples, t.distinct, "ok" if t.ok else f"{len(t.problems)} problem(s)") for t in report.templates],
+              title=f"{len(report.templates)} templates, {samples} samples each")
+        for t in report.templates:
+            for p in t.problems:
+                warn(f"{t.source}: {t.id}: {p}")
+        for e in report.errors:
+            warn(e)
+        print("bank is valid" if report.ok else "bank has problems (see above)")
+    if not report.ok:
+        raise typer.Exit(1)
+
+
 def main() -> None:
     app()
 

@@ -44,6 +44,8 @@ class Question:
     statement: str
     parts: tuple[Part, ...]
     steps: tuple[Step, ...]
+    checks: dict[str, bool] | None = None
+    """the solver's self-checks on this variant"""
 
     @property
     def points(self) -> float:
@@ -92,7 +94,7 @@ def build_question(template: Template, stream: Stream, number: int = 1, points: 
         for spec in template.parts
     )
     return Question(number, template, params, render_statement(template.statement, context), parts,
-                    tuple(solution.steps))
+                    tuple(solution.steps), dict(solution.checks))
 
 
 def template_variant(template: Template, seed: int = 0, fixed: dict[str, Any] | None = None) -> Question:

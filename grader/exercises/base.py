@@ -48,6 +48,9 @@ class Solution:
     steps: Sequence[Step] = ()
     values: Mapping[str, Any] = field(default_factory=dict)
     """extra named values a statement may quote (derived data, not graded)"""
+    checks: Mapping[str, bool] = field(default_factory=dict)
+    """the solver's own checks of its answers (e.g. 'IK solutions reproduce the pose'),
+    run by ``rob1 validate`` on every sampled variant"""
 
 
 @dataclass(frozen=True)

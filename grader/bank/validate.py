@@ -1,0 +1,125 @@
+"""Validation of a bank: every template checked on many sampled variants.
+
+For each template: it loads (schema, solver, statement), and on ``samples`` seeds its
+statement and prompts render with no undefined name, every answer is finite, the
+solver's own checks pass, and the samples vary (not one variant repeated). For each
+exam: its templates exist and a variant builds and renders.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from . import Bank
+from .schema import Template
+from .variants import template_variant
+
+__all__ = ["TemplateReport", "ValidationReport", "validate_bank", "validate_template"]
+
+
+@dataclass
+class TemplateReport:
+    id: str
+    source: str
+    samples: int = 0
+    distinct: int = 0
+    problems: list[str] = field(default_factory=list)
+
+    @property
+    def ok(self) -> bool:
+        return not self.problems
+
+
+@dataclass
+class ValidationReport:
+    templates: list[TemplateReport] = field(default_factory=list)
+    errors: list[str] = field(default_factory=list)
+    """files that failed the schema, and exam problems"""
+
+    @property
+    def ok(self) -> bool:
+        return not self.errors and all(t.ok for t in self.templates)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "ok": self.ok, "errors": self.errors,
+            "templates": [{"id": t.id, "source": t.source, "samples": t.samples, "distinct": t.distinct,
+                           "ok": t.ok, "problems": t.problems} for t in self.templates],
+        }
+
+
+def _finite(value: Any) -> bool:
+    if isinstance(value, (bool, str)) or value is None:
+        return value is not None
+    if isinstance(value, (int, float)):
+        return math.isfinite(value)
+    if hasattr(value, "free_symbols"):  # a sympy expression or matrix: no infinity or nan in it
+        import sympy as sp
+
+        return not value.has(sp.zoo, sp.nan, sp.oo, -sp.oo)
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        return all(_finite(v) for v in value) if isinstance(value, (list, tuple)) else True
+    return bool(np.all(np.isfinite(arr)))
+
+
+def _fingerprint(params: dict[str, Any]) -> tuple:
+    return tuple(sorted((k, repr(v)) for k, v in params.items()))
+
+
+def validate_template(template: Template, samples: int = 200) -> TemplateReport:
+    report = TemplateReport(template.id, str(template.source or ""))
+    seen = set()
+    first_error: dict[str, int] = {}
+    for seed in range(samples):
+        try:
+            q = template_variant(template, seed)
+        except Exception as exc:  # noqa: BLE001 -- any failure of a sample is a finding
+            key = f"{type(exc).__name__}: {exc}"
+            first_error.setdefault(key, seed)
+            continue
+        report.samples += 1
+        seen.add(_fingerprint(q.params))
+        for part in q.parts:
+            if not _finite(part.expected):
+                first_error.setdefault(f"part {part.label}: the answer is not finite ({part.expected!r})", seed)
+        for name, ok in (q.checks or {}).items():
+            if not ok:
+                first_error.setdefault(f"the solver's check '{name}' fails", seed)
+    for message, seed in first_error.items():
+        report.problems.append(f"{message} (first at seed {seed})")
+    report.distinct = len(seen)
+    varied_params = [p for p in template.params if p.form not in ("value", "derived")]
+    if varied_params and report.samples >= 20 and report.distinct < min(10, report.samples // 4):
+        report.problems.append(f"only {report.distinct} distinct variants in {report.samples} samples; widen the "
+                               "parameter ranges")
+    return report
+
+
+def validate_bank(bank: Bank, samples: int = 200,
+                  progress: Callable[[int, int], None] | None = None) -> ValidationReport:
+    report = ValidationReport()
+    templates = bank.templates
+    exams = bank.exams
+    report.errors.extend(str(e) for e in bank.errors)
+    items = sorted(templates.values(), key=lambda t: t.id)
+    for i, t in enumerate(items):
+        report.templates.append(validate_template(t, samples))
+        if progress:
+            progress(i + 1, len(items))
+    from grader.render import render_key, render_sheet
+
+    for exam in exams.values():
+        try:
+            v = bank.variant(exam, 1)
+            render_sheet(v, "2000-01-01")
+            render_key(v, "2000-01-01")
+        except Exception as exc:  # noqa: BLE001
+            report.errors.append(f"{exam.source}: exam {exam.id} does not build or render: {type(exc).__name__}: {exc}")
+    return report
