@@ -265,22 +265,30 @@ def grade(
     secret_file: Annotated[Optional[Path], typer.Option(
         help="The exam secret the sheets were generated with (checks each student's variant).")] = None,
     out: Annotated[Path, typer.Option("--out", "-o", help="Gradebook CSV to write.")] = Path("gradebook.csv"),
+    feedback: Annotated[Optional[Path], typer.Option(
+        help="Folder for one feedback file per student (default: next to the gradebook, <name>-feedback/).")] = None,
+    jobs: Annotated[Optional[int], typer.Option("--jobs", "-j", help="Worker processes (default: the number of cores).",
+                                                min=1, max=256)] = None,
     bank: BankOpt = None,
     json_: JsonOpt = False,
 ) -> None:
-    """Grade submission files into a CSV gradebook; problems are listed by file.
+    """Grade submission files into a CSV gradebook, feedback files and a summary;
+    problems are listed by file.
 
     Exit code 1 when any file could not be graded or had problems.
 
     Example: rob1 grade sample-midterm midterm/submissions --secret-file midterm/exam.secret
     """
-    _run(_grade, exam, paths, secret_file, out, bank, json_)
+    _run(_grade, exam, paths, secret_file, out, feedback, jobs, bank, json_)
 
 
-def _grade(exam_ref, paths, secret_file, out, bank_path, json_):
+def _grade(exam_ref, paths, secret_file, out, feedback, jobs, bank_path, json_):
+    import os
+
     from grader.bank import load_secret
-    from grader.grading import grade_batch, gradebook_csv, submission_files, write_atomic
-    from grader.output import emit_json, table, warn
+    from grader.grading import (feedback_markdown, grade_batch, gradebook_csv, submission_files, summarise,
+                                write_atomic)
+    from grader.output import Progress, emit_json, table, warn
 
     bank = _bank(bank_path)
     exam = bank.exam(exam_ref)
@@ -296,24 +304,42 @@ def _grade(exam_ref, paths, secret_file, out, bank_path, json_):
         except ValueError as exc:
             raise UsageError(str(exc)) from None
     files = submission_files(paths)
-    result = grade_batch(bank, exam, files, secret)
+    jobs = jobs or os.cpu_count() or 1
+    result = grade_batch(bank, exam, files, secret, jobs=jobs, progress=Progress("grading", len(files)))
     keys = [p.key for p in bank.variant(exam, 0).parts]
     write_atomic(out, gradebook_csv(result.graded, keys))
+    feedback = feedback or out.with_name(out.stem + "-feedback")
+    for g in result.graded:
+        name = "".join(c if c.isalnum() or c in "._-" else "_" for c in g.student) or "student"
+        write_atomic(feedback / f"{name}.md", feedback_markdown(g, exam.title))
+    summary = summarise(result.graded)
     if json_:
         emit_json({
-            "exam": exam.id, "gradebook": str(out), "files": len(files),
+            "exam": exam.id, "gradebook": str(out), "feedback": str(feedback), "files": len(files),
             "graded": [{
                 "student": g.student, "variant": g.seed, "file": str(g.path), "total": g.total,
                 "max": g.max_points, "percent": g.percent,
                 "parts": [{"key": p.key, "answer": p.answer, "points": p.points, "earned": p.earned,
-                           **p.verdict.to_dict()} for p in g.parts],
+                           "mistake": p.mistake, **p.verdict.to_dict()} for p in g.parts],
             } for g in result.graded],
             "problems": [{"file": str(p.path), "student": p.student, "message": p.message} for p in result.problems],
+            "summary": summary.to_dict(),
         })
     else:
         table(["student", "variant", "total", "max", "percent"],
               [(g.student, g.seed, g.total, g.max_points, f"{g.percent:.1f}") for g in result.graded],
-              title=f"{exam.id}: {len(result.graded)} graded of {len(files)} files -> {out}")
+              title=f"{exam.id}: {len(result.graded)} graded of {len(files)} files -> {out}, {feedback}/")
+        if result.graded:
+            print()
+            table(["part", "points", "mean", "spread", "right", "answered", "students"],
+                  [(p.key, p.points, f"{p.mean:.2f}", f"{p.spread:.2f}", p.right, p.answered, p.count)
+                   for p in summary.parts],
+                  title=f"summary: mean {summary.mean_percent:.1f}%, spread {summary.spread_percent:.1f}%")
+            wrong = summary.most_wrong()
+            if wrong:
+                print("most often wrong: " + ", ".join(f"{p.key} ({p.wrong})" for p in wrong))
+            for key, fb, n in summary.mistakes[:5]:
+                print(f"predicted mistake in {key}, made by {n}: {fb}")
         for p in result.problems:
             warn(f"problem: {p}")
     if result.problems:

@@ -68,7 +68,7 @@ def test_generate_answer_and_grade_exactly(tmp_path):
     book = tmp_path / "grades.csv"
     code, stdout, stderr = run("grade", "sample-midterm", str(subs), "--secret-file", str(out / "exam.secret"),
                                "--out", str(book), "--json")
-    assert code == 1  # problems were found
+    assert code == 1, stderr  # problems were found
     report = json.loads(stdout)
     graded = {g["student"]: g for g in report["graded"]}
     assert sorted(graded) == ["s001", "s002", "s004"]
@@ -88,10 +88,23 @@ def test_generate_answer_and_grade_exactly(tmp_path):
     assert rows["s001"]["total"] == "45" and rows["s001"]["percent"] == "100.00"
     assert rows["s002"]["1.a"] == "0" and float(rows["s002"]["1.b"]) == part_points["1.b"]
 
-    # a re-run gives the same gradebook, byte for byte
+    # feedback files: each part with the answer as written, the verdict, the expected answer and the message
+    fb = (tmp_path / "grades-feedback" / "s002.md").read_text()
+    assert "`1.a`: 0 / " in fb and "Your answer: `12345`" in fb and "Expected: `" in fb
+    assert "no entry for 3.a" in fb and "*(no answer)*" in fb
+    assert not (tmp_path / "grades-feedback" / "s003.md").exists()
+    summary = report["summary"]
+    assert summary["students"] == 3
+    assert set(summary["most_wrong"][:3]) == {"1.a", "2.a", "3.a"}
+    by_key = {p["key"]: p for p in summary["parts"]}
+    assert by_key["1.a"]["right"] == 1 and by_key["1.b"]["right"] == 2
+
+    # a re-run gives the same gradebook, byte for byte, whatever the number of workers
     before = book.read_bytes()
-    run("grade", "sample-midterm", str(subs), "--secret-file", str(out / "exam.secret"), "--out", str(book))
-    assert book.read_bytes() == before
+    for jobs in ("1", "2"):
+        run("grade", "sample-midterm", str(subs), "--secret-file", str(out / "exam.secret"), "--out", str(book),
+            "--jobs", jobs)
+        assert book.read_bytes() == before
 
 
 def test_generation_is_reproducible_and_refuses_to_overwrite(tmp_path):

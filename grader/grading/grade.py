@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -151,31 +151,74 @@ def _seed_for(sub: Submission, exam: Exam, secret: bytes | None) -> int:
     return sub.variant
 
 
-def grade_batch(bank: Bank, exam: Exam, files: Iterable[str | Path], secret: bytes | None = None) -> BatchResult:
-    """Grade every file; a bad file becomes a :class:`Problem` and never stops the batch."""
+def _grade_one(path: Path, exam: Exam, variants: _Variants, secret: bytes | None) -> GradedSubmission | Problem:
+    student = None
+    try:
+        sub = load_submission(path)
+        student = sub.student
+        if sub.exam != exam.id:
+            raise SubmissionError(f"this submission is for exam '{sub.exam}', not '{exam.id}'")
+        return grade_submission(sub, variants.get(_seed_for(sub, exam, secret), sub.student))
+    except SubmissionError as exc:
+        return Problem(path, str(exc), student)
+    except Exception as exc:  # noqa: BLE001 -- a bug must not stop the batch; it is reported with the file
+        return Problem(path, f"internal error while grading ({type(exc).__name__}: {exc})", student)
+
+
+# Worker processes keep their bank, exam and variants between chunks.
+_WORKER: dict = {}
+
+
+def _worker_init(bank_root: str, exam: Exam, secret: bytes | None) -> None:
+    bank = Bank(bank_root)
+    _WORKER.update(exam=exam, variants=_Variants(bank, exam), secret=secret)
+
+
+def _worker_chunk(paths: list[Path]) -> list[GradedSubmission | Problem]:
+    w = _WORKER
+    return [_grade_one(p, w["exam"], w["variants"], w["secret"]) for p in paths]
+
+
+def grade_batch(bank: Bank, exam: Exam, files: Iterable[str | Path], secret: bytes | None = None, *,
+                jobs: int = 1, progress: Callable[[int, int], None] | None = None) -> BatchResult:
+    """Grade every file; a bad file becomes a :class:`Problem` and never stops the batch.
+
+    With ``jobs > 1`` files are graded in that many worker processes. The result does
+    not depend on ``jobs``: files are taken in sorted order, and when a student has
+    several files the first one is graded and the others are reported.
+    """
+    paths = sorted(Path(f) for f in files)
+    outcomes: list[GradedSubmission | Problem] = []
+    if jobs > 1 and len(paths) > 1:
+        import multiprocessing as mp
+        from concurrent.futures import ProcessPoolExecutor
+
+        size = max(1, min(64, len(paths) // (jobs * 4) or 1))
+        chunks = [paths[i:i + size] for i in range(0, len(paths), size)]
+        with ProcessPoolExecutor(jobs, mp_context=mp.get_context("fork"), initializer=_worker_init,
+                                 initargs=(str(bank.root), exam, secret)) as pool:
+            for chunk_result in pool.map(_worker_chunk, chunks):
+                outcomes.extend(chunk_result)
+                if progress:
+                    progress(len(outcomes), len(paths))
+    else:
+        variants = _Variants(bank, exam)
+        for path in paths:
+            outcomes.append(_grade_one(path, exam, variants, secret))
+            if progress:
+                progress(len(outcomes), len(paths))
     result = BatchResult()
-    variants = _Variants(bank, exam)
     seen: dict[str, Path | None] = {}
-    for path in files:
-        path = Path(path)
-        student = None
-        try:
-            sub = load_submission(path)
-            student = sub.student
-            if sub.exam != exam.id:
-                raise SubmissionError(f"this submission is for exam '{sub.exam}', not '{exam.id}'")
-            if sub.student in seen:
-                raise SubmissionError(f"student '{sub.student}' already has a submission ({seen[sub.student]}); "
-                                      "this one was not graded")
-            seen[sub.student] = path
-            graded = grade_submission(sub, variants.get(_seed_for(sub, exam, secret), sub.student))
-        except SubmissionError as exc:
-            result.problems.append(Problem(path, str(exc), student))
+    for outcome in outcomes:
+        if isinstance(outcome, Problem):
+            result.problems.append(outcome)
             continue
-        except Exception as exc:  # a bug must not stop the batch; it is reported with the file
-            result.problems.append(Problem(path, f"internal error while grading ({type(exc).__name__}: {exc})", student))
+        if outcome.student in seen:
+            result.problems.append(Problem(outcome.path, f"student '{outcome.student}' already has a submission "
+                                           f"({seen[outcome.student]}); this one was not graded", outcome.student))
             continue
-        result.graded.append(graded)
-        result.problems.extend(Problem(path, note, graded.student) for note in graded.notes)
+        seen[outcome.student] = outcome.path
+        result.graded.append(outcome)
+        result.problems.extend(Problem(outcome.path, note, outcome.student) for note in outcome.notes)
     result.graded.sort(key=lambda g: g.student)
     return result

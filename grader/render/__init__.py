@@ -11,7 +11,7 @@ import jinja2
 
 from grader.bank import Variant
 
-from .formatting import expected_markdown, expected_plain, points, unit_tex
+from grader.exercises.answer_format import expected_markdown, expected_plain, points, unit_tex
 
 __all__ = ["expected_markdown", "expected_plain", "points", "render_key", "render_sheet", "unit_tex"]
 

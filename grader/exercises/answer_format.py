@@ -1,10 +1,11 @@
-"""How expected answers and points print on sheets and keys."""
+"""How expected answers and points print: LaTeX for sheets and keys, plain text (in the
+syntax a student types) for terminals, feedback files and CSV."""
 
 from __future__ import annotations
 
 from typing import Any
 
-from grader.exercises.format import latex_expr, latex_matrix, latex_number, latex_vector, plain_number
+from .format import latex_expr, latex_matrix, latex_number, latex_vector, plain_number
 
 _UNITS_TEX = {"deg": r"{}^\circ", "rad/s^2": r"\mathrm{rad/s^2}", "kg m^2": r"\mathrm{kg\,m^2}", "N m": r"\mathrm{N\,m}"}
 

@@ -1,0 +1,110 @@
+"""What a graded batch tells people: a feedback file per student, and a summary for
+the instructor (mean and spread per part, the parts most often wrong, the predicted
+mistakes most often made)."""
+
+from __future__ import annotations
+
+import math
+from collections import Counter
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from .grade import GradedSubmission
+
+__all__ = ["PartSummary", "Summary", "feedback_markdown", "summarise"]
+
+
+def _plain(kind: str, value, unit: str) -> str:
+    from grader.exercises.answer_format import expected_plain
+
+    return expected_plain(kind, value, unit)
+
+
+def feedback_markdown(g: GradedSubmission, title: str = "") -> str:
+    """A student's feedback: for each part, their answer as written and as understood,
+    the verdict, the expected answer and the message."""
+    lines = [f"# Feedback: {title or g.exam}", "",
+             f"**Student:** {g.student} · **Variant:** {g.seed} · **Score:** {g.total:g} / {g.max_points:g} "
+             f"({g.percent:.1f}%)", ""]
+    for p in g.parts:
+        mark = "correct" if p.verdict.correct else ("partly right" if p.earned > 0 else "not right")
+        lines.append(f"## `{p.key}`: {p.earned:g} / {p.points:g} ({mark})")
+        lines.append("")
+        answer = "*(no answer)*" if p.answer is None or not p.answer.strip() else f"`{p.answer.strip()}`"
+        lines.append(f"- Your answer: {answer}")
+        if p.verdict.reading and p.verdict.reading != (p.answer or "").strip():
+            lines.append(f"- Read as: `{p.verdict.reading}`")
+        lines.append(f"- Expected: `{_plain(p.kind, p.expected, p.unit)}`")
+        lines.append(f"- {p.verdict.message}")
+        lines.append("")
+    if g.notes:
+        lines.append("## Notes on the file")
+        lines.append("")
+        lines.extend(f"- {n}" for n in g.notes)
+        lines.append("")
+    return "\n".join(lines).rstrip() + "\n"
+
+
+@dataclass(frozen=True)
+class PartSummary:
+    key: str
+    points: float
+    mean: float
+    spread: float
+    """standard deviation of the points earned"""
+    right: int
+    answered: int
+    count: int
+
+    @property
+    def wrong(self) -> int:
+        return self.count - self.right
+
+
+@dataclass(frozen=True)
+class Summary:
+    students: int
+    mean_percent: float
+    spread_percent: float
+    parts: tuple[PartSummary, ...]
+    mistakes: tuple[tuple[str, str, int], ...]
+    """(part key, feedback, how many students) for each predicted mistake made, most frequent first"""
+
+    def most_wrong(self, n: int = 5) -> list[PartSummary]:
+        return sorted((p for p in self.parts if p.wrong), key=lambda p: (-p.wrong, p.key))[:n]
+
+    def to_dict(self) -> dict:
+        return {
+            "students": self.students, "mean_percent": self.mean_percent, "spread_percent": self.spread_percent,
+            "parts": [{"key": p.key, "points": p.points, "mean": p.mean, "spread": p.spread, "right": p.right,
+                       "answered": p.answered, "count": p.count} for p in self.parts],
+            "most_wrong": [p.key for p in self.most_wrong()],
+            "mistakes": [{"part": k, "feedback": f, "students": n} for k, f, n in self.mistakes],
+        }
+
+
+def _mean_sd(xs: Sequence[float]) -> tuple[float, float]:
+    if not xs:
+        return 0.0, 0.0
+    m = sum(xs) / len(xs)
+    return m, math.sqrt(sum((x - m) ** 2 for x in xs) / len(xs))
+
+
+def summarise(graded: Sequence[GradedSubmission]) -> Summary:
+    """Statistics of a graded batch (population standard deviations)."""
+    by_key: dict[str, list] = {}
+    mistakes: Counter = Counter()
+    for g in graded:
+        for p in g.parts:
+            by_key.setdefault(p.key, []).append(p)
+            if p.mistake:
+                mistakes[(p.key, p.mistake)] += 1
+    parts = []
+    for key, results in by_key.items():
+        mean, sd = _mean_sd([r.earned for r in results])
+        parts.append(PartSummary(key, results[0].points, round(mean, 4), round(sd, 4),
+                                 sum(r.verdict.correct for r in results),
+                                 sum(bool(r.answer and r.answer.strip()) for r in results), len(results)))
+    m, sd = _mean_sd([g.percent for g in graded])
+    top = tuple((k, f, n) for (k, f), n in sorted(mistakes.items(), key=lambda kv: (-kv[1], kv[0])))
+    return Summary(len(graded), round(m, 2), round(sd, 2), tuple(parts), top)
