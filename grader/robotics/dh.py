@@ -1,0 +1,652 @@
+"""Denavit-Hartenberg tables and direct kinematics (section 3 of the notes, errata 11-14).
+
+Standard (distal) convention, as in Siciliano et al., *Robotics: Modelling, Planning
+and Control*, sec. 2.8. Row ``i`` is ``(alpha_i, a_i, d_i, theta_i)`` and::
+
+    A_i = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i)
+
+        = [[c_t, -s_t c_a,  s_t s_a, a c_t],
+           [s_t,  c_t c_a, -c_t s_a, a s_t],
+           [  0,      s_a,      c_a,     d],
+           [  0,        0,        0,     1]]
+
+    0T_n = A_1 A_2 ... A_n
+
+with z_{i-1} on the axis of joint i (erratum 11); alpha_i is the angle from z_{i-1} to
+z_i about x_i and theta_i the angle from x_{i-1} to x_i about z_{i-1} (errata 13-14).
+A revolute joint's variable q_i stands in theta_i, a prismatic joint's in d_i; it may
+carry a constant offset and a constant factor (``theta_i = q_i + pi/2``, ``d_i = -q_i``).
+
+Symbolic kinematics is built *structurally*: consecutive rotations about parallel z
+axes (``alpha = 0`` or ``pi``) are merged into one rotation by the sum of the angles,
+so entries come out exact and in textbook form (``cos(q1 + q2)``) without a general
+trigonometric simplifier. Numeric kinematics is a plain numpy product of the
+closed-form ``A_i``, compiled once per table (:func:`numeric_chain`).
+"""
+
+from __future__ import annotations
+
+import functools
+import numbers
+import re
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+import sympy as sp
+
+__all__ = [
+    "DHCheck",
+    "DHTable",
+    "NumericChain",
+    "check_dh_table",
+    "dh_transform",
+    "end_effector_position",
+    "end_effector_rotation",
+    "forward_kinematics",
+    "frames",
+    "joint_variables",
+    "numeric_chain",
+]
+
+JOINT_TYPES = ("R", "P")
+_JOINT_NAME = re.compile(r"^q_?\d+$")
+
+
+def joint_variables(n: int, prefix: str = "q") -> tuple[sp.Symbol, ...]:
+    """Joint variables ``q1 .. qn`` as real sympy symbols.
+
+    >>> joint_variables(3)
+    (q1, q2, q3)
+    """
+    if int(n) != n or n < 1:
+        raise ValueError(f"Expected a positive number of joints, got {n!r}")
+    return tuple(sp.Symbol(f"{prefix}{i}", real=True) for i in range(1, int(n) + 1))
+
+
+def _expr(x, where: str) -> sp.Expr:
+    if isinstance(x, sp.Basic):
+        return x
+    if isinstance(x, bool) or isinstance(x, str):
+        raise ValueError(f"Expected a number or a sympy expression for {where}, got {x!r}")
+    if isinstance(x, numbers.Integral):
+        return sp.Integer(int(x))
+    if isinstance(x, numbers.Real):
+        if not np.isfinite(float(x)):
+            raise ValueError(f"Expected a finite number for {where}, got {x!r}")
+        return sp.Float(float(x))
+    raise ValueError(f"Expected a number or a sympy expression for {where}, got {x!r}")
+
+
+def _radians(x: sp.Expr) -> sp.Expr:
+    if isinstance(x, sp.Float):
+        return sp.Float(float(x) * np.pi / 180.0)
+    return x * sp.pi / 180
+
+
+@dataclass(frozen=True)
+class DHTable:
+    """A DH table as written on paper: rows ``(alpha, a, d, theta)``.
+
+    Parameters
+    ----------
+    rows : sequence of 4-sequences
+        Entries are numbers or sympy expressions (radians, metres).
+    joint_types : str or sequence of "R"/"P", optional
+        Inferred when omitted: the joint variable (a symbol named ``q<i>``) is in
+        theta for a revolute joint, in d for a prismatic one.
+    joint_symbols : sequence of sympy symbols, optional
+        The joint variables in joint order; inferred when omitted. With
+        ``joint_types`` given, a slot holding exactly one free symbol names it.
+
+    Each row holds exactly one joint variable, which must enter its slot affinely
+    (``k q + c``, k a nonzero constant) and nowhere else.
+
+    >>> q1, q2 = joint_variables(2)
+    >>> t = DHTable([(0, 1, 0, q1), (0, 1, 0, q2)])
+    >>> t.n, t.joint_types, t.joint_symbols
+    (2, ('R', 'R'), (q1, q2))
+    """
+
+    rows: tuple
+    joint_types: tuple = None
+    joint_symbols: tuple = None
+    _gains: tuple = field(default=None, repr=False, compare=False)
+    _cache: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+
+    def __post_init__(self):
+        rows = tuple(self._check_row(i, r) for i, r in enumerate(self.rows))
+        if not rows:
+            raise ValueError("Expected at least one DH row, got none")
+        types = self.joint_types
+        if types is not None:
+            types = tuple(str(t).upper() for t in types)
+            if len(types) != len(rows) or any(t not in JOINT_TYPES for t in types):
+                raise ValueError(
+                    f"Expected {len(rows)} joint types from 'R'/'P', got {self.joint_types!r}"
+                )
+        syms = self.joint_symbols
+        if syms is not None:
+            syms = tuple(syms)
+            if len(syms) != len(rows) or not all(isinstance(s, sp.Symbol) for s in syms):
+                raise ValueError(f"Expected {len(rows)} sympy joint symbols, got {self.joint_symbols!r}")
+        found_types, found_syms, gains = [], [], []
+        for i, (alpha, a, d, theta) in enumerate(rows):
+            sym = syms[i] if syms else self._find_joint(i, d, theta, types[i] if types else None)
+            in_theta, in_d = theta.has(sym), d.has(sym)
+            if in_theta == in_d:
+                raise ValueError(
+                    f"Expected joint variable {sym} of row {i + 1} in theta (revolute) or in d "
+                    f"(prismatic), got theta={theta}, d={d}"
+                )
+            kind = "R" if in_theta else "P"
+            if types and types[i] != kind:
+                raise ValueError(
+                    f"Expected a {types[i]} joint in row {i + 1}, got {sym} in {'theta' if in_theta else 'd'}"
+                )
+            slot = theta if in_theta else d
+            gain = sp.diff(slot, sym)
+            if gain.has(sym) or gain == 0:
+                raise ValueError(
+                    f"Expected row {i + 1} to hold {sym} affinely (k*{sym} + c), got {slot}"
+                )
+            if alpha.has(sym) or a.has(sym):
+                raise ValueError(f"Expected joint variable {sym} in theta or d of row {i + 1}, got it in alpha or a")
+            for j, other in enumerate(rows):
+                if j != i and any(e.has(sym) for e in other):
+                    raise ValueError(f"Expected joint variable {sym} only in row {i + 1}, got it also in row {j + 1}")
+            found_types.append(kind)
+            found_syms.append(sym)
+            gains.append(gain)
+        if len(set(found_syms)) != len(found_syms):
+            raise ValueError(f"Expected distinct joint variables, got {found_syms}")
+        object.__setattr__(self, "rows", rows)
+        object.__setattr__(self, "joint_types", tuple(found_types))
+        object.__setattr__(self, "joint_symbols", tuple(found_syms))
+        object.__setattr__(self, "_gains", tuple(gains))
+
+    @staticmethod
+    def _check_row(i, row):
+        if isinstance(row, (str, bytes)) or len(row) != 4:
+            raise ValueError(f"Expected row {i + 1} as (alpha, a, d, theta), got {row!r}")
+        names = ("alpha", "a", "d", "theta")
+        return tuple(_expr(x, f"{names[k]} of row {i + 1}") for k, x in enumerate(row))
+
+    @staticmethod
+    def _find_joint(i, d, theta, kind):
+        if kind is not None:
+            cands = sorted((theta if kind == "R" else d).free_symbols, key=str)
+            named = [s for s in cands if _JOINT_NAME.match(s.name)]
+            pick = named if named else cands
+        else:
+            pick = sorted(
+                (s for s in (theta.free_symbols | d.free_symbols) if _JOINT_NAME.match(s.name)), key=str
+            )
+        if len(pick) != 1:
+            raise ValueError(
+                f"Expected one joint variable (q1, q2, ...) in theta or d of row {i + 1}, got "
+                f"{pick or 'none'} in d={d}, theta={theta}; pass joint_types or joint_symbols"
+            )
+        return pick[0]
+
+    @classmethod
+    def from_numbers(cls, rows: Sequence[Sequence], joint_types: str | Sequence[str], *,
+                     degrees: bool = False, symbols: Sequence[sp.Symbol] | None = None) -> DHTable:
+        """Table from constant rows: the joint slot's number becomes an offset.
+
+        Row i gets ``theta_i = q_i + theta_i`` (revolute) or ``d_i = q_i + d_i``
+        (prismatic). With ``degrees=True`` alpha and theta are in degrees; integers
+        and ``Fraction``-like rationals are converted exactly (90 -> pi/2).
+
+        >>> t = DHTable.from_numbers([(90, 0, 1, 0), (0, 2, 0, -90), (0, 0, 0, 0)], "RRP", degrees=True)
+        >>> t.rows
+        ((pi/2, 0, 1, q1), (0, 2, 0, q2 - pi/2), (0, 0, q3, 0))
+        """
+        if isinstance(joint_types, str):
+            joint_types = tuple(joint_types)
+        n = len(rows)
+        if len(joint_types) != n:
+            raise ValueError(f"Expected {n} joint types, got {joint_types!r}")
+        qs = tuple(symbols) if symbols is not None else joint_variables(n)
+        out = []
+        for i, (row, kind, q) in enumerate(zip(rows, joint_types, qs)):
+            alpha, a, d, theta = cls._check_row(i, row)
+            if degrees:
+                alpha, theta = (_radians(x) for x in (alpha, theta))
+            if str(kind).upper() == "R":
+                theta = q + theta
+            elif str(kind).upper() == "P":
+                d = q + d
+            else:
+                raise ValueError(f"Expected joint type 'R' or 'P' in row {i + 1}, got {kind!r}")
+            out.append((alpha, a, d, theta))
+        return cls(out, joint_types=joint_types, joint_symbols=qs)
+
+    @property
+    def n(self) -> int:
+        """Number of joints (= rows)."""
+        return len(self.rows)
+
+    @property
+    def parameters(self) -> tuple[sp.Symbol, ...]:
+        """Free symbols other than the joint variables (link lengths...), by name."""
+        free = set().union(*(e.free_symbols for r in self.rows for e in r))
+        return tuple(sorted(free - set(self.joint_symbols), key=str))
+
+    def subs(self, values: Mapping) -> DHTable:
+        """Table with parameters replaced (joint variables cannot be replaced).
+
+        >>> from grader.robotics.robots import planar_2r
+        >>> planar_2r().subs({"l1": 1, "l2": 0.5}).rows[1]
+        (0, 0.5, 0, q2)
+        """
+        by_name = {str(k): v for k, v in values.items()}
+        joint_names = {s.name for s in self.joint_symbols}
+        if joint_names & set(by_name):
+            raise ValueError(f"Expected parameters only, got joint variables {sorted(joint_names & set(by_name))}")
+        rep = {s: _expr(by_name[s.name], s.name) for s in self.parameters if s.name in by_name}
+        rows = [tuple(e.xreplace(rep) for e in r) for r in self.rows]
+        return DHTable(rows, self.joint_types, self.joint_symbols)
+
+    def __str__(self) -> str:
+        head = ("i", "alpha", "a", "d", "theta")
+        body = [(str(i + 1), *map(str, r)) for i, r in enumerate(self.rows)]
+        w = [max(len(x[k]) for x in [head, *body]) for k in range(5)]
+        return "\n".join("  ".join(c.ljust(w[k]) for k, c in enumerate(x)).rstrip() for x in [head, *body])
+
+
+# ----------------------------------------------------------------------------- symbolic
+
+
+def dh_transform(alpha, a, d, theta):
+    """Closed-form ``A = Rz(theta) Tz(d) Tx(a) Rx(alpha)`` (4x4).
+
+    All-numeric arguments give a numpy array; any sympy argument gives a sympy Matrix.
+
+    >>> np.round(dh_transform(np.pi / 2, 1.0, 0.5, 0.0), 6)
+    array([[ 1. , -0. ,  0. ,  1. ],
+           [ 0. ,  0. , -1. ,  0. ],
+           [ 0. ,  1. ,  0. ,  0.5],
+           [ 0. ,  0. ,  0. ,  1. ]])
+    >>> dh_transform(0, sp.Symbol("l"), 0, sp.Symbol("q"))[0, 3]
+    l*cos(q)
+    """
+    args = (alpha, a, d, theta)
+    if any(isinstance(x, sp.Basic) for x in args):
+        alpha, a, d, theta = (_expr(x, "a DH parameter") for x in args)
+        ca, sa, ct, st = sp.cos(alpha), sp.sin(alpha), sp.cos(theta), sp.sin(theta)
+        return sp.Matrix([[ct, -st * ca, st * sa, a * ct], [st, ct * ca, -ct * sa, a * st],
+                          [0, sa, ca, d], [0, 0, 0, 1]])
+    alpha, a, d, theta = (float(_expr(x, "a DH parameter")) for x in args)
+    ca, sa, ct, st = np.cos(alpha), np.sin(alpha), np.cos(theta), np.sin(theta)
+    return np.array([[ct, -st * ca, st * sa, a * ct], [st, ct * ca, -ct * sa, a * st],
+                     [0.0, sa, ca, d], [0.0, 0.0, 0.0, 1.0]])
+
+
+def _tidy(e):
+    """Expand, then pull out common factors (skipped for long sums, where it costs much
+    and gives little)."""
+    e = sp.expand(e)
+    if e.is_Add and len(e.args) > 24:
+        return e
+    return sp.factor_terms(e, sign=False)
+
+
+class _Pose:
+    """Structural pose ``R = Rb Rz(phi)``, origin ``p``; rotations about parallel z axes merge."""
+
+    __slots__ = ("Rb", "phi", "p")
+
+    def __init__(self, phi=sp.S.Zero):
+        self.Rb, self.phi, self.p = sp.eye(3), phi, sp.zeros(3, 1)
+
+    def rot_z(self, theta):
+        self.phi = self.phi + theta
+
+    def translate(self, v):  # v in the current frame
+        c, s = sp.cos(self.phi), sp.sin(self.phi)
+        w = sp.Matrix([c * v[0] - s * v[1], s * v[0] + c * v[1], v[2]])
+        self.p = self.p + (self.Rb * w).applyfunc(sp.expand)
+
+    def rot_x(self, alpha):
+        k = alpha / sp.pi
+        if alpha == 0 or (k.is_integer and k.is_even):
+            return
+        if k.is_integer and k.is_odd:  # Rz(phi) Rx(pi) = Rx(pi) Rz(-phi)
+            self.Rb = self.Rb * sp.diag(1, -1, -1)
+            self.phi = -self.phi
+            return
+        c, s = sp.cos(alpha), sp.sin(alpha)
+        self.Rb = (self.Rb * self.rz() * sp.Matrix([[1, 0, 0], [0, c, -s], [0, s, c]])).applyfunc(sp.expand)
+        self.phi = sp.S.Zero
+
+    def row(self, alpha, a, d, theta):
+        self.rot_z(theta)
+        c, s = sp.cos(self.phi), sp.sin(self.phi)
+        self.p = self.p + (self.Rb * sp.Matrix([a * c, a * s, d])).applyfunc(sp.expand)
+        self.rot_x(alpha)
+
+    def inverse_row(self, alpha, a, d, theta):  # A^-1 = Rx(-alpha) Tx(-a) Tz(-d) Rz(-theta)
+        self.rot_x(-alpha)
+        self.translate((-a, 0, -d))
+        self.rot_z(-theta)
+
+    def rz(self):
+        c, s = sp.cos(self.phi), sp.sin(self.phi)
+        return sp.Matrix([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+
+    def rotation(self):
+        return (self.Rb * self.rz()).applyfunc(_tidy)
+
+    def transform(self):
+        T = sp.eye(4)
+        T[:3, :3] = self.rotation()
+        T[:3, 3] = self.p.applyfunc(_tidy)
+        return T
+
+
+@functools.lru_cache(maxsize=128)
+def _symbolic_frames(table: DHTable) -> tuple[sp.ImmutableMatrix, ...]:
+    pose, out = _Pose(), [sp.ImmutableMatrix(sp.eye(4))]
+    for row in table.rows:
+        pose.row(*row)
+        out.append(sp.ImmutableMatrix(pose.transform()))
+    return tuple(out)
+
+
+# ----------------------------------------------------------------------------- numeric
+
+
+@dataclass(frozen=True, eq=False)
+class NumericChain:
+    """Numeric forward kinematics of a table with numeric parameters (built by :func:`numeric_chain`).
+
+    Calling it with ``q`` (shape (n,)) gives ``0T_n`` (4x4 numpy array).
+    """
+
+    alpha: np.ndarray
+    a: np.ndarray
+    d: np.ndarray
+    theta: np.ndarray
+    gain: np.ndarray
+    revolute: np.ndarray
+
+    @property
+    def n(self) -> int:
+        return len(self.a)
+
+    def _check_q(self, q) -> np.ndarray:
+        q = np.asarray(q, dtype=float).reshape(-1)
+        if q.shape != (self.n,) or not np.all(np.isfinite(q)):
+            raise ValueError(f"Expected {self.n} finite joint values, got {q!r}")
+        return q
+
+    def transforms(self, q) -> np.ndarray:
+        """All ``A_i(q_i)``, shape (n, 4, 4)."""
+        q = self._check_q(q)
+        t = self.theta + np.where(self.revolute, self.gain * q, 0.0)
+        dd = self.d + np.where(self.revolute, 0.0, self.gain * q)
+        ct, st, ca, sa = np.cos(t), np.sin(t), np.cos(self.alpha), np.sin(self.alpha)
+        A = np.zeros((self.n, 4, 4))
+        A[:, 0, 0], A[:, 0, 1], A[:, 0, 2], A[:, 0, 3] = ct, -st * ca, st * sa, self.a * ct
+        A[:, 1, 0], A[:, 1, 1], A[:, 1, 2], A[:, 1, 3] = st, ct * ca, -ct * sa, self.a * st
+        A[:, 2, 1], A[:, 2, 2], A[:, 2, 3], A[:, 3, 3] = sa, ca, dd, 1.0
+        return A
+
+    def frames(self, q) -> np.ndarray:
+        """All ``0T_i``, i = 0..n, shape (n + 1, 4, 4)."""
+        A = self.transforms(q)
+        out = np.empty((self.n + 1, 4, 4))
+        out[0] = np.eye(4)
+        for i in range(self.n):
+            out[i + 1] = out[i] @ A[i]
+        return out
+
+    def __call__(self, q) -> np.ndarray:
+        A = self.transforms(q)
+        T = A[0]
+        for i in range(1, self.n):
+            T = T @ A[i]
+        return T
+
+
+def numeric_chain(table: DHTable, params: Mapping | None = None) -> NumericChain:
+    """Compile a table once into a fast numeric FK callable (cached per table).
+
+    ``params`` gives values to the table's parameters (by symbol or name).
+
+    >>> from grader.robotics.robots import planar_2r
+    >>> fk = numeric_chain(planar_2r(), {"l1": 1.0, "l2": 1.0})
+    >>> np.round(fk([0.0, np.pi / 2])[:3, 3], 6)
+    array([1., 1., 0.])
+    """
+    if not isinstance(table, DHTable):
+        raise ValueError(f"Expected a DHTable, got {type(table).__name__}")
+    if params:
+        table = table.subs(params)
+    chain = table._cache.get("chain")
+    if chain is None:
+        chain = table._cache["chain"] = _numeric_chain(table)
+    return chain
+
+
+def _numeric_chain(table: DHTable) -> NumericChain:
+    if table.parameters:
+        raise ValueError(
+            f"Expected numeric DH parameters for a numeric evaluation, got free symbols "
+            f"{list(table.parameters)}; give them values with table.subs({{...}}) or params="
+        )
+    cols = [[], [], [], [], []]
+    for (alpha, a, d, theta), q, kind, g in zip(table.rows, table.joint_symbols, table.joint_types, table._gains):
+        vals = [alpha, a, d.subs(q, 0), theta.subs(q, 0), g]
+        for c, v in zip(cols, vals):
+            c.append(float(v))
+    arr = [np.array(c) for c in cols]
+    return NumericChain(*arr, revolute=np.array([k == "R" for k in table.joint_types]))
+
+
+def _is_numeric(q) -> bool:
+    if isinstance(q, np.ndarray) and q.dtype.kind in "fiu":
+        return True
+    vals = np.asarray(q, dtype=object).reshape(-1)
+    return not any(isinstance(v, sp.Basic) for v in vals)
+
+
+def _joint_values(table: DHTable, q):
+    vals = list(np.asarray(q, dtype=object).reshape(-1))
+    if len(vals) != table.n:
+        raise ValueError(f"Expected {table.n} joint values, got {len(vals)}")
+    return dict(zip(table.joint_symbols, (_expr(v, "a joint value") for v in vals)))
+
+
+def frames(table: DHTable, q=None) -> list:
+    """All frames ``0T_i = A_1 ... A_i`` for i = 0..n (``0T_0 = I``).
+
+    ``q=None`` gives simplified sympy matrices in the joint variables; numeric ``q``
+    gives numpy arrays; ``q`` holding sympy values gives substituted sympy matrices.
+
+    >>> from grader.robotics.robots import planar_2r
+    >>> frames(planar_2r())[2][0, 3]
+    l1*cos(q1) + l2*cos(q1 + q2)
+    """
+    if not isinstance(table, DHTable):
+        raise ValueError(f"Expected a DHTable, got {type(table).__name__}")
+    if q is None:
+        return [sp.Matrix(T) for T in _symbolic_frames(table)]
+    if _is_numeric(q):
+        return list(numeric_chain(table).frames(q))
+    rep = _joint_values(table, q)
+    return [sp.Matrix(T.xreplace(rep)).applyfunc(_tidy) for T in _symbolic_frames(table)]
+
+
+def forward_kinematics(table: DHTable, q=None):
+    """Direct kinematics ``0T_n(q) = A_1(q_1) ... A_n(q_n)`` (4x4).
+
+    Symbolic (sympy Matrix, simplified) when ``q`` is None; numpy when ``q`` is numeric.
+
+    >>> from grader.robotics.robots import planar_2r
+    >>> T = forward_kinematics(planar_2r())
+    >>> T[:2, 3].T
+    Matrix([[l1*cos(q1) + l2*cos(q1 + q2), l1*sin(q1) + l2*sin(q1 + q2)]])
+    >>> np.round(forward_kinematics(planar_2r().subs({"l1": 1, "l2": 1}), [0, 0])[:3, 3], 6)
+    array([2., 0., 0.])
+    """
+    if not isinstance(table, DHTable):
+        raise ValueError(f"Expected a DHTable, got {type(table).__name__}")
+    if q is not None and _is_numeric(q):
+        return numeric_chain(table)(q)
+    return frames(table, q)[-1]
+
+
+def end_effector_position(table: DHTable, q=None):
+    """``0p_E = 0T_n[:3, 3]`` (3-vector: sympy column or numpy array, shape (3,)).
+
+    >>> from grader.robotics.robots import planar_2r
+    >>> end_effector_position(planar_2r())[1]
+    l1*sin(q1) + l2*sin(q1 + q2)
+    """
+    T = forward_kinematics(table, q)
+    return T[:3, 3] if isinstance(T, sp.MatrixBase) else T[:3, 3].copy()
+
+
+def end_effector_rotation(table: DHTable, q=None):
+    """``0R_n = 0T_n[:3, :3]`` (3x3).
+
+    >>> from grader.robotics.robots import planar_2r
+    >>> end_effector_rotation(planar_2r())[0, 0]
+    cos(q1 + q2)
+    """
+    T = forward_kinematics(table, q)
+    return T[:3, :3] if isinstance(T, sp.MatrixBase) else T[:3, :3].copy()
+
+
+# ----------------------------------------------------------------------------- checking
+
+
+@dataclass(frozen=True)
+class DHCheck:
+    """Outcome of :func:`check_dh_table`.
+
+    ``entries`` lists the 0-based (row, column) indices of the compared matrix that
+    differ somewhere; ``counterexample`` maps symbol names to the values of the
+    first differing sample; ``message`` explains it in words (1-based entries).
+    """
+
+    matches: bool
+    entries: tuple
+    max_error: float
+    samples: int
+    counterexample: dict | None
+    message: str
+
+    def __bool__(self) -> bool:
+        return self.matches
+
+
+def _as_constant_transform(T, name):
+    if T is None:
+        return None
+    M = sp.Matrix(T) if not isinstance(T, sp.MatrixBase) else T
+    if M.shape != (4, 4):
+        raise ValueError(f"Expected a 4x4 {name} transform, got shape {M.shape}")
+    return M
+
+
+def check_dh_table(table: DHTable, target, *, joint_symbols: Sequence[sp.Symbol] | None = None,
+                   position_only: bool = False, base=None, tool=None, samples: int = 64,
+                   seed: int = 0, tol: float = 1e-8) -> DHCheck:
+    """Does a proposed DH table reproduce a given direct kinematics?
+
+    Compares ``base @ 0T_n(q) @ tool`` (or only its position) with ``target`` at
+    ``samples`` random points: revolute joints in (-pi, pi), prismatic joints and
+    every other symbol (link lengths, shared by name between table and target) in
+    (0.5, 2). An entry differs when ``|diff| > tol * max(1, |target|)``.
+
+    Parameters
+    ----------
+    table : DHTable
+    target : sympy Matrix 4x4 (or 3x1 for a position), or callable
+        In the joint variables, matched to the table's joints by name, or by order
+        of ``joint_symbols``. A callable takes ``(q, params_by_name)``.
+    position_only : bool
+        Compare only ``p = T[:3, 3]`` (also implied by a 3-vector target).
+    base, tool : 4x4, optional
+        Constant transforms around the table.
+
+    >>> from grader.robotics.robots import planar_2r
+    >>> q1, q2 = joint_variables(2)
+    >>> l1, l2 = sp.symbols("l1 l2", positive=True)
+    >>> p = sp.Matrix([l1 * sp.cos(q1) + l2 * sp.cos(q1 + q2), l1 * sp.sin(q1) + l2 * sp.sin(q1 + q2), 0])
+    >>> check_dh_table(planar_2r(), p).matches
+    True
+    >>> wrong = DHTable([(0, l1, 0, q1), (0, l2, 0, -q2)])
+    >>> print(check_dh_table(wrong, p).message)
+    The table differs from the target in entries p[1], p[2].
+    """
+    if not isinstance(table, DHTable):
+        raise ValueError(f"Expected a DHTable, got {type(table).__name__}")
+    if int(samples) < 1:
+        raise ValueError(f"Expected at least one sample, got {samples!r}")
+    base, tool = _as_constant_transform(base, "base"), _as_constant_transform(tool, "tool")
+    names = [s.name for s in table.joint_symbols]
+    if callable(target) and not isinstance(target, sp.MatrixBase):
+        evaluate, extra = target, set()
+    else:
+        M = sp.Matrix(target)
+        if M.shape == (1, 3):
+            M = M.T
+        if M.shape not in ((4, 4), (3, 1)):
+            raise ValueError(f"Expected a 4x4 transform or a 3-vector target, got shape {M.shape}")
+        if M.shape == (3, 1):
+            position_only = True
+        elif position_only:
+            M = M[:3, 3]
+        if joint_symbols is not None:
+            if len(joint_symbols) != table.n:
+                raise ValueError(f"Expected {table.n} target joint symbols, got {len(joint_symbols)}")
+            M = M.xreplace({s: sp.Symbol(f"_joint{k}") for k, s in enumerate(joint_symbols)})
+            names_t = [f"_joint{k}" for k in range(table.n)]
+        else:
+            names_t = names
+        extra = {s.name for s in M.free_symbols} - set(names_t)
+        args = [sp.Symbol(nm) for nm in names_t] + [sp.Symbol(nm) for nm in sorted(extra)]
+        f = sp.lambdify(args, M.xreplace({s: sp.Symbol(s.name) for s in M.free_symbols}), "numpy")
+        order = sorted(extra)
+
+        def evaluate(q, par):
+            return np.array(f(*q, *(par[nm] for nm in order)), dtype=float)
+
+    around = [X for X in (base, tool) if X is not None]
+    params = {s.name for s in table.parameters} | set(extra)
+    for X in around:
+        params |= {s.name for s in X.free_symbols}
+    rng = np.random.default_rng(seed)
+    worst, bad, first = 0.0, set(), None
+    batches = max(1, min(8, int(samples) // 8))
+    for b in range(batches):
+        par = {nm: float(rng.uniform(0.5, 2.0)) for nm in sorted(params)}
+        chain = numeric_chain(table, par)
+        B, Tt = (np.eye(4) if X is None else np.array(X.xreplace({s: par[s.name] for s in X.free_symbols}),
+                                                      dtype=float) for X in (base, tool))
+        count = int(samples) // batches + (1 if b < int(samples) % batches else 0)
+        for _ in range(count):
+            q = np.where(chain.revolute, rng.uniform(-np.pi, np.pi, table.n), rng.uniform(0.5, 2.0, table.n))
+            T = B @ chain(q) @ Tt
+            got = T[:3, 3:4] if position_only else T
+            want = np.asarray(evaluate(q, par), dtype=float)
+            want = (want[:3, 3] if position_only and want.shape == (4, 4) else want).reshape(got.shape)
+            err = np.abs(got - want)
+            worst = max(worst, float(err.max()))
+            idx = np.argwhere(err > tol * np.maximum(1.0, np.abs(want)))
+            if len(idx) and first is None:
+                first = {**dict(zip(names, map(float, q))), **par}
+            bad |= {tuple(int(i) for i in ij) for ij in idx}
+    entries = tuple(sorted(bad))
+    if not entries:
+        msg = f"The table reproduces the target at all {samples} sampled configurations."
+    elif position_only:
+        msg = "The table differs from the target in entries " + ", ".join(f"p[{i + 1}]" for i, _ in entries) + "."
+    else:
+        msg = "The table differs from the target in entries " + ", ".join(
+            f"T[{i + 1},{j + 1}]" for i, j in entries) + "."
+    return DHCheck(not entries, entries, worst, int(samples), first, msg)

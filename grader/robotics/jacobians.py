@@ -1,0 +1,418 @@
+"""Analytic and geometric Jacobians, their time derivative, and the c1/s12 shorthand
+(section 5 of the notes, errata 19-21).
+
+Geometric Jacobian (Siciliano sec. 3.1.3, eq. 3.30), 6 x n, linear part over angular
+part, base-frame components; column i (joint i moves frame i-1 about/along z_{i-1})::
+
+    revolute:   [ z_{i-1} x (p_E - p_{i-1}) ;  z_{i-1} ]
+    prismatic:  [ z_{i-1}                   ;  0       ]
+
+where z_{i-1}, p_{i-1} are the third column and the origin of 0T_{i-1} (erratum 19:
+the last column uses z_{n-1} x (p_E - p_{n-1}); erratum 20: prismatic columns have no
+angular part). A joint entering its slot as ``k q_i + c`` scales its column by ``k``.
+
+Frame change (erratum 21): components in frame k are
+``kJ = blockdiag(0R_k^T, 0R_k^T) 0J`` -- multiply by the *transpose* of the
+orientation of frame k; ``0J = blockdiag(0R_k, 0R_k) kJ`` goes back.
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+from collections.abc import Callable, Sequence
+
+import numpy as np
+import sympy as sp
+from sympy.printing.latex import LatexPrinter
+from sympy.printing.str import StrPrinter
+
+from .dh import DHTable, _expr, _is_numeric, _joint_values, _Pose, _symbolic_frames, _tidy, numeric_chain
+
+__all__ = [
+    "ShorthandPrinter",
+    "analytic_jacobian",
+    "finite_difference_jacobian",
+    "geometric_jacobian",
+    "geometric_jacobian_derivative",
+    "jacobian_derivative",
+    "joint_rate_symbols",
+    "rotate_jacobian",
+    "shorthand",
+    "shorthand_latex",
+]
+
+
+def _symbols(q_symbols, what="joint symbols") -> tuple[sp.Symbol, ...]:
+    if isinstance(q_symbols, sp.Symbol):
+        q_symbols = (q_symbols,)
+    try:
+        qs = tuple(q_symbols)
+    except TypeError:
+        raise ValueError(f"Expected a sequence of sympy symbols as {what}, got {q_symbols!r}") from None
+    if not qs or not all(isinstance(s, sp.Symbol) for s in qs):
+        raise ValueError(f"Expected a non-empty sequence of sympy symbols as {what}, got {q_symbols!r}")
+    return qs
+
+
+def _column(r) -> sp.Matrix:
+    if isinstance(r, str):
+        raise ValueError(f"Expected a sympy vector, got the string {r!r}")
+    M = sp.Matrix(r)
+    if M.shape[1] != 1:
+        M = M.reshape(M.shape[0] * M.shape[1], 1) if M.shape[0] == 1 else None
+    if M is None:
+        raise ValueError(f"Expected a task vector (m x 1), got shape {sp.Matrix(r).shape}")
+    return M
+
+
+def analytic_jacobian(r, q_symbols: Sequence[sp.Symbol], q=None, *, simplify: bool = True):
+    """Analytic Jacobian ``J = dr/dq`` of a task vector ``r(q)`` (eq. 24), m x n.
+
+    Symbolic (sympy) when ``q`` is None, else evaluated at the numeric ``q``
+    (numpy, every other symbol must be gone).
+
+    >>> q1, q2 = sp.symbols("q1 q2")
+    >>> r = sp.Matrix([sp.cos(q1) + sp.cos(q1 + q2), sp.sin(q1) + sp.sin(q1 + q2)])
+    >>> analytic_jacobian(r, [q1, q2])
+    Matrix([
+    [-sin(q1) - sin(q1 + q2), -sin(q1 + q2)],
+    [ cos(q1) + cos(q1 + q2),  cos(q1 + q2)]])
+    >>> np.round(analytic_jacobian(r, [q1, q2], [0.0, 0.0]), 6) + 0.0
+    array([[0., 0.],
+           [2., 1.]])
+    """
+    qs = _symbols(q_symbols)
+    J = _column(r).jacobian(qs)
+    if simplify:
+        J = J.applyfunc(_tidy)
+    if q is None:
+        return J
+    values = np.asarray(q, dtype=float).reshape(-1)
+    if values.shape != (len(qs),):
+        raise ValueError(f"Expected {len(qs)} joint values, got {q!r}")
+    left = J.free_symbols - set(qs)
+    if left:
+        raise ValueError(f"Expected only joint symbols in r for a numeric Jacobian, got also {sorted(map(str, left))}")
+    return np.array(sp.lambdify(qs, J, "numpy")(*values), dtype=float)
+
+
+def finite_difference_jacobian(f: Callable, q, step: float = 1e-6) -> np.ndarray:
+    """Central-difference Jacobian of a numeric map, ``J[:, j] = (f(q + h e_j) - f(q - h e_j)) / 2h``.
+
+    >>> np.round(finite_difference_jacobian(lambda x: np.array([x[0] * x[1], np.sin(x[0])]), [0.0, 2.0]), 6)
+    array([[2., 0.],
+           [1., 0.]])
+    """
+    q = np.asarray(q, dtype=float).reshape(-1)
+    if not step > 0:
+        raise ValueError(f"Expected a positive step, got {step!r}")
+    cols = []
+    for j in range(len(q)):
+        e = np.zeros_like(q)
+        e[j] = step
+        cols.append((np.asarray(f(q + e), dtype=float) - np.asarray(f(q - e), dtype=float)).reshape(-1) / (2 * step))
+    return np.column_stack(cols)
+
+
+def rotate_jacobian(J, R):
+    """Components of a Jacobian in a frame of orientation ``R`` (= 0R_k) w.r.t. the base.
+
+    ``kJ = blockdiag(R^T, R^T) 0J`` for 6 rows, ``R^T 0J`` for 3 rows (erratum 21).
+
+    >>> Rz = np.array([[0.0, -1, 0], [1, 0, 0], [0, 0, 1]])
+    >>> rotate_jacobian(np.array([[1.0], [0], [0]]), Rz).ravel()
+    array([ 0., -1.,  0.])
+    """
+    sym = isinstance(J, sp.MatrixBase) or isinstance(R, sp.MatrixBase)
+    Jm = sp.Matrix(J) if sym else np.asarray(J, dtype=float)
+    Rm = sp.Matrix(R) if sym else np.asarray(R, dtype=float)
+    if tuple(Rm.shape) != (3, 3) or Jm.shape[0] not in (3, 6):
+        raise ValueError(f"Expected a 3x3 R and a 3- or 6-row J, got {tuple(Rm.shape)} and {tuple(Jm.shape)}")
+    if sym:
+        B = Rm.T if Jm.shape[0] == 3 else sp.diag(Rm.T, Rm.T)
+        return (B * Jm).applyfunc(lambda e: sp.trigsimp(_tidy(e)))
+    B = Rm.T if Jm.shape[0] == 3 else np.block([[Rm.T, np.zeros((3, 3))], [np.zeros((3, 3)), Rm.T]])
+    return B @ Jm
+
+
+def _check_frame(table, frame):
+    if frame is None:
+        return 0
+    if not isinstance(frame, (int, np.integer)) or not 0 <= frame <= table.n:
+        raise ValueError(f"Expected a frame index 0..{table.n}, got {frame!r}")
+    return int(frame)
+
+
+def _check_point(point, point_in):
+    if point_in not in ("ee", "base"):
+        raise ValueError(f"Expected point_in 'ee' (frame n) or 'base', got {point_in!r}")
+    if point is None:
+        return None
+    if isinstance(point, str) or len(point) != 3:
+        raise ValueError(f"Expected a 3-vector point, got {point!r}")
+    return tuple(point)
+
+
+@functools.lru_cache(maxsize=128)
+def _symbolic_jacobian(table: DHTable, frame: int, point, point_in: str) -> sp.ImmutableMatrix:
+    rows, n = table.rows, table.n
+    local = sp.Matrix(point) if point is not None and point_in == "ee" else None
+    cols = []
+    for i in range(1, n + 1):  # column i: joint i, axis z_{i-1}
+        S = _Pose()  # (k)T_{i-1} in structural form
+        if i - 1 >= frame:
+            for row in rows[frame:i - 1]:
+                S.row(*row)
+        else:
+            for row in reversed(rows[i - 1:frame]):
+                S.inverse_row(*row)
+        z = S.Rb[:, 2]
+        g = table._gains[i - 1]
+        if table.joint_types[i - 1] == "P":
+            cols.append((g * z).col_join(sp.zeros(3, 1)))
+            continue
+        if point is not None and point_in == "base":
+            cols.append(None)  # filled in below from base-frame vectors
+            continue
+        W = _Pose(S.phi)  # Rz(phi) (i-1)p_E with the angle sums kept
+        for row in rows[i - 1:]:
+            W.row(*row)
+        w = W.p if local is None else W.p + (W.Rb * W.rz() * local).applyfunc(sp.expand)
+        lin = S.Rb * sp.Matrix([-w[1], w[0], 0])
+        cols.append((g * lin).col_join(g * z))
+    if point is not None and point_in == "base":
+        F = _symbolic_frames(table)
+        p = sp.Matrix(point)
+        for i, c in enumerate(cols):
+            if c is None:
+                z, o = F[i][:3, 2], F[i][:3, 3]
+                cols[i] = (table._gains[i] * sp.Matrix(z).cross(p - o)).col_join(table._gains[i] * sp.Matrix(z))
+        J = sp.Matrix.hstack(*cols)
+        if frame:
+            J = rotate_jacobian(J, F[frame][:3, :3])
+        return sp.ImmutableMatrix(J.applyfunc(_tidy))
+    return sp.ImmutableMatrix(sp.Matrix.hstack(*cols).applyfunc(_tidy))
+
+
+def geometric_jacobian(table: DHTable, q=None, *, frame: int | None = None, point=None, point_in: str = "ee"):
+    """Geometric Jacobian ``J(q)`` (6 x n, linear over angular, eq. 25-28 with errata 19-21).
+
+    Parameters
+    ----------
+    table : DHTable
+    q : None, numeric (n,), or sympy values
+        None gives the simplified symbolic Jacobian (sympy); numeric gives numpy.
+    frame : int, optional
+        Express the components in frame k (0..n): ``kJ = blockdiag(0R_k^T, 0R_k^T) 0J``.
+    point : 3-vector, optional
+        Point whose velocity the linear part gives, instead of the origin of frame n:
+        coordinates in frame n (``point_in="ee"``, e.g. a tool tip) or in the base frame
+        (``point_in="base"``, the point rigidly attached to the last link that is there now).
+
+    >>> from grader.robotics.robots import planar_2r
+    >>> J = geometric_jacobian(planar_2r())
+    >>> J[:2, :]
+    Matrix([
+    [-l1*sin(q1) - l2*sin(q1 + q2), -l2*sin(q1 + q2)],
+    [ l1*cos(q1) + l2*cos(q1 + q2),  l2*cos(q1 + q2)]])
+    >>> geometric_jacobian(planar_2r(), frame=1)[:2, :]
+    Matrix([
+    [     -l2*sin(q2), -l2*sin(q2)],
+    [l1 + l2*cos(q2),  l2*cos(q2)]])
+    >>> np.round(geometric_jacobian(planar_2r(1, 1), [0, np.pi / 2]), 6)[[0, 1, 5]]
+    array([[-1., -1.],
+           [ 1.,  0.],
+           [ 1.,  1.]])
+    """
+    if not isinstance(table, DHTable):
+        raise ValueError(f"Expected a DHTable, got {type(table).__name__}")
+    k = _check_frame(table, frame)
+    pt = _check_point(point, point_in)
+    if q is not None and _is_numeric(q) and (pt is None or _is_numeric(pt)):
+        return _numeric_jacobian(table, q, k, pt, point_in)
+    if pt is not None:
+        pt = tuple(_expr(x, "a point coordinate") for x in pt)
+    J = sp.Matrix(_symbolic_jacobian(table, k, pt, point_in))
+    if q is None:
+        return J
+    return J.xreplace(_joint_values(table, q)).applyfunc(_tidy)
+
+
+def _numeric_jacobian(table, q, k, point, point_in):
+    chain = numeric_chain(table)
+    F = chain.frames(q)
+    J = _jacobian_from_frames(F, chain, _point_base(F, point, point_in))
+    if k:
+        R = F[k][:3, :3]
+        J = np.vstack([R.T @ J[:3], R.T @ J[3:]])
+    return J
+
+
+def _point_base(F, point, point_in):
+    if point is None:
+        return F[-1][:3, 3]
+    p = np.asarray(point, dtype=float)
+    return p if point_in == "base" else F[-1][:3, :3] @ p + F[-1][:3, 3]
+
+
+def _jacobian_from_frames(F, chain, p):
+    z, o = F[:-1, :3, 2], F[:-1, :3, 3]
+    lin = np.where(chain.revolute[:, None], np.cross(z, p - o), z)
+    ang = np.where(chain.revolute[:, None], z, 0.0)
+    return (np.hstack([lin, ang]) * chain.gain[:, None]).T
+
+
+def joint_rate_symbols(q_symbols: Sequence[sp.Symbol]) -> tuple[sp.Symbol, ...]:
+    """Joint-rate symbols named ``d<q>`` (``dq1, dq2, ...``), real.
+
+    >>> joint_rate_symbols(sp.symbols("q1 q2"))
+    (dq1, dq2)
+    """
+    return tuple(sp.Symbol(f"d{s.name}", real=True) for s in _symbols(q_symbols))
+
+
+def jacobian_derivative(J, q_symbols: Sequence[sp.Symbol], qdot_symbols: Sequence[sp.Symbol] | None = None):
+    """Time derivative ``dJ/dt = sum_j (dJ/dq_j) qdot_j`` (chain rule), symbolic.
+
+    ``qdot_symbols`` default to :func:`joint_rate_symbols`.
+
+    >>> q1, q2 = sp.symbols("q1 q2")
+    >>> jacobian_derivative(sp.Matrix([[sp.cos(q1 + q2), q2]]), [q1, q2])
+    Matrix([[-(dq1 + dq2)*sin(q1 + q2), dq2]])
+    """
+    qs = _symbols(q_symbols)
+    qd = joint_rate_symbols(qs) if qdot_symbols is None else _symbols(qdot_symbols, "joint-rate symbols")
+    if len(qd) != len(qs):
+        raise ValueError(f"Expected {len(qs)} joint-rate symbols, got {len(qd)}")
+    M = sp.Matrix(J)
+    Jd = sp.zeros(*M.shape)
+    for s, sd in zip(qs, qd):
+        Jd += M.diff(s) * sd
+    return Jd.applyfunc(lambda e: sp.factor_terms(sp.collect(sp.expand(e), qd)))
+
+
+def geometric_jacobian_derivative(table: DHTable, q, qdot, *, point=None) -> np.ndarray:
+    """Numeric ``dJ/dt`` of the base-frame geometric Jacobian at ``(q, qdot)``, 6 x n.
+
+    With w_{i-1}, v_{i-1} the angular velocity of frame i-1 and the velocity of its
+    origin, v_E that of the point, and ``dz/dt = w x z``::
+
+        revolute:  [ (w_{i-1} x z_{i-1}) x (p_E - p_{i-1}) + z_{i-1} x (v_E - v_{i-1}) ; w_{i-1} x z_{i-1} ]
+        prismatic: [ w_{i-1} x z_{i-1} ; 0 ]
+
+    ``point`` is a point in frame n, as in :func:`geometric_jacobian`.
+
+    >>> from grader.robotics.robots import planar_2r
+    >>> np.round(geometric_jacobian_derivative(planar_2r(1, 1), [0, 0], [1, 0])[:2], 6)
+    array([[-2., -1.],
+           [ 0.,  0.]])
+    """
+    chain = numeric_chain(table)
+    qd = np.asarray(qdot, dtype=float).reshape(-1)
+    if qd.shape != (chain.n,) or not np.all(np.isfinite(qd)):
+        raise ValueError(f"Expected {chain.n} finite joint rates, got {qdot!r}")
+    F = chain.frames(q)
+    pE = _point_base(F, _check_point(point, "ee"), "ee")
+    J = _jacobian_from_frames(F, chain, pE)
+    z, o = F[:-1, :3, 2], F[:, :3, 3]
+    rate = chain.gain * qd
+    # w[i], v[i]: angular velocity of frame i and velocity of its origin, i = 0..n
+    w, v = np.zeros((chain.n + 1, 3)), np.zeros((chain.n + 1, 3))
+    for i in range(chain.n):
+        w[i + 1] = w[i] + (rate[i] * z[i] if chain.revolute[i] else 0.0)
+        v[i + 1] = v[i] + np.cross(w[i + 1], o[i + 1] - o[i]) + (0.0 if chain.revolute[i] else rate[i] * z[i])
+    vE = J[:3] @ qd
+    zd = np.cross(w[:-1], z)  # dz_{i-1}/dt = w_{i-1} x z_{i-1}
+    rev = chain.revolute[:, None]
+    lin = np.where(rev, np.cross(zd, pE - o[:-1]) + np.cross(z, vE - v[:-1]), zd)
+    ang = np.where(rev, zd, 0.0)
+    return (np.hstack([lin, ang]) * chain.gain[:, None]).T
+
+
+# ----------------------------------------------------------------------------- shorthand
+
+_DEFAULT_JOINT = re.compile(r"^(?:q|theta|th)_?(\d+)$")
+
+
+class _ShorthandMixin:
+    def _joint_index(self, s):
+        index = self._settings.get("joint_index")
+        if index is not None:
+            return index.get(s)
+        m = _DEFAULT_JOINT.match(s.name) if isinstance(s, sp.Symbol) else None
+        return m.group(1) if m else None
+
+    def _short(self, letter, expr):
+        idx = []
+        for t in sp.Add.make_args(expr.args[0]):
+            k = self._joint_index(t) if isinstance(t, sp.Symbol) else None
+            if k is None:
+                return None
+            idx.append(k)
+        idx.sort(key=int)
+        if all(len(k) == 1 for k in idx):
+            return letter + "".join(idx)
+        return letter + "_" + "_".join(idx)
+
+
+class ShorthandPrinter(_ShorthandMixin, StrPrinter):
+    """String printer writing ``cos(q1) -> c1``, ``sin(q1 + q2) -> s12`` (display only).
+
+    Setting ``joint_index``: a dict Symbol -> index string; by default symbols named
+    ``q<i>``, ``theta<i>`` or ``th<i>`` are joints. Other arguments print as usual.
+    """
+
+    _default_settings = {**StrPrinter._default_settings, "joint_index": None}
+
+    def _print_cos(self, expr):
+        return self._short("c", expr) or StrPrinter._print_Function(self, expr)
+
+    def _print_sin(self, expr):
+        return self._short("s", expr) or StrPrinter._print_Function(self, expr)
+
+
+class _ShorthandLatexPrinter(_ShorthandMixin, LatexPrinter):
+    _default_settings = {**LatexPrinter._default_settings, "joint_index": None}
+
+    def _trig(self, letter, expr, exp):
+        s = self._short(letter, expr)
+        if s is None:
+            return LatexPrinter._print_Function(self, expr, exp)
+        s = f"{letter}_{{{s[1:].lstrip('_').replace('_', ',')}}}"
+        return s if exp is None else f"{s}^{{{exp}}}"
+
+    def _print_cos(self, expr, exp=None):
+        return self._trig("c", expr, exp)
+
+    def _print_sin(self, expr, exp=None):
+        return self._trig("s", expr, exp)
+
+
+def _index_setting(joint_symbols):
+    if joint_symbols is None:
+        return None
+    return {s: str(i + 1) for i, s in enumerate(_symbols(joint_symbols))}
+
+
+def shorthand(expr, joint_symbols: Sequence[sp.Symbol] | None = None) -> str:
+    """Text of ``expr`` with the course shorthands ``c1 = cos(q1)``, ``s12 = sin(q1 + q2)``.
+
+    Only sums of joint variables with unit coefficients are abbreviated; with
+    ``joint_symbols`` given, joint i is the i-th of them.
+
+    >>> q1, q2, l1, l2 = sp.symbols("q1 q2 l1 l2")
+    >>> shorthand(l1 * sp.cos(q1) + l2 * sp.cos(q1 + q2) - sp.sin(2 * q2))
+    'l1*c1 + l2*c12 - sin(2*q2)'
+    """
+    return ShorthandPrinter({"joint_index": _index_setting(joint_symbols)}).doprint(expr)
+
+
+def shorthand_latex(expr, joint_symbols: Sequence[sp.Symbol] | None = None) -> str:
+    """LaTeX of ``expr`` with ``c_{1}``, ``s_{12}`` shorthands (indices >= 10 comma-separated).
+
+    >>> q1, q2, l1, l2 = sp.symbols("q1 q2 l1 l2")
+    >>> shorthand_latex(l1 * sp.cos(q1) + l2 * sp.cos(q1 + q2) ** 2)
+    'l_{1} c_{1} + l_{2} c_{12}^{2}'
+    """
+    return _ShorthandLatexPrinter({"joint_index": _index_setting(joint_symbols)}).doprint(expr)

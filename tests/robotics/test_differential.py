@@ -1,0 +1,124 @@
+"""Differential kinematics: grader.robotics.differential.
+
+Independent route: finite differences in time of the numeric forward kinematics along
+q(t) = q0 + qdot t + qddot t^2 / 2, with omega from S(omega) = R_dot R^T.
+"""
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from grader.robotics.dh import forward_kinematics, joint_variables
+from grader.robotics.differential import (
+    end_effector_acceleration,
+    end_effector_twist,
+    joint_acceleration_symbols,
+    task_acceleration,
+    task_derivatives,
+    task_velocity,
+)
+from grader.robotics.robots import anthropomorphic_arm, planar_2r, random_table
+
+H = 1e-4
+
+
+def motion(q0, qd, qdd):
+    return lambda t: q0 + qd * t + qdd * t ** 2 / 2
+
+
+def twist_fd(table, q, t, h=1e-6):
+    """(p_dot, omega) at time t by central differences."""
+    Tp, Tm, T = (forward_kinematics(table, q(t + x)) for x in (h, -h, 0.0))
+    S = (Tp[:3, :3] - Tm[:3, :3]) / (2 * h) @ T[:3, :3].T
+    return np.r_[(Tp[:3, 3] - Tm[:3, 3]) / (2 * h), S[2, 1], S[0, 2], S[1, 0]]
+
+
+def test_twist_against_finite_differences_on_random_robots():
+    rng = np.random.default_rng(40)
+    for _ in range(200):
+        table = random_table(rng)
+        q0, qd = rng.uniform(-np.pi, np.pi, table.n), rng.normal(size=table.n)
+        q = motion(q0, qd, np.zeros(table.n))
+        np.testing.assert_allclose(end_effector_twist(table, q0, qd), twist_fd(table, q, 0.0), atol=1e-6)
+
+
+def test_acceleration_against_finite_differences_on_random_robots():
+    rng = np.random.default_rng(41)
+    for _ in range(200):
+        table = random_table(rng)
+        q0, qd, qdd = rng.uniform(-np.pi, np.pi, table.n), rng.normal(size=table.n), rng.normal(size=table.n)
+        q = motion(q0, qd, qdd)
+        p = [forward_kinematics(table, q(t))[:3, 3] for t in (-H, 0.0, H)]
+        a_fd = (p[0] - 2 * p[1] + p[2]) / H ** 2
+        w_fd = (twist_fd(table, q, H)[3:] - twist_fd(table, q, -H)[3:]) / (2 * H)
+        acc = end_effector_acceleration(table, q0, qd, qdd)
+        np.testing.assert_allclose(acc[:3], a_fd, atol=2e-5)
+        np.testing.assert_allclose(acc[3:], w_fd, atol=2e-5)
+
+
+def test_point_and_frame_options():
+    rng = np.random.default_rng(42)
+    for _ in range(50):
+        table = random_table(rng)
+        q0, qd, qdd = rng.uniform(-np.pi, np.pi, table.n), rng.normal(size=table.n), rng.normal(size=table.n)
+        pt = rng.uniform(-1, 1, 3)
+        q = motion(q0, qd, qdd)
+
+        def tip(t):
+            T = forward_kinematics(table, q(t))
+            return T[:3, 3] + T[:3, :3] @ pt
+
+        v_fd = (tip(1e-6) - tip(-1e-6)) / 2e-6
+        a_fd = (tip(-H) - 2 * tip(0.0) + tip(H)) / H ** 2
+        np.testing.assert_allclose(end_effector_twist(table, q0, qd, point=pt)[:3], v_fd, atol=1e-6)
+        np.testing.assert_allclose(end_effector_acceleration(table, q0, qd, qdd, point=pt)[:3], a_fd, atol=2e-5)
+        R = forward_kinematics(table, q0)[:3, :3]
+        vk = end_effector_twist(table, q0, qd, frame=table.n)
+        v0 = end_effector_twist(table, q0, qd)
+        np.testing.assert_allclose(vk, np.r_[R.T @ v0[:3], R.T @ v0[3:]], atol=1e-12)
+
+
+@pytest.mark.parametrize("factory", [planar_2r, anthropomorphic_arm])
+def test_symbolic_task_derivatives_against_finite_differences(factory):
+    table = factory()
+    qs = table.joint_symbols
+    p = forward_kinematics(table)[:3, 3]
+    rd, rdd = task_derivatives(p, qs)
+    dq = [sp.Symbol(f"d{x.name}", real=True) for x in qs]
+    ddq = joint_acceleration_symbols(qs)
+    args = [*qs, *dq, *ddq, *table.parameters]
+    f_rd, f_rdd = sp.lambdify(args, rd), sp.lambdify(args, rdd)
+    rng = np.random.default_rng(43)
+    for _ in range(10):
+        par = rng.uniform(0.5, 2, len(table.parameters))
+        num = table.subs(dict(zip([x.name for x in table.parameters], par)))
+        q0, qd, qdd = rng.uniform(-np.pi, np.pi, table.n), rng.normal(size=table.n), rng.normal(size=table.n)
+        q = motion(q0, qd, qdd)
+        pos = [forward_kinematics(num, q(t))[:3, 3] for t in (-H, 0.0, H)]
+        x = [*q0, *qd, *qdd, *par]
+        np.testing.assert_allclose(np.array(f_rd(*x), dtype=float).ravel(), (pos[2] - pos[0]) / (2 * H), atol=1e-6)
+        np.testing.assert_allclose(np.array(f_rdd(*x), dtype=float).ravel(),
+                                   (pos[0] - 2 * pos[1] + pos[2]) / H ** 2, atol=2e-5)
+
+
+def test_hand_values_and_types():
+    # planar 2R, l1 = l2 = 1, stretched along x, q1' = 1: v = (0, 2), centripetal a = (-2, 0)
+    np.testing.assert_allclose(end_effector_twist(planar_2r(1, 1), [0, 0], [1, 0]), [0, 2, 0, 0, 0, 1], atol=1e-12)
+    np.testing.assert_allclose(end_effector_acceleration(planar_2r(1, 1), [0, 0], [1, 0], [0, 0]),
+                               [-2, 0, 0, 0, 0, 0], atol=1e-12)
+    q1, q2 = joint_variables(2)
+    J = sp.Matrix([[sp.cos(q1), 0], [0, 1]])
+    assert task_velocity(J, [1, q2]) == sp.Matrix([sp.cos(q1), q2])
+    assert isinstance(task_velocity(np.eye(2), [1, 2]), np.ndarray)
+    assert task_acceleration(J, sp.zeros(2), [0, 0], [q1, 1]) == sp.Matrix([q1 * sp.cos(q1), 1])
+
+
+def test_errors():
+    with pytest.raises(ValueError, match="q_dot of length 2, got 3"):
+        task_velocity(np.eye(2), [1, 2, 3])
+    with pytest.raises(ValueError, match="J_dot of the shape of J"):
+        task_acceleration(np.eye(2), np.eye(3), [1, 2, 3], [1, 2])
+    with pytest.raises(ValueError, match="q_dot of length 2, got 1"):
+        task_velocity(sp.eye(2), [sp.Symbol("x")])
+    with pytest.raises(ValueError, match="rate and acceleration symbols"):
+        task_derivatives([sp.Symbol("q")], [sp.Symbol("q")], sp.symbols("a b"))

@@ -1,0 +1,297 @@
+"""Jacobians: grader.robotics.jacobians.
+
+Independent routes: central finite differences of a forward kinematics written here
+(elementary matrices), with the angular part from S(omega) = R_dot R^T; symbolic
+against numeric; the linear part against d p / d q by sympy; J_dot against finite
+differences of J along q(t) = q + qdot t.
+"""
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from grader.robotics.dh import DHTable, forward_kinematics, joint_variables
+from grader.robotics.jacobians import (
+    analytic_jacobian,
+    finite_difference_jacobian,
+    geometric_jacobian,
+    geometric_jacobian_derivative,
+    jacobian_derivative,
+    joint_rate_symbols,
+    rotate_jacobian,
+    shorthand,
+    shorthand_latex,
+)
+from grader.robotics.robots import ROBOTS, anthropomorphic_arm, planar_2r, random_table, spherical_arm
+
+PI = np.pi
+
+
+def elementary_fk(table):
+    f = sp.lambdify(table.joint_symbols, [list(r) for r in table.rows], "numpy")
+
+    def fk(q, upto=None):
+        T = np.eye(4)
+        for alpha, a, d, theta in f(*q)[:upto]:
+            ct, st, ca, sa = np.cos(float(theta)), np.sin(float(theta)), np.cos(float(alpha)), np.sin(float(alpha))
+            Rz = np.array([[ct, -st, 0, 0], [st, ct, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
+            Rx = np.array([[1, 0, 0, 0], [0, ca, -sa, 0], [0, sa, ca, 0], [0, 0, 0, 1]])
+            Tr = np.eye(4)
+            Tr[:3, 3] = [float(a), 0, 0]
+            Tr[2, 3] = float(d)
+            T = T @ Rz @ Tr @ Rx
+        return T
+
+    return fk
+
+
+def fd_twist_jacobian(fk, q, point=None, h=1e-6):
+    """6 x n from central differences: dp/dq_j and vee(dR/dq_j R^T)."""
+    cols = []
+    for j in range(len(q)):
+        e = np.zeros(len(q))
+        e[j] = h
+        Tp, Tm, T = fk(q + e), fk(q - e), fk(q)
+
+        def pos(T):
+            return T[:3, 3] if point is None else T[:3, 3] + T[:3, :3] @ point
+
+        dp = (pos(Tp) - pos(Tm)) / (2 * h)
+        S = (Tp[:3, :3] - Tm[:3, :3]) / (2 * h) @ T[:3, :3].T
+        assert np.allclose(S, -S.T, atol=1e-6)  # S(omega) is skew
+        cols.append(np.r_[dp, S[2, 1], S[0, 2], S[1, 0]])
+    return np.column_stack(cols)
+
+
+def test_geometric_jacobian_against_finite_differences_on_random_robots():
+    rng = np.random.default_rng(11)
+    for _ in range(300):
+        table = random_table(rng)
+        fk = elementary_fk(table)
+        q = rng.uniform(-PI, PI, table.n)
+        np.testing.assert_allclose(geometric_jacobian(table, q), fd_twist_jacobian(fk, q), atol=2e-6)
+
+
+def test_joint_gains_and_offsets_scale_columns():
+    q1, q2, q3 = joint_variables(3)
+    table = DHTable([(sp.pi / 2, 0.3, 0.1, -q1 + 0.4), (0.2, 0.5, -2 * q2 + 0.2, 0.7), (-0.3, 0.2, 0, 3 * q3)])
+    rng = np.random.default_rng(12)
+    for _ in range(40):
+        q = rng.uniform(-2, 2, 3)
+        np.testing.assert_allclose(geometric_jacobian(table, q), fd_twist_jacobian(elementary_fk(table), q), atol=2e-6)
+
+
+def test_point_options_against_finite_differences():
+    rng = np.random.default_rng(13)
+    for _ in range(150):
+        table = random_table(rng)
+        fk = elementary_fk(table)
+        q, pt = rng.uniform(-PI, PI, table.n), rng.uniform(-1, 1, 3)
+        J = geometric_jacobian(table, q, point=pt)
+        np.testing.assert_allclose(J, fd_twist_jacobian(fk, q, point=pt), atol=2e-6)
+        T = fk(q)
+        Jb = geometric_jacobian(table, q, point=T[:3, 3] + T[:3, :3] @ pt, point_in="base")
+        np.testing.assert_allclose(Jb, J, atol=1e-10)
+
+
+def test_frame_k_jacobian_is_rotated_base_jacobian():
+    rng = np.random.default_rng(14)
+    for _ in range(150):
+        table = random_table(rng)
+        fk = elementary_fk(table)
+        q = rng.uniform(-PI, PI, table.n)
+        J = fd_twist_jacobian(fk, q)
+        k = int(rng.integers(0, table.n + 1))
+        R = fk(q, k)[:3, :3]
+        Jk = geometric_jacobian(table, q, frame=k)
+        np.testing.assert_allclose(Jk, np.vstack([R.T @ J[:3], R.T @ J[3:]]), atol=2e-6)
+        np.testing.assert_allclose(np.vstack([R @ Jk[:3], R @ Jk[3:]]), J, atol=2e-6)  # and back
+        np.testing.assert_allclose(rotate_jacobian(geometric_jacobian(table, q), R), Jk, atol=1e-10)
+        qd = rng.normal(size=table.n)  # same twist, seen in frame k
+        np.testing.assert_allclose(Jk[:3] @ qd, R.T @ (J[:3] @ qd), atol=2e-5)
+
+
+def _numeric(M, table, par, q):
+    rep = {s: par[s.name] for s in M.free_symbols if s.name in par} | dict(zip(table.joint_symbols, q))
+    return np.array(M.xreplace(rep), dtype=float)
+
+
+@pytest.mark.parametrize("name", sorted(ROBOTS))
+def test_symbolic_jacobian_equals_numeric_for_textbook_robots(name):
+    table = ROBOTS[name]()
+    rng = np.random.default_rng(15)
+    J, Jk = geometric_jacobian(table), geometric_jacobian(table, frame=1)
+    pt = (sp.Rational(1, 3), 0, sp.Rational(1, 2))
+    Jp = geometric_jacobian(table, point=pt)
+    for _ in range(5):
+        par = {s.name: rng.uniform(0.5, 2) for s in table.parameters}
+        q = rng.uniform(-PI, PI, table.n)
+        num = table.subs(par)
+        np.testing.assert_allclose(_numeric(J, table, par, q), geometric_jacobian(num, q), atol=1e-10)
+        np.testing.assert_allclose(_numeric(Jk, table, par, q), geometric_jacobian(num, q, frame=1), atol=1e-10)
+        np.testing.assert_allclose(_numeric(Jp, table, par, q),
+                                   geometric_jacobian(num, q, point=[float(x) for x in pt]), atol=1e-10)
+
+
+def test_symbolic_jacobian_equals_numeric_on_random_robots():
+    rng = np.random.default_rng(16)
+    for _ in range(12):
+        table = random_table(rng, int(rng.integers(2, 5)))
+        k = int(rng.integers(0, table.n + 1))
+        f = sp.lambdify(table.joint_symbols, geometric_jacobian(table, frame=k), "numpy")
+        for _ in range(3):
+            q = rng.uniform(-PI, PI, table.n)
+            np.testing.assert_allclose(np.array(f(*q), dtype=float), geometric_jacobian(table, q, frame=k), atol=1e-9)
+
+
+@pytest.mark.parametrize("name", ["planar_3r", "scara", "anthropomorphic_arm", "spherical_arm", "stanford_arm"])
+def test_linear_part_is_exactly_the_derivative_of_position(name):
+    table = ROBOTS[name]()
+    p = forward_kinematics(table)[:3, 3]
+    D = geometric_jacobian(table)[:3, :] - p.jacobian(table.joint_symbols)
+    assert D.applyfunc(lambda e: sp.expand(sp.expand_trig(e))) == sp.zeros(3, table.n)
+
+
+def test_textbook_jacobians_by_hand():
+    # planar 2R (Siciliano sec. 3.1.3): J_P = [[-l1 s1 - l2 s12, -l2 s12], [l1 c1 + l2 c12, l2 c12]]
+    q1, q2 = joint_variables(2)
+    l1, l2 = planar_2r().parameters
+    J = geometric_jacobian(planar_2r())
+    assert J[:2, :] == sp.Matrix([[-l1 * sp.sin(q1) - l2 * sp.sin(q1 + q2), -l2 * sp.sin(q1 + q2)],
+                                  [l1 * sp.cos(q1) + l2 * sp.cos(q1 + q2), l2 * sp.cos(q1 + q2)]])
+    assert J[2:5, :] == sp.zeros(3, 2) and J[5, :] == sp.Matrix([[1, 1]])
+    # anthropomorphic arm in frame 1: the textbook's simpler form
+    a2, a3 = anthropomorphic_arm().parameters
+    _, q2, q3 = joint_variables(3)
+    J1 = geometric_jacobian(anthropomorphic_arm(), frame=1)
+    w = a2 * sp.cos(q2) + a3 * sp.cos(q2 + q3)
+    assert (J1[:3, :] - sp.Matrix([[0, -a2 * sp.sin(q2) - a3 * sp.sin(q2 + q3), -a3 * sp.sin(q2 + q3)],
+                                   [0, w, a3 * sp.cos(q2 + q3)], [-w, 0, 0]])) == sp.zeros(3, 3)
+    # spherical arm: prismatic column is z2, with no angular part (errata 19-20)
+    J = geometric_jacobian(spherical_arm())
+    T2 = forward_kinematics(DHTable(spherical_arm().rows[:2]))
+    assert J[:3, 2] == T2[:3, 2] and J[3:, 2] == sp.zeros(3, 1)
+
+
+def test_symbolic_jacobian_with_point_in_base_and_values():
+    table = planar_2r()
+    l1, l2 = table.parameters
+    q1, q2 = table.joint_symbols
+    x, y = sp.symbols("x y")
+    J = geometric_jacobian(table, point=(x, y, 0), point_in="base")
+    assert J[:2, 0] == sp.Matrix([-y, x])  # z0 x (p - 0)
+    J0 = geometric_jacobian(table, [0, sp.pi / 2])
+    assert J0[:2, :] == sp.Matrix([[-l2, -l2], [l1, 0]])
+    Jb1 = geometric_jacobian(table, point=(x, y, 0), point_in="base", frame=1)
+    R1 = forward_kinematics(DHTable(table.rows[:1]))[:3, :3]
+    assert (Jb1 - sp.diag(R1.T, R1.T) * J).applyfunc(lambda e: sp.simplify(e)) == sp.zeros(6, 2)
+
+
+def test_analytic_jacobian_against_finite_differences():
+    rng = np.random.default_rng(17)
+    q = sp.symbols("q1:4")
+    atoms = [sp.sin(q[0]), sp.cos(q[1] + q[2]), q[2] ** 2, q[0] * q[1], sp.exp(q[2] / 3), sp.cos(q[0]) * sp.sin(q[1])]
+    for _ in range(40):
+        W = rng.integers(-2, 3, size=(2, len(atoms)))
+        r = sp.Matrix(W) * sp.Matrix(atoms)
+        f = sp.lambdify(q, r, "numpy")
+        x = rng.uniform(-2, 2, 3)
+        J = analytic_jacobian(r, q, x)
+        np.testing.assert_allclose(J, finite_difference_jacobian(lambda v: np.array(f(*v), dtype=float), x), atol=1e-6)
+        assert isinstance(analytic_jacobian(r, q), sp.MatrixBase)
+
+
+def test_finite_difference_jacobian_is_exact_on_quadratics():
+    rng = np.random.default_rng(18)
+    for _ in range(50):
+        A, b = rng.normal(size=(3, 3)), rng.normal(size=3)
+        x = rng.normal(size=3)
+        np.testing.assert_allclose(finite_difference_jacobian(lambda v: A @ v + b * (v @ v), x, 1e-4),
+                                   A + 2 * np.outer(b, x), atol=1e-7)
+
+
+def test_jacobian_derivative_numeric_against_finite_differences():
+    rng = np.random.default_rng(19)
+    h = 1e-6
+    for _ in range(200):
+        table = random_table(rng)
+        q, qd = rng.uniform(-PI, PI, table.n), rng.normal(size=table.n)
+        pt = rng.uniform(-1, 1, 3) if rng.random() < 0.5 else None
+        Jp, Jm = geometric_jacobian(table, q + qd * h, point=pt), geometric_jacobian(table, q - qd * h, point=pt)
+        fd = (Jp - Jm) / (2 * h)
+        np.testing.assert_allclose(geometric_jacobian_derivative(table, q, qd, point=pt), fd, atol=2e-6)
+
+
+@pytest.mark.parametrize("name", ["planar_2r", "anthropomorphic_arm", "spherical_arm", "scara"])
+def test_symbolic_jacobian_derivative_matches_numeric(name):
+    table = ROBOTS[name]()
+    qs = table.joint_symbols
+    qds = joint_rate_symbols(qs)
+    Jd = jacobian_derivative(geometric_jacobian(table), qs, qds)
+    assert Jd.free_symbols <= set(qs) | set(qds) | set(table.parameters)
+    f = sp.lambdify([*qs, *qds, *table.parameters], Jd, "numpy")
+    rng = np.random.default_rng(20)
+    for _ in range(10):
+        par = rng.uniform(0.5, 2, len(table.parameters))
+        q, qd = rng.uniform(-PI, PI, table.n), rng.normal(size=table.n)
+        num = table.subs(dict(zip([s.name for s in table.parameters], par)))
+        np.testing.assert_allclose(np.array(f(*q, *qd, *par), dtype=float),
+                                   geometric_jacobian_derivative(num, q, qd), atol=1e-10)
+
+
+def test_rotate_jacobian_symbolic_and_errors():
+    t = sp.Symbol("t")
+    R = sp.Matrix([[sp.cos(t), -sp.sin(t), 0], [sp.sin(t), sp.cos(t), 0], [0, 0, 1]])
+    v = sp.Matrix([sp.cos(t), sp.sin(t), 0])
+    assert rotate_jacobian(v, R) == sp.Matrix([1, 0, 0])
+    with pytest.raises(ValueError, match="3x3 R and a 3- or 6-row J"):
+        rotate_jacobian(np.zeros((4, 2)), np.eye(3))
+
+
+def test_geometric_jacobian_errors():
+    with pytest.raises(ValueError, match="frame index 0..2"):
+        geometric_jacobian(planar_2r(), frame=3)
+    with pytest.raises(ValueError, match="3-vector point"):
+        geometric_jacobian(planar_2r(), point=(1, 2))
+    with pytest.raises(ValueError, match="point_in 'ee'"):
+        geometric_jacobian(planar_2r(), point=(1, 2, 3), point_in="tool")
+    with pytest.raises(ValueError, match="Expected a DHTable"):
+        geometric_jacobian(np.eye(4))
+    with pytest.raises(ValueError, match="2 finite joint rates"):
+        geometric_jacobian_derivative(planar_2r(1, 1), [0, 0], [1, 2, 3])
+    with pytest.raises(ValueError, match="2 joint-rate symbols"):
+        jacobian_derivative(sp.eye(2), sp.symbols("a b"), sp.symbols("x"))
+    with pytest.raises(ValueError, match="sympy symbols as joint symbols"):
+        analytic_jacobian([1, 2], ["q1"])
+    with pytest.raises(ValueError, match="only joint symbols"):
+        analytic_jacobian([sp.Symbol("L") * sp.Symbol("q")], [sp.Symbol("q")], [1.0])
+    with pytest.raises(ValueError, match="positive step"):
+        finite_difference_jacobian(np.sin, [0.0], step=0)
+
+
+@pytest.mark.parametrize(
+    "expr, text",
+    [
+        (sp.cos(sp.Symbol("q1")), "c1"),
+        (sp.sin(sp.Symbol("q1") + sp.Symbol("q2")), "s12"),
+        (sp.cos(sp.Symbol("q3") + sp.Symbol("q2") + sp.Symbol("q1")), "c123"),
+        (sp.sin(-sp.Symbol("q1")), "-s1"),
+        (sp.cos(2 * sp.Symbol("q1")), "cos(2*q1)"),
+        (sp.sin(sp.Symbol("q1") - sp.Symbol("q2")), "sin(q1 - q2)"),
+        (sp.cos(sp.Symbol("q1") + sp.Symbol("q10")), "c_1_10"),
+        (sp.cos(sp.Symbol("theta2")) ** 2, "c2**2"),
+        (sp.cos(sp.Symbol("l1")), "cos(l1)"),
+        (sp.Symbol("a2") * sp.sin(sp.Symbol("q_2")) * sp.cos(sp.Symbol("q_1")), "a2*s2*c1"),
+    ],
+)
+def test_shorthand(expr, text):
+    assert shorthand(expr) == text
+
+
+def test_shorthand_with_explicit_joints_and_latex():
+    a, b = sp.symbols("alpha beta")
+    assert shorthand(sp.cos(a + b), joint_symbols=[a, b]) == "c12"
+    assert shorthand(sp.cos(a + b)) == "cos(alpha + beta)"
+    assert shorthand_latex(sp.sin(a) * sp.cos(a + b), joint_symbols=[a, b]) == "s_{1} c_{12}"
+    assert shorthand_latex(sp.sin(sp.Symbol("q1") + sp.Symbol("q10"))) == "s_{1,10}"
+    assert shorthand(sp.Matrix([[sp.cos(sp.Symbol("q1"))]])) == "Matrix([[c1]])"
