@@ -196,17 +196,19 @@ def generate(
         help="Exam secret; created if the file does not exist. Default: OUT/exam.secret.")] = None,
     date: Annotated[Optional[str], typer.Option(help="Date printed on the sheets (default: today).")] = None,
     force: Annotated[bool, typer.Option(help="Replace the sheets, keys and submissions in an existing folder.")] = False,
+    format_: Annotated[str, typer.Option("--format", "-f",
+                                         help="Sheet formats, comma-separated: md, tex, pdf (pdf needs pdflatex).")] = "md",
     bank: BankOpt = None,
     json_: JsonOpt = False,
 ) -> None:
     """Generate exam variants: sheets, answer keys, blank submissions and a manifest.
 
-    Example: rob1 generate sample-midterm --roster class.csv --out midterm
+    Example: rob1 generate sample-midterm --roster class.csv --out midterm --format md,pdf
     """
-    _run(_generate, exam, out, variants, roster, secret_file, date, force, bank, json_)
+    _run(_generate, exam, out, variants, roster, secret_file, date, force, format_, bank, json_)
 
 
-def _generate(exam_ref, out, n_variants, roster, secret_file, date, force, bank_path, json_):
+def _generate(exam_ref, out, n_variants, roster, secret_file, date, force, format_, bank_path, json_):
     import shutil
 
     from grader.bank import load_secret, new_secret
@@ -216,6 +218,15 @@ def _generate(exam_ref, out, n_variants, roster, secret_file, date, force, bank_
 
     if (n_variants is None) == (roster is None):
         raise UsageError("give either --variants N or --roster FILE")
+    formats = [f.strip() for f in format_.split(",") if f.strip()]
+    if not formats or any(f not in ("md", "tex", "pdf") for f in formats):
+        raise UsageError(f"--format takes md, tex and/or pdf, comma-separated; got {format_!r}")
+    if "pdf" in formats:
+        from grader.render.pdf import have_pdflatex
+
+        if not have_pdflatex():
+            raise UsageError("--format pdf needs pdflatex (Debian: apt-get install texlive-latex-base "
+                             "texlive-latex-recommended lmodern)")
     bank = _bank(bank_path)
     exam = bank.exam(exam_ref)
     students = None
@@ -245,7 +256,7 @@ def _generate(exam_ref, out, n_variants, roster, secret_file, date, force, bank_
     date = date or _dt.date.today().isoformat()
     total = len(students) if students is not None else n_variants
     generated = write_exam_folder(bank, exam, out, secret=secret, students=students, variants=n_variants,
-                                  date=date, progress=Progress("generating", total))
+                                  date=date, progress=Progress("generating", total), formats=formats)
     summary = {"exam": exam.id, "out": str(out), "variants": len(generated), "secret": str(secret_path),
                "secret_created": created, "manifest": str(out / "manifest.json"),
                "seeds": {g.name: g.variant.seed for g in generated}}

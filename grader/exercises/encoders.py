@@ -30,7 +30,7 @@ def absolute_through_reduction(p):
         Step("Resolution on the motor shaft", r"\Delta\theta_m = \frac{2\pi}{2^{N}}",
              rf"= \frac{{2\pi}}{{2^{{{N}}}}} = {n(res_m)}\ \mathrm{{rad}}"),
         Step("Resolution on the link (through the reduction)", r"\Delta\theta_l = \frac{\Delta\theta_m}{\eta}",
-             rf"= \frac{{{n(res_m)}}}{{{n(eta)}}} = {n(res_l)}\ \mathrm{{rad}} = {n(res_l * DEG)}^\circ"),
+             rf"= \frac{{{n(res_m)}}}{{{n(eta)}}} = {n(res_l)}\ \mathrm{{rad}} = {n(res_l * DEG)}{{}}^\circ"),
         Step("Cartesian resolution at the tip", r"\Delta r = L\,\Delta\theta_l",
              rf"= {n(L)} \cdot {n(res_l)} = {n(tip * 1e3)}\ \mathrm{{mm}}"),
         Step("Bits for the same link resolution with the encoder on the link",
@@ -126,7 +126,7 @@ def gray_reading(p):
         Step("Motor angle", r"\theta_m = 2\pi\,\text{turns} + \text{position}\,\frac{2\pi}{2^{N_s}}",
              rf"= 2\pi \cdot {turns} + {pos} \cdot \frac{{2\pi}}{{2^{{{ns}}}}} = {n(angle)}\ \mathrm{{rad}}"),
         Step("Link angle", r"\theta_l = \theta_m / \eta",
-             rf"= {n(angle)} / {n(eta)} = {n(angle / eta)}\ \mathrm{{rad}} = {n(link_deg)}^\circ"),
+             rf"= {n(angle)} / {n(eta)} = {n(angle / eta)}\ \mathrm{{rad}} = {n(link_deg)}{{}}^\circ"),
     ]
     return Solution(
         {"binary_value": value, "turns": turns, "motor_angle": angle, "link_angle_deg": link_deg,

@@ -13,7 +13,9 @@ from grader.bank import Variant
 
 from grader.exercises.answer_format import expected_markdown, expected_plain, points, unit_tex
 
-__all__ = ["expected_markdown", "expected_plain", "points", "render_key", "render_sheet", "unit_tex"]
+from .latex import escape, markdown_to_latex
+
+__all__ = ["FORMATS", "expected_markdown", "expected_plain", "points", "render_key", "render_sheet", "unit_tex"]
 
 
 @lru_cache(maxsize=1)
@@ -26,11 +28,15 @@ def _environment() -> jinja2.Environment:
         keep_trailing_newline=True,
     )
     env.filters["points"] = points
+    env.filters["tex_text"] = lambda x: escape(str(x))
+    env.filters["md_tex"] = markdown_to_latex
     env.filters["expected"] = lambda part: expected_markdown(part.kind, part.expected, part.unit, part.options)
     return env
 
 
 def _render(name: str, variant: Variant, key: bool, date: str | None) -> str:
+    if name.split(".")[1] not in FORMATS:
+        raise ValueError(f"Expected a sheet format among {FORMATS}, got {name.split('.')[1]!r}")
     date = date or _dt.date.today().isoformat()
     text = _environment().get_template(name).render(variant=variant, key=key, date=date)
     while "\n\n\n" in text:
@@ -38,8 +44,12 @@ def _render(name: str, variant: Variant, key: bool, date: str | None) -> str:
     return text.rstrip() + "\n"
 
 
+FORMATS = ("md", "tex")
+
+
 def render_sheet(variant: Variant, date: str | None = None, fmt: str = "md") -> str:
-    """The problem sheet of a variant (Markdown with ``$...$`` math)."""
+    """The problem sheet of a variant: ``fmt`` is ``"md"`` (Markdown with ``$...$``
+    math) or ``"tex"`` (LaTeX, for pdflatex)."""
     return _render(f"sheet.{fmt}.j2", variant, False, date)
 
 

@@ -3,9 +3,9 @@
 ::
 
     OUT/
-      sheets/<name>.md        hand out: one problem sheet per student or variant
-      submissions/<name>.yaml hand out: the answer file to fill in, keys pre-filled
-      keys/<name>.md          keep: answer keys with worked solutions
+      sheets/<name>.md|.tex|.pdf  hand out: one problem sheet per student or variant
+      submissions/<name>.yaml     hand out: the answer file to fill in, keys pre-filled
+      keys/<name>.md|.tex|.pdf    keep: answer keys with worked solutions
       manifest.json           keep: student, seed, parameters, expected answers
       exam.secret             keep: the exam secret, when it was created here
 
@@ -23,9 +23,10 @@ from typing import Any
 
 from grader.bank import Bank, Exam, Variant, student_seed
 from grader.bank.roster import Student
-from grader.grading.gradebook import write_atomic
+from grader.grading.gradebook import write_atomic, write_bytes_atomic
 
 from . import render_key, render_sheet
+from .pdf import compile_pdf
 
 __all__ = ["GeneratedVariant", "blank_submission", "manifest_entry", "write_exam_folder"]
 
@@ -67,15 +68,16 @@ def blank_submission(variant: Variant, student: str | None) -> str:
     return "\n".join(lines) + "\n"
 
 
-def manifest_entry(g: GeneratedVariant) -> dict[str, Any]:
+def manifest_entry(g: GeneratedVariant, formats: Sequence[str] = ("md",)) -> dict[str, Any]:
     v = g.variant
     return {
         "name": g.name,
         "student": g.student.id if g.student else None,
         "student_name": g.student.name if g.student else None,
         "seed": v.seed,
-        "sheet": f"sheets/{g.name}.md",
-        "key": f"keys/{g.name}.md",
+        "sheet": f"sheets/{g.name}.{formats[0]}",
+        "key": f"keys/{g.name}.{formats[0]}",
+        "files": {fmt: {"sheet": f"sheets/{g.name}.{fmt}", "key": f"keys/{g.name}.{fmt}"} for fmt in formats},
         "submission": f"submissions/{g.name}.yaml",
         "points": v.points,
         "questions": [
@@ -92,11 +94,18 @@ def manifest_entry(g: GeneratedVariant) -> dict[str, Any]:
 def write_exam_folder(
     bank: Bank, exam: Exam, out: Path, *, secret: bytes, students: Sequence[Student] | None = None,
     variants: int | None = None, date: str, progress: Callable[[int, int], None] | None = None,
+    formats: Sequence[str] = ("md",),
 ) -> list[GeneratedVariant]:
     """Generate one variant per student (or ``variants`` anonymous ones named
-    ``variant-01``...) and write the folder. Seeds follow DESIGN.md contract 2."""
+    ``variant-01``...) and write the folder. Seeds follow DESIGN.md contract 2.
+
+    ``formats``: any of ``md``, ``tex`` and ``pdf`` (LaTeX compiled by pdflatex).
+    """
     if (students is None) == (variants is None):
         raise ValueError("Expected either students or a number of variants")
+    unknown = [f for f in formats if f not in ("md", "tex", "pdf")]
+    if unknown or not formats:
+        raise ValueError(f"Expected formats among md, tex, pdf, got {list(formats)}")
     people: list[tuple[str, Student | None]]
     if students is not None:
         people = [(s.id, s) for s in students]
@@ -112,15 +121,23 @@ def write_exam_folder(
             name += "_"
         names.add(name)
         g = GeneratedVariant(name, student, variant)
-        write_atomic(out / "sheets" / f"{name}.md", render_sheet(variant, date))
-        write_atomic(out / "keys" / f"{name}.md", render_key(variant, date))
+        for fmt in formats:
+            for folder, render in (("sheets", render_sheet), ("keys", render_key)):
+                if fmt == "md":
+                    write_atomic(out / folder / f"{name}.md", render(variant, date))
+                    continue
+                tex = render(variant, date, fmt="tex")
+                if fmt == "tex":
+                    write_atomic(out / folder / f"{name}.tex", tex)
+                else:
+                    write_bytes_atomic(out / folder / f"{name}.pdf", compile_pdf(tex))
         write_atomic(out / "submissions" / f"{name}.yaml", blank_submission(variant, student.id if student else None))
         generated.append(g)
         if progress:
             progress(i + 1, len(people))
     manifest = {
         "exam": exam.id, "title": exam.title, "date": date,
-        "variants": [manifest_entry(g) for g in generated],
+        "variants": [manifest_entry(g, formats) for g in generated],
     }
     write_atomic(out / "manifest.json", json.dumps(manifest, indent=2, sort_keys=False) + "\n")
     return generated

@@ -1,0 +1,67 @@
+"""Statements are Markdown with ``$...$`` math; sheets in LaTeX need them as LaTeX.
+
+Only what statements use is converted: paragraphs, ``**bold**``, ``*emphasis*``,
+```code``` and ``- `` lists. Math is kept as written; everything else is escaped, so
+no text can inject LaTeX commands.
+"""
+
+from __future__ import annotations
+
+import re
+
+__all__ = ["escape", "markdown_to_latex"]
+
+_SPECIAL = {"\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "%": r"\%", "&": r"\&", "#": r"\#", "_": r"\_",
+            "^": r"\^{}", "~": r"\~{}", "$": r"\$", "<": r"\textless{}", ">": r"\textgreater{}"}
+_MATH = re.compile(r"(\$[^$]+\$)")
+_CODE = re.compile(r"`([^`]+)`")
+_BOLD = re.compile(r"\*\*(.+?)\*\*")
+_EM = re.compile(r"(?<![*\w])\*(?!\s)(.+?)(?<!\s)\*(?![*\w])")
+
+
+def escape(text: str) -> str:
+    r"""Plain text, safe in LaTeX.
+
+    >>> print(escape("50% of a_1 & b {x}"))
+    50\% of a\_1 \& b \{x\}
+    """
+    return "".join(_SPECIAL.get(ch, ch) for ch in text)
+
+
+def _inline(text: str) -> str:
+    out = []
+    for i, piece in enumerate(_MATH.split(text)):
+        if i % 2:  # math, kept as written
+            out.append(piece)
+            continue
+        codes: list[str] = []
+
+        def keep(m):
+            codes.append(r"\texttt{" + escape(m.group(1)) + "}")
+            return f"\x00{len(codes) - 1}\x00"
+
+        piece = _CODE.sub(keep, piece)
+        piece = escape(piece)
+        piece = _BOLD.sub(lambda m: r"\textbf{" + m.group(1) + "}", piece)
+        piece = _EM.sub(lambda m: r"\emph{" + m.group(1) + "}", piece)
+        piece = re.sub("\x00(\\d+)\x00", lambda m: codes[int(m.group(1))], piece)
+        out.append(piece)
+    return "".join(out)
+
+
+def markdown_to_latex(text: str) -> str:
+    r"""Convert a statement to LaTeX.
+
+    >>> print(markdown_to_latex("An encoder with $N = 12$ bits, **on the motor**; read `0110`."))
+    An encoder with $N = 12$ bits, \textbf{on the motor}; read \texttt{0110}.
+    """
+    blocks = re.split(r"\n\s*\n", text.strip())
+    out = []
+    for block in blocks:
+        lines = block.splitlines()
+        if lines and all(re.match(r"\s*[-*] ", ln) for ln in lines):
+            items = "\n".join(r"  \item " + _inline(re.sub(r"^\s*[-*] ", "", ln)) for ln in lines)
+            out.append("\\begin{itemize}\n" + items + "\n\\end{itemize}")
+        else:
+            out.append(_inline(" ".join(ln.strip() for ln in lines)))
+    return "\n\n".join(out)
