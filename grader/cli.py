@@ -156,6 +156,7 @@ def _solve(template_id, sets, seed, bank_path, json_):
     from grader.bank import template_variant
     from grader.output import emit_json, table
     from grader.render import expected_plain
+    from grader.render.terminal import latex_to_text, markdown_to_text
 
     bank = _bank(bank_path)
     template = bank.template(template_id)
@@ -173,14 +174,15 @@ def _solve(template_id, sets, seed, bank_path, json_):
         })
         return
     print(f"{template.title}  [{template.id}, seed {seed}]\n")
-    print(q.statement + "\n")
+    print(markdown_to_text(q.statement) + "\n")
     table(["parameter", "value"], [(k, v) for k, v in q.params.items()])
     print()
-    table(["part", "answer", "question"], [(p.label, expected_plain(p.kind, p.expected, p.unit, p.options), p.prompt)
+    table(["part", "answer", "question"], [(p.label, expected_plain(p.kind, p.expected, p.unit, p.options),
+                                            markdown_to_text(p.prompt))
                                            for p in q.parts], title="Answers")
     print("\nWorked solution")
     for i, s in enumerate(q.steps, 1):
-        line = f"{i}. {s.title}: {s.formula} {s.result}".rstrip()
+        line = f"{i}. {latex_to_text(s.title)}: {latex_to_text((s.formula + ' ' + s.result).strip())}".rstrip()
         print(line + (f"  ({s.note})" if s.note else ""))
 
 
@@ -357,6 +359,144 @@ def _grade(exam_ref, paths, secret_file, out, feedback, jobs, bank_path, json_):
         raise typer.Exit(1)
 
 
+# -- quiz ----------------------------------------------------------------------------
+
+@app.command()
+def quiz(
+    topic: Annotated[Optional[str], typer.Option(help="Only questions of this topic (see rob1 list).")] = None,
+    template: Annotated[Optional[str], typer.Option(help="Only this template.")] = None,
+    difficulty: Annotated[Optional[int], typer.Option(help="Only this difficulty: 1, 2 or 3.", min=1, max=3)] = None,
+    count: Annotated[int, typer.Option(help="Number of questions.", min=1, max=100)] = 1,
+    seed: Annotated[Optional[int], typer.Option(help="Seed of the session (default: random, printed).")] = None,
+    bank: BankOpt = None,
+    json_: JsonOpt = False,
+) -> None:
+    """Practise: questions asked part by part, each answer graded at once with the
+    reason, then the worked solution; a score per topic at the end.
+
+    At any prompt: help (how to write the answer), hint, skip, solution, quit.
+    Reads answers from standard input, so it can be scripted:
+    printf '0.0015\n12\n' | rob1 quiz --template multiturn-encoder-sizing --seed 1
+
+    Example: rob1 quiz --topic encoders --count 3
+    """
+    _run(_quiz, topic, template, difficulty, count, seed, bank, json_)
+
+
+def _quiz(topic, template, difficulty, count, seed, bank_path, json_):
+    import secrets
+    import sys
+
+    from grader.output import emit_json, table
+    from grader.practice import PracticeSession, choose_questions
+
+    bank = _bank(bank_path)
+    if topic:
+        from grader.bank import TOPICS
+
+        if topic not in TOPICS:
+            raise UsageError(f"unknown topic '{topic}'; topics: {', '.join(TOPICS)}")
+    seed = secrets.randbelow(10**6) if seed is None else seed
+    try:
+        questions = choose_questions(bank, topic=topic, template=template, difficulty=difficulty, count=count,
+                                     seed=seed)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
+    stream = sys.stderr if json_ else sys.stdout
+    interactive = sys.stdin.isatty()
+
+    def say(text: str) -> None:
+        print(text, file=stream, flush=True)
+
+    def ask(prompt: str) -> str | None:
+        if interactive and not json_:
+            try:
+                return input(prompt)
+            except EOFError:
+                return None
+        print(prompt, end="", file=stream, flush=True)
+        line = sys.stdin.readline()
+        if not line:
+            print(file=stream)
+            return None
+        if not interactive:
+            print(line.rstrip("\n"), file=stream)  # echo piped answers, so the transcript reads well
+        return line.rstrip("\n")
+
+    say(f"Practice session, seed {seed} (repeat it with --seed {seed}).")
+    session = PracticeSession(questions, ask, say)
+    outcomes = session.run()
+    totals = session.by_topic()
+    if json_:
+        emit_json({"seed": seed, "questions": [{
+            "template": o.template, "topic": o.topic, "earned": o.earned, "points": o.points,
+            "parts": [{"key": p.key, "earned": p.earned, "points": p.points, "status": p.status} for p in o.parts],
+        } for o in outcomes], "topics": {k: {"earned": e, "points": p} for k, (e, p) in totals.items()}})
+        return
+    table(["topic", "score", "points", "percent"],
+          [(k, f"{e:g}", f"{p:g}", f"{100 * e / p:.0f}%" if p else "-") for k, (e, p) in totals.items()],
+          title="Summary")
+
+
+# -- show ----------------------------------------------------------------------------
+
+@app.command()
+def show(
+    ref: Annotated[str, typer.Argument(help="A template id, an exam id, or the path of an exam .yaml file.")],
+    seed: Annotated[int, typer.Option(help="Variant seed.")] = 0,
+    key: Annotated[bool, typer.Option("--key", help="Show the answers and worked solutions too.")] = False,
+    format_: Annotated[str, typer.Option("--format", "-f", help="text (terminal), md or tex.")] = "text",
+    bank: BankOpt = None,
+    json_: JsonOpt = False,
+) -> None:
+    """Show a variant of a template or an exam, as a student (or, with --key, an
+    examiner) would see it.
+
+    Example: rob1 show gray-code-multiturn --seed 3 --key
+    """
+    _run(_show, ref, seed, key, format_, bank, json_)
+
+
+def _show(ref, seed, key, fmt, bank_path, json_):
+    from grader.bank import Variant, template_variant
+    from grader.output import emit_json
+    from grader.render import expected_plain, render_key, render_sheet
+    from grader.render.terminal import latex_to_text, markdown_to_text
+
+    if fmt not in ("text", "md", "tex"):
+        raise UsageError(f"--format takes text, md or tex, got {fmt!r}")
+    bank = _bank(bank_path)
+    if ref in bank.templates:
+        q = template_variant(bank.template(ref), seed)
+        variant = Variant(ref, q.template.title, seed, (q,))
+    else:
+        variant = bank.variant(bank.exam(ref), seed)
+    if json_:
+        emit_json({"id": variant.exam_id, "seed": seed, "questions": [{
+            "number": q.number, "template": q.template.id, "statement": q.statement, "params": q.params,
+            "parts": [{"key": p.key, "prompt": p.prompt, "kind": p.kind, "unit": p.unit, "points": p.points,
+                       **({"expected": p.expected} if key else {})} for p in q.parts],
+        } for q in variant.questions]})
+        return
+    if fmt in ("md", "tex"):
+        render = render_key if key else render_sheet
+        print(render(variant, fmt=fmt), end="")
+        return
+    print(f"{variant.title}  (variant {seed})")
+    for q in variant.questions:
+        print(f"\nQuestion {q.number}: {q.template.title} ({q.points:g} points)\n")
+        print(markdown_to_text(q.statement))
+        for p in q.parts:
+            unit = f" [{p.unit}]" if p.unit else ""
+            print(f"\n  {p.key}) ({p.points:g}) {markdown_to_text(p.prompt)}{unit}")
+            if key:
+                print(f"      answer: {expected_plain(p.kind, p.expected, p.unit, p.options)}")
+        if key:
+            print("\n  Worked solution:")
+            for i, s in enumerate(q.steps, 1):
+                print(f"    {i}. {latex_to_text(s.title)}: {latex_to_text((s.formula + ' ' + s.result).strip())}")
+
+
 # -- validate --------------------------------------------------------------------------
 
 @app.command()
@@ -379,7 +519,7 @@ def validate(
 
 def _validate(paths, samples, bank_path, json_):
     from grader.bank import Bank
-    from grader.bank.validate import ValidationReport, validate_bank
+    from grader.validation import ValidationReport, validate_bank
     from grader.output import Progress, emit_json, table, warn
 
     roots = list(paths or []) or [bank_path]

@@ -23,7 +23,7 @@ from typing import Any
 
 from grader.bank import Bank, Exam, Variant, student_seed
 from grader.bank.roster import Student
-from grader.grading.gradebook import write_atomic, write_bytes_atomic
+from grader.files import write_atomic, write_bytes_atomic
 
 from . import render_key, render_sheet
 from .pdf import compile_pdf

@@ -6,7 +6,7 @@ import shutil
 from typer.testing import CliRunner
 
 from grader.bank import Bank
-from grader.bank.validate import validate_bank
+from grader.validation import validate_bank
 from grader.cli import app
 from grader.paths import data_dir
 

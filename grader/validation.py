@@ -15,9 +15,9 @@ from typing import Any
 
 import numpy as np
 
-from . import Bank
-from .schema import Template
-from .variants import template_variant
+from grader.bank import Bank
+from grader.bank.schema import Template
+from grader.bank.variants import template_variant
 
 __all__ = ["TemplateReport", "ValidationReport", "validate_bank", "validate_template"]
 

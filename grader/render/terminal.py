@@ -1,0 +1,64 @@
+"""Statements and worked steps for a terminal: the LaTeX of the course read as text.
+
+Only the notation the bank uses is converted (Greek letters, fractions, roots, units,
+sub- and superscripts); anything else is left as it was, which stays readable.
+"""
+
+from __future__ import annotations
+
+import re
+
+__all__ = ["latex_to_text", "markdown_to_text"]
+
+_SYMBOLS = {
+    "alpha": "α", "beta": "β", "gamma": "γ", "delta": "δ", "Delta": "Δ", "epsilon": "ε", "eta": "η",
+    "theta": "θ", "vartheta": "θ", "lambda": "λ", "mu": "μ", "pi": "π", "rho": "ρ", "sigma": "σ", "tau": "τ",
+    "phi": "φ", "varphi": "φ", "psi": "ψ", "omega": "ω", "Omega": "Ω", "Theta": "Θ", "Phi": "Φ", "Psi": "Ψ",
+    "cdot": "·", "times": "×", "circ": "°", "le": "≤", "leq": "≤", "ge": "≥", "geq": "≥", "ne": "≠",
+    "approx": "≈", "infty": "∞", "pm": "±", "mp": "∓", "oplus": "⊕", "Rightarrow": "⇒", "to": "→",
+    "rightarrow": "→", "lceil": "⌈", "rceil": "⌉", "lfloor": "⌊", "rfloor": "⌋", "sum": "Σ", "prod": "Π",
+    "partial": "∂", "nabla": "∇", "in": "∈", "dots": "…", "ldots": "…", "quad": "  ", "qquad": "    ",
+    "sin": "sin", "cos": "cos", "tan": "tan", "log": "log", "exp": "exp", "det": "det", "max": "max", "min": "min",
+}
+_SUP = str.maketrans("0123456789+-()n", "⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁽⁾ⁿ")
+_BRACED = r"\{((?:[^{}]|\{[^{}]*\})*)\}"
+
+
+def _sup(text: str) -> str:
+    return text.translate(_SUP) if all(c in "0123456789+-()n" for c in text) else f"^({text})" if len(text) > 1 else f"^{text}"
+
+
+def latex_to_text(tex: str) -> str:
+    r"""Read LaTeX math as text.
+
+    >>> latex_to_text(r"\Delta\theta_m = \frac{2\pi}{2^{12}} = 1.534 \times 10^{-3}\ \mathrm{rad}")
+    'Δθ_m = (2π)/(2¹²) = 1.534 × 10⁻³ rad'
+    >>> latex_to_text(r"\eta^* = \sqrt{J_l / J_m}")
+    'η^* = √(J_l / J_m)'
+    """
+    s = tex.replace(r"{}^\circ", "°").replace(r"^\circ", "°").replace(r"^{\circ}", "°")
+    for _ in range(4):  # nested constructs, innermost first
+        s = re.sub(r"\\(?:mathrm|text|mathit|mathbf|operatorname|texttt|boldsymbol)" + _BRACED, r"\1", s)
+        s = re.sub(r"\\[dt]?frac" + _BRACED + _BRACED, lambda m: f"({m.group(1)})/({m.group(2)})", s)
+        s = re.sub(r"\\sqrt" + _BRACED, lambda m: f"√({m.group(1)})", s)
+        s = re.sub(r"\\(?:dot|ddot)" + _BRACED, lambda m: m.group(1) + ("̇" if "ddot" not in m.group(0) else "̈"), s)
+    s = re.sub(r"\\left|\\right|\\big|\\Big", "", s)
+    s = re.sub(r"\\([A-Za-z]+)", lambda m: _SYMBOLS.get(m.group(1), m.group(1)), s)
+    s = re.sub(r"\^\{([^{}]*)\}", lambda m: _sup(m.group(1)), s)
+    s = re.sub(r"\^([0-9])", lambda m: _sup(m.group(1)), s)
+    s = re.sub(r"_\{([^{}]*)\}", r"_\1", s)
+    s = s.replace(r"\ ", " ").replace(r"\,", " ").replace(r"\;", " ").replace(r"\!", "").replace("\\\\", "; ")
+    s = s.replace("{}", "").replace("{", "").replace("}", "")
+    return re.sub(r"\s+", " ", s).strip()
+
+
+def markdown_to_text(text: str) -> str:
+    """A statement for a plain terminal: math read as text, Markdown marks removed.
+
+    >>> markdown_to_text("A joint with $\\\\eta = 80$ and **N = 12** bits.")
+    'A joint with η = 80 and N = 12 bits.'
+    """
+    out = re.sub(r"\$([^$]+)\$", lambda m: latex_to_text(m.group(1)), text)
+    out = re.sub(r"\*\*(.+?)\*\*", r"\1", out)
+    out = re.sub(r"(?<![*\w])\*(?!\s)(.+?)(?<!\s)\*(?![*\w])", r"\1", out)
+    return out
