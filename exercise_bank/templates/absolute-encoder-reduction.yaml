@@ -44,6 +44,8 @@ parts:
     kind: number
     unit: mm
     points: 2
+    carry_forward:
+      from: b
   d:
     prompt: >-
       The smallest number of bits of an absolute encoder mounted directly on the

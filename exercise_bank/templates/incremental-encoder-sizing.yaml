@@ -39,6 +39,8 @@ parts:
     kind: number
     unit: mm
     points: 2
+    carry_forward:
+      from: b
   d:
     prompt: The number of counts per motor turn.
     answer: counts

@@ -42,6 +42,8 @@ parts:
       - answer: turn_bits_floor
         feedback: >-
           The turn counter needs ceil(log2 N_r) bits: rounding down cannot count every turn.
+    carry_forward:
+      from: b
   d:
     prompt: The total number of bits of the encoder.
     answer: total_bits

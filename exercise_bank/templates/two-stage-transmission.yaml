@@ -50,3 +50,6 @@ parts:
     kind: number
     unit: N m
     points: 3
+    carry_forward:
+      from: b
+      credit: 0.75

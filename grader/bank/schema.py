@@ -135,6 +135,16 @@ class Mistake:
 
 
 @dataclass(frozen=True)
+class CarryForward:
+    """Grade this part with the student's answer to an earlier part carried forward."""
+
+    source: str
+    """the key of the earlier part (in the same template)"""
+    credit: float = 1.0
+    """the share of the points for a part right from a wrong earlier answer"""
+
+
+@dataclass(frozen=True)
 class PartSpec:
     key: str
     prompt: str
@@ -145,6 +155,7 @@ class PartSpec:
     unit: str = ""
     options: dict[str, Any] = field(default_factory=dict)
     mistakes: tuple[Mistake, ...] = ()
+    carry: CarryForward | None = None
 
 
 @dataclass(frozen=True)
@@ -309,7 +320,8 @@ def _part(doc: Located, key: str, raw: Any, kinds: set[str]) -> PartSpec:
         raise doc.error(f"{where}.kind", f"unknown answer kind {kind!r}; {hint}use one of {', '.join(sorted(kinds))}")
     option_names = set(KIND_OPTIONS.get(kind, {}))
     required = REQUIRED_OPTIONS.get(kind, set())
-    _keys(doc, where, raw, {"prompt", "answer", "kind", "points"} | required, {"unit", "mistakes"} | option_names)
+    _keys(doc, where, raw, {"prompt", "answer", "kind", "points"} | required,
+          {"unit", "mistakes", "carry_forward"} | option_names)
     prompt = _get(doc, f"{where}.prompt", raw["prompt"], str, "text")
     answer = _get(doc, f"{where}.answer", raw["answer"], str, "the name of a solver output")
     points = _get(doc, f"{where}.points", raw["points"], (int, float), "a number of points")
@@ -329,7 +341,16 @@ def _part(doc: Located, key: str, raw: Any, kinds: set[str]) -> PartSpec:
         _keys(doc, mw, m, {"answer", "feedback"}, set())
         mistakes.append(Mistake(_get(doc, f"{mw}.answer", m["answer"], str, "the name of a solver output"),
                                 _get(doc, f"{mw}.feedback", m["feedback"], str, "text for the student")))
-    return PartSpec(key, prompt, answer, kind, points, unit, options, tuple(mistakes))
+    carry = None
+    if "carry_forward" in raw:
+        cw = f"{where}.carry_forward"
+        c = _mapping(doc, cw, raw["carry_forward"])
+        _keys(doc, cw, c, {"from"}, {"credit"})
+        credit = c.get("credit", 1.0)
+        if isinstance(credit, bool) or not isinstance(credit, (int, float)) or not 0 < credit <= 1:
+            raise doc.error(f"{cw}.credit", f"expected a share of the points in (0, 1], got {credit!r}")
+        carry = CarryForward(str(_get(doc, f"{cw}.from", c["from"], str, "the key of an earlier part")), float(credit))
+    return PartSpec(key, prompt, answer, kind, points, unit, options, tuple(mistakes), carry)
 
 
 def parse_template(text: str, path: str | Path | None = None, kinds: set[str] | None = None) -> Template:
@@ -393,6 +414,18 @@ def parse_template(text: str, path: str | Path | None = None, kinds: set[str] | 
             if m.answer not in spec.outputs:
                 raise doc.error(f"parts.{part.key}.mistakes.{i}.answer",
                                 f"the solver {solver_name} has no output '{m.answer}'; it gives {', '.join(spec.outputs)}")
+    earlier: dict[str, PartSpec] = {}
+    for part in parts:
+        if part.carry is not None:
+            where = f"parts.{part.key}.carry_forward.from"
+            source = earlier.get(part.carry.source)
+            if source is None:
+                raise doc.error(where, f"'{part.carry.source}' is not a part before '{part.key}'")
+            if source.answer not in spec.carries:
+                carried = ", ".join(spec.carries) or "none"
+                raise doc.error(where, f"the solver {solver_name} cannot take its '{source.answer}' from the student "
+                                f"(it carries: {carried})")
+        earlier[part.key] = part
     _check_statement(doc, statement)
     return Template(tid, title, topic, section, difficulty, solver_name, params, statement, parts, tags,
                     Path(path) if path else None, constraints)

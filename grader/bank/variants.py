@@ -34,6 +34,10 @@ class Part:
     options: dict[str, Any] | None = None
     mistakes: tuple[tuple[Any, str], ...] = ()
     """predicted wrong answers of this variant, with the feedback for each"""
+    carry: tuple[str, str, float] | None = None
+    """(key of the earlier part, its solver output, credit) for error carried forward"""
+    answer: str = ""
+    """the solver output this part asks for"""
 
 
 @dataclass(frozen=True)
@@ -90,11 +94,18 @@ def build_question(template: Template, stream: Stream, number: int = 1, points: 
             kind=spec.kind, expected=solution.answers[spec.answer], points=round(spec.points * scale, 4),
             unit=spec.unit, options=dict(spec.options),
             mistakes=tuple((solution.answers[m.answer], m.feedback) for m in spec.mistakes),
+            carry=(None if spec.carry is None else
+                   (f"{number}.{spec.carry.source}", template_part(template, spec.carry.source).answer, spec.carry.credit)),
+            answer=spec.answer,
         )
         for spec in template.parts
     )
     return Question(number, template, params, render_statement(template.statement, context), parts,
                     tuple(solution.steps), dict(solution.checks))
+
+
+def template_part(template: Template, key: str):
+    return next(p for p in template.parts if p.key == key)
 
 
 def template_variant(template: Template, seed: int = 0, fixed: dict[str, Any] | None = None) -> Question:

@@ -56,19 +56,28 @@ class Solution:
 @dataclass(frozen=True)
 class SolverSpec:
     name: str
-    func: Callable[[Mapping[str, Any]], Solution]
+    func: Callable[..., Solution]
     inputs: tuple[str, ...]
     outputs: tuple[str, ...]
+    carries: tuple[str, ...] = ()
+    """outputs the solver can take as given (a student's earlier answer), for error
+    carried forward: ``func(params, given={name: value})``"""
 
     @property
     def doc(self) -> str:
         return (self.func.__doc__ or "").strip()
 
-    def __call__(self, params: Mapping[str, Any]) -> Solution:
+    def __call__(self, params: Mapping[str, Any], given: Mapping[str, Any] | None = None) -> Solution:
         missing = [k for k in self.inputs if k not in params]
         if missing:
             raise ValueError(f"Solver {self.name} expected parameters {missing}, got {sorted(params)}")
-        solution = self.func(params)
+        if given:
+            unknown = sorted(set(given) - set(self.carries))
+            if unknown:
+                raise ValueError(f"Solver {self.name} cannot take {unknown} as given; it carries {list(self.carries)}")
+            solution = self.func(params, given=dict(given))
+        else:
+            solution = self.func(params)
         absent = [k for k in self.outputs if k not in solution.answers]
         if absent:  # a solver bug, not a template problem
             raise RuntimeError(f"Solver {self.name} did not return {absent}")
@@ -78,8 +87,13 @@ class SolverSpec:
 _REGISTRY: dict[str, SolverSpec] = {}
 
 
-def solver(name: str, *, inputs: Sequence[str], outputs: Sequence[str]):
-    """Register a solver function under ``name``."""
+def solver(name: str, *, inputs: Sequence[str], outputs: Sequence[str], carries: Sequence[str] = ()):
+    """Register a solver function under ``name``.
+
+    ``carries`` names the outputs the function accepts through a keyword ``given``
+    (a student's earlier answer, in that output's unit), so later parts can be graded
+    with the error carried forward.
+    """
     module = name.partition(".")[0]
     if module not in MODULES:
         raise ValueError(f"Expected a solver name '<module>.<name>' with module in {MODULES}, got {name!r}")
@@ -87,7 +101,10 @@ def solver(name: str, *, inputs: Sequence[str], outputs: Sequence[str]):
     def register(func):
         if name in _REGISTRY:
             raise ValueError(f"Solver {name!r} is registered twice")
-        _REGISTRY[name] = SolverSpec(name, func, tuple(inputs), tuple(outputs))
+        unknown = sorted(set(carries) - set(outputs))
+        if unknown:
+            raise ValueError(f"Solver {name!r} carries {unknown}, which are not among its outputs")
+        _REGISTRY[name] = SolverSpec(name, func, tuple(inputs), tuple(outputs), tuple(carries))
         return func
 
     return register

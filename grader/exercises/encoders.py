@@ -17,13 +17,16 @@ DEG = 180.0 / math.pi
     inputs=("bits", "eta", "L"),
     outputs=("res_motor", "res_link_deg", "res_tip_mm", "bits_on_link",
              "res_motor_2n_minus_1", "res_motor_deg", "res_link_times_eta_deg", "bits_on_link_floor"),
+    carries=("res_link_deg",),
 )
-def absolute_through_reduction(p):
+def absolute_through_reduction(p, given=None):
     """Absolute encoder on the motor: resolution on the motor, the link, the link tip,
     and the bits an encoder on the link would need for the same link resolution."""
     N, eta, L = int(p["bits"]), float(p["eta"]), float(p["L"])
     res_m = enc.absolute_resolution(N)
     res_l = enc.link_resolution(res_m, eta)
+    if given and "res_link_deg" in given:  # the student's link resolution, carried forward
+        res_l = abs(float(given["res_link_deg"])) / DEG
     tip = enc.tip_resolution(res_l, L)
     on_link = enc.bits_for_resolution(res_l)
     steps = [
@@ -49,12 +52,15 @@ def absolute_through_reduction(p):
     "encoders.incremental_sizing",
     inputs=("eta", "L", "dx_mm"),
     outputs=("res_link_req", "pulses", "tip_actual_mm", "counts", "pulses_x1", "pulses_no_eta"),
+    carries=("pulses",),
 )
-def incremental_sizing(p):
+def incremental_sizing(p, given=None):
     """Incremental encoder (x4 quadrature) on the motor, sized for a Cartesian tip resolution."""
     eta, L, dx = float(p["eta"]), float(p["L"]), float(p["dx_mm"]) * 1e-3
     req = dx / L
     pulses = enc.pulses_for_resolution(req, eta=eta, counting=4)
+    if given and "pulses" in given:  # the student's encoder, carried forward
+        pulses = max(1, round(float(given["pulses"])))
     actual = enc.tip_resolution(enc.link_resolution(enc.incremental_resolution(pulses, 4), eta), L)
     counts = enc.counts_per_turn(pulses, 4)
     steps = [
@@ -78,12 +84,15 @@ def incremental_sizing(p):
     inputs=("eta", "range_deg", "res_link_deg"),
     outputs=("single_bits", "turns", "turn_bits", "total_bits", "single_bits_no_eta", "turns_no_eta",
              "turn_bits_floor"),
+    carries=("turns",),
 )
-def multiturn_sizing(p):
+def multiturn_sizing(p, given=None):
     """Multi-turn absolute encoder on the motor: single-turn bits, turns, turn bits, total."""
     eta, rng, res = float(p["eta"]), float(p["range_deg"]) / DEG, float(p["res_link_deg"]) / DEG
     ns = enc.bits_for_resolution(res, eta=eta)
     turns = enc.motor_turns(eta, rng)
+    if given and "turns" in given:  # the student's number of turns, carried forward
+        turns = max(1, round(float(given["turns"])))
     nt = enc.turn_bits(turns)
     steps = [
         Step("Single-turn bits for the link resolution",

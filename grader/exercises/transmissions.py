@@ -79,13 +79,16 @@ def optimal_ratio(p):
     "transmissions.two_stage_torque",
     inputs=("J_m", "eta1", "J_1", "eta2", "J_l", "tau_load", "acc"),
     outputs=("eta_total", "J_eq", "motor_acc", "tau_motor", "J_eq_last_ratio_only"),
+    carries=("J_eq",),
 )
-def two_stage_torque(p):
+def two_stage_torque(p, given=None):
     """Motor torque through two stages with an intermediate inertia and a load torque
     (erratum 5: each inertia reflected with the cumulative ratio)."""
     J_m, e1, J_1, e2, J_l, tau_L, acc = (float(p[k]) for k in ("J_m", "eta1", "J_1", "eta2", "J_l", "tau_load", "acc"))
     eta = tr.chain_ratio([e1, e2])
     J_eq = tr.reflected_inertia(J_m, [(e1, J_1), (e2, J_l)])
+    if given and "J_eq" in given:  # the student's reflected inertia, carried forward
+        J_eq = float(given["J_eq"])
     acc_m = eta * acc
     tau = J_eq * acc_m + tau_L / eta
     steps = [

@@ -87,6 +87,29 @@ def grade_part(part, text: str | None) -> tuple[Verdict, str | None]:
     return verdict, None
 
 
+def carried_forward(question, part, earlier: Verdict | None, text: str | None) -> Verdict | None:
+    """The verdict on ``part`` with the student's (wrong) answer to the earlier part it
+    builds on carried forward, when that makes the answer right; else None."""
+    if part.carry is None or earlier is None or earlier.correct or not earlier.readable or earlier.value is None:
+        return None
+    if text is None or not text.strip():
+        return None
+    source_key, source_answer, credit = part.carry
+    from grader.exercises import get_solver
+
+    try:
+        solution = get_solver(question.template.solver)(question.params, given={source_answer: earlier.value})
+        expected = solution.answers[part.answer]
+        verdict = grade_answer(part.kind, expected, text, **(part.options or {}))
+    except (ValueError, ArithmeticError, KeyError):
+        return None  # the student's earlier value leads nowhere: no carry
+    if not verdict.correct:
+        return None
+    share = "full credit" if credit >= 1 else f"{credit:.0%} of the points"
+    return replace(verdict, correct=credit >= 1, score=credit,
+                   message=f"Right with your answer to {source_key} carried forward ({share}).")
+
+
 def grade_submission(submission: Submission, variant: Variant) -> GradedSubmission:
     """Grade every part of ``variant`` from the answers in ``submission``.
 
@@ -102,9 +125,15 @@ def grade_submission(submission: Submission, variant: Variant) -> GradedSubmissi
     if absent:
         notes.append(f"no entry for {', '.join(absent)} (counted as unanswered)")
     results = []
-    for part in variant.parts:
+    verdicts: dict[str, Verdict] = {}
+    for question, part in ((q, p) for q in variant.questions for p in q.parts):
         text = submission.answers.get(part.key)
         verdict, mistake = grade_part(part, text)
+        if not verdict.correct and part.carry is not None:
+            carried = carried_forward(question, part, verdicts.get(part.carry[0]), text)
+            if carried is not None:
+                verdict, mistake = carried, None
+        verdicts[part.key] = verdict
         if text is not None and text.strip() and not verdict.readable:
             notes.append(f"{part.key}: the answer could not be read: {verdict.message}")
         earned = round(part.points * verdict.score, 4)

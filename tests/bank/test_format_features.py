@@ -81,3 +81,49 @@ def test_at_least_fifteen_parts_of_the_bank_predict_mistakes():
                 for wrong, feedback in p.mistakes:
                     assert feedback.strip()
                     assert wrong is not None
+
+
+def test_error_carried_forward_gives_credit_for_consistent_work():
+    from grader.bank import Variant
+    from grader.grading import grade_submission
+    from grader.grading.submission import Submission
+
+    q = template_variant(BANK.template("absolute-encoder-reduction"), 11)
+    v = Variant("demo", "demo", 11, (q,))
+    a, b, c, d = q.parts
+    wrong_b = b.expected * 3  # a wrong link resolution [deg]
+    consistent_c = q.params["L"] * math.radians(wrong_b) * 1000  # the tip resolution it implies [mm]
+    sub = Submission("s", "demo", {"1.a": repr(a.expected), "1.b": repr(wrong_b), "1.c": repr(consistent_c),
+                                   "1.d": repr(d.expected)})
+    g = grade_submission(sub, v)
+    by = {p.key: p for p in g.parts}
+    assert by["1.b"].earned == 0
+    assert by["1.c"].earned == c.points and "carried forward" in by["1.c"].verdict.message
+    # an answer right on its own needs no carry; an inconsistent one gets nothing
+    sub2 = Submission("s", "demo", {"1.b": repr(wrong_b), "1.c": "12345"})
+    assert {p.key: p.earned for p in grade_submission(sub2, v).parts}["1.c"] == 0
+
+
+def test_reduced_credit_when_the_template_says_so():
+    from grader.bank import Variant
+    from grader.grading import grade_submission
+    from grader.grading.submission import Submission
+
+    q = template_variant(BANK.template("two-stage-transmission"), 5)
+    v = Variant("demo", "demo", 5, (q,))
+    p = q.params
+    wrong_J = 2 * q.parts[1].expected
+    eta = p["eta1"] * p["eta2"]
+    tau = wrong_J * eta * p["acc"] + p["tau_load"] / eta
+    g = grade_submission(Submission("s", "demo", {"1.b": repr(wrong_J), "1.d": repr(tau)}), v)
+    d = {x.key: x for x in g.parts}["1.d"]
+    assert d.earned == pytest.approx(0.75 * d.points) and "75% of the points" in d.verdict.message
+
+
+@pytest.mark.parametrize("block, words", [
+    ("    carry_forward:\n      from: z\n", "'z' is not a part before 'a'"),
+    ("    carry_forward:\n      from: a\n      credit: 2\n", "share of the points"),
+])
+def test_carry_forward_errors(block, words):
+    with pytest.raises(SchemaError, match=words):
+        parse_template(GOOD.replace("    rtol: 0.01\n", "    rtol: 0.01\n" + block), "t.yaml")
