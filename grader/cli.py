@@ -299,8 +299,8 @@ def _grade(exam_ref, paths, secret_file, out, feedback, jobs, bank_path, json_):
     import os
 
     from grader.bank import load_secret
-    from grader.grading import (feedback_markdown, grade_batch, gradebook_csv, submission_files, summarise,
-                                write_atomic)
+    from grader.grading import (feedback_markdown, grade_batch, gradebook_csv, part_columns, submission_files,
+                                summarise, write_atomic)
     from grader.output import Progress, emit_json, table, warn
 
     bank = _bank(bank_path)
@@ -319,8 +319,7 @@ def _grade(exam_ref, paths, secret_file, out, feedback, jobs, bank_path, json_):
     files = submission_files(paths)
     jobs = jobs or os.cpu_count() or 1
     result = grade_batch(bank, exam, files, secret, jobs=jobs, progress=Progress("grading", len(files)))
-    keys = [p.key for p in bank.variant(exam, 0).parts]
-    write_atomic(out, gradebook_csv(result.graded, keys))
+    write_atomic(out, gradebook_csv(result.graded, part_columns(result.graded, bank.variant(exam, 0))))
     feedback = feedback or out.with_name(out.stem + "-feedback")
     for g in result.graded:
         name = "".join(c if c.isalnum() or c in "._-" else "_" for c in g.student) or "student"

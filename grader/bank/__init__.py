@@ -88,9 +88,20 @@ class Bank:
 
     def _check_exam(self, exam: Exam) -> None:
         for i, q in enumerate(exam.questions):
-            if q.template not in self.templates:
+            if q.template is not None and q.template not in self.templates:
                 raise SchemaError(exam.source, None, f"questions.{i}.template",
                                   f"no template '{q.template}' in {self.root / 'templates'}")
+            if q.topic is not None and not self.candidates(q):
+                level = f" of difficulty {q.difficulty}" if q.difficulty else ""
+                raise SchemaError(exam.source, None, f"questions.{i}.topic",
+                                  f"no template of topic '{q.topic}'{level} in {self.root / 'templates'}")
+
+    def candidates(self, question: ExamQuestion) -> list[Template]:
+        """The templates an exam question may be drawn from, in id order."""
+        if question.template is not None:
+            return [self.templates[question.template]]
+        return sorted((t for t in self.templates.values() if t.topic == question.topic
+                       and (question.difficulty is None or t.difficulty == question.difficulty)), key=lambda t: t.id)
 
     def template(self, template_id: str) -> Template:
         try:
@@ -111,7 +122,7 @@ class Bank:
             raise KeyError(self._unknown("exam", str(ref), self.exams)) from None
 
     def variant(self, exam: Exam, seed: int, student: str | None = None) -> Variant:
-        return build_variant(exam, self.templates, seed, student)
+        return build_variant(exam, [self.candidates(q) for q in exam.questions], seed, student)
 
     def _unknown(self, what: str, name: str, known: dict) -> str:
         import difflib

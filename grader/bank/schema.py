@@ -186,8 +186,13 @@ class Template:
 
 @dataclass(frozen=True)
 class ExamQuestion:
-    template: str
+    """One question of an exam: a template by id, or one drawn per variant from a topic
+    (optionally of one difficulty)."""
+
+    template: str | None = None
     points: float | None = None
+    topic: str | None = None
+    difficulty: int | None = None
 
 
 @dataclass(frozen=True)
@@ -462,14 +467,27 @@ def parse_exam(text: str, path: str | Path | None = None) -> Exam:
     for i, raw in enumerate(raw_questions):
         where = f"questions.{i}"
         raw = {"template": raw} if isinstance(raw, str) else _mapping(doc, where, raw)
-        _keys(doc, where, raw, {"template"}, {"points"})
-        template = _get(doc, f"{where}.template", raw["template"], str, "a template id")
+        _keys(doc, where, raw, set(), {"template", "topic", "difficulty", "points"})
+        if ("template" in raw) == ("topic" in raw):
+            raise doc.error(where, "give either a template id (template: ...) or a topic to draw from (topic: ...)")
+        template = topic = difficulty = None
+        if "template" in raw:
+            template = _get(doc, f"{where}.template", raw["template"], str, "a template id")
+            if "difficulty" in raw:
+                raise doc.error(f"{where}.difficulty", "difficulty goes with topic, not with a template id")
+        else:
+            topic = _get(doc, f"{where}.topic", raw["topic"], str, "a topic")
+            if topic not in TOPICS:
+                raise doc.error(f"{where}.topic", f"unknown topic {topic!r}; topics: {', '.join(TOPICS)}")
+            difficulty = raw.get("difficulty")
+            if difficulty is not None and difficulty not in (1, 2, 3):
+                raise doc.error(f"{where}.difficulty", f"expected 1, 2 or 3, got {difficulty!r}")
         points = raw.get("points")
         if points is not None:
             _get(doc, f"{where}.points", points, (int, float), "a number of points")
             if points <= 0:
                 raise doc.error(f"{where}.points", f"expected positive points, got {points}")
-        questions.append(ExamQuestion(template, points))
+        questions.append(ExamQuestion(template, points, topic, difficulty))
     instructions = _get(doc, "instructions", data.get("instructions", ""), str, "text")
     course = _get(doc, "course", data.get("course", "Robotics 1"), str, "text")
     return Exam(eid, title, tuple(questions), instructions, course, Path(path) if path else None)

@@ -113,11 +113,19 @@ def template_variant(template: Template, seed: int = 0, fixed: dict[str, Any] | 
     return build_question(template, Stream(template_key(template.id, seed)), 1, None, fixed)
 
 
-def build_variant(exam: Exam, templates: dict[str, Template], seed: int, student: str | None = None) -> Variant:
-    """The variant of ``exam`` for ``seed`` (and the student it belongs to, if any)."""
+def build_variant(exam: Exam, candidates: list[list[Template]], seed: int, student: str | None = None) -> Variant:
+    """The variant of ``exam`` for ``seed`` (and the student it belongs to, if any).
+
+    ``candidates[i]`` are the templates question ``i`` may be (one, for a question by
+    id); which one is drawn from the variant's stream too.
+    """
     questions = []
-    for number, q in enumerate(exam.questions, start=1):
-        template = templates[q.template]
+    for number, (q, pool) in enumerate(zip(exam.questions, candidates), start=1):
+        if len(pool) == 1:
+            template = pool[0]
+        else:
+            pick = Stream(f"rob1/v1/exam/{exam.id}/{int(seed)}/{number}/pick")
+            template = pool[pick.integer(0, len(pool) - 1)]
         stream = Stream(question_key(exam.id, seed, number, template.id))
         questions.append(build_question(template, stream, number, q.points))
     return Variant(exam.id, exam.title, int(seed), tuple(questions), student, exam.instructions, exam.course)

@@ -10,7 +10,21 @@ from grader.files import write_atomic, write_bytes_atomic
 
 from .grade import GradedSubmission
 
-__all__ = ["gradebook_csv", "write_atomic", "write_bytes_atomic"]
+__all__ = ["gradebook_csv", "part_columns", "write_atomic", "write_bytes_atomic"]
+
+
+def part_columns(graded: Sequence[GradedSubmission], reference=None) -> list[str]:
+    """Gradebook columns: every part key met, in question then part order (questions
+    drawn by topic may have different parts for different students)."""
+    keys = {p.key for g in graded for p in g.parts}
+    if reference is not None:
+        keys |= {p.key for p in reference.parts}
+
+    def order(key: str):
+        q, _, part = key.partition(".")
+        return (int(q) if q.isdigit() else 0, part)
+
+    return sorted(keys, key=order)
 
 
 def _num(x: float) -> str:

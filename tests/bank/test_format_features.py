@@ -127,3 +127,34 @@ def test_reduced_credit_when_the_template_says_so():
 def test_carry_forward_errors(block, words):
     with pytest.raises(SchemaError, match=words):
         parse_template(GOOD.replace("    rtol: 0.01\n", "    rtol: 0.01\n" + block), "t.yaml")
+
+
+def test_exam_questions_drawn_by_topic(tmp_path):
+    exam_file = tmp_path / "practice.yaml"
+    exam_file.write_text("id: topic-practice\ntitle: Practice\nquestions:\n"
+                         "  - {topic: encoders, points: 8}\n  - {topic: transmissions, difficulty: 2}\n"
+                         "  - dc-motor-steady-state\n")
+    exam = BANK.exam(exam_file)
+    picked = set()
+    for seed in range(40):
+        v = BANK.variant(exam, seed)
+        q1, q2, q3 = v.questions
+        assert q1.template.topic == "encoders" and q1.points == pytest.approx(8)
+        assert q2.template.topic == "transmissions" and q2.template.difficulty == 2
+        assert q3.template.id == "dc-motor-steady-state"
+        picked.add(q1.template.id)
+        assert [q.template.id for q in BANK.variant(exam, seed).questions] == [q.template.id for q in v.questions]
+    assert len(picked) == len([t for t in BANK.templates.values() if t.topic == "encoders"])
+
+
+@pytest.mark.parametrize("question, words", [
+    ("{topic: astrology}", "unknown topic"),
+    ("{template: dc-motor-steady-state, topic: encoders}", "either a template id"),
+    ("{topic: encoders, difficulty: 7}", "expected 1, 2 or 3"),
+    ("{template: dc-motor-steady-state, difficulty: 1}", "difficulty goes with topic"),
+])
+def test_exam_question_errors(tmp_path, question, words):
+    exam_file = tmp_path / "bad.yaml"
+    exam_file.write_text(f"id: bad\ntitle: Bad\nquestions:\n  - {question}\n")
+    with pytest.raises(SchemaError, match=words):
+        BANK.exam(exam_file)
