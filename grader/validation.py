@@ -53,7 +53,8 @@ class ValidationReport:
         }
 
 
-def _finite(value: Any) -> bool:
+def finite_answer(value: Any) -> bool:
+    """Whether an expected answer is finite (numbers, arrays, sympy objects, lists)."""
     if isinstance(value, (bool, str)) or value is None:
         return value is not None
     if isinstance(value, (int, float)):
@@ -65,7 +66,7 @@ def _finite(value: Any) -> bool:
     try:
         arr = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
-        return all(_finite(v) for v in value) if isinstance(value, (list, tuple)) else True
+        return all(finite_answer(v) for v in value) if isinstance(value, (list, tuple)) else True
     return bool(np.all(np.isfinite(arr)))
 
 
@@ -87,7 +88,7 @@ def validate_template(template: Template, samples: int = 200) -> TemplateReport:
         report.samples += 1
         seen.add(_fingerprint(q.params))
         for part in q.parts:
-            if not _finite(part.expected):
+            if not finite_answer(part.expected):
                 first_error.setdefault(f"part {part.label}: the answer is not finite ({part.expected!r})", seed)
         for name, ok in (q.checks or {}).items():
             if not ok:

@@ -8,6 +8,7 @@ import pytest
 from grader.bank import Bank, student_seed, template_variant
 from grader.bank.params import ParamSpec
 from grader.bank.rng import Stream
+from grader.validation import finite_answer
 
 BANK = Bank.bundled()
 
@@ -65,7 +66,7 @@ def test_every_template_gives_varied_finite_variants(template_id):
     for seed in range(200):
         q = template_variant(t, seed)
         for p in q.parts:
-            assert float(p.expected) == float(p.expected) and abs(float(p.expected)) < 1e12
+            assert finite_answer(p.expected), (p.key, p.expected)
         seen.add(tuple(sorted(q.params.items())))
         assert "{{" not in q.statement and "{%" not in q.statement
     assert len(seen) > 20

@@ -1,0 +1,187 @@
+"""Solvers of the uniform time scaling exercises (section 12 of the notes, errata 48-49).
+
+The factor is ``k = max_i(|v_i|/V_i, sqrt(|a_i|/A_i))`` and the new duration ``k T``
+(erratum 48); ``k < 1`` speeds a conservative trajectory up with the same formulas
+(erratum 49). Where a statement's answer depends on which bound is tight, the solver
+derives the bounds from target factors so that the tight one is clear (the other
+factors are at most about 0.85 of it), and returns them as ``values`` to print.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from grader.robotics import time_scaling as ts
+from grader.robotics import trajectories as tj
+
+from .base import Solution, Step, solver
+from .format import latex_number as n
+from .format import latex_vector as vec
+from .trajectories import nice
+
+_LIMIT_CHOICES = ("velocity of joint 1", "acceleration of joint 1", "velocity of joint 2", "acceleration of joint 2")
+
+
+def _check_factor(name: str, x: float, low: float, high: float) -> float:
+    x = float(x)
+    if not low <= x <= high:
+        raise ValueError(f"Expected {name} in [{low}, {high}], got {x!r}")
+    return x
+
+
+@solver(
+    "scaling.two_joint_quintic",
+    inputs=("q1_i", "q2_i", "dq1", "dq2", "T", "limit", "k", "s1", "s2", "s3"),
+    outputs=("peak_vel", "peak_acc", "k", "limit", "T_new", "new_peak_vel", "new_peak_acc"),
+)
+def two_joint_quintic(p):
+    """Two joints with rest-to-rest quintics in a common time ``T`` that violate their
+    bounds: peaks, the factor ``k > 1``, the tight bound and the new duration.
+
+    The bounds are derived: the bound number ``limit`` (0..3 = V_1, A_1, V_2, A_2) gets
+    the factor ``k``, the other three ``k s_j`` with ``s_j <= 0.8``; each bound is then
+    rounded to two significant figures."""
+    dqs = [float(p["dq1"]), float(p["dq2"])]
+    if not all(dqs):
+        raise ValueError(f"Expected both joints to move, got displacements {dqs}")
+    q_i = [float(p["q1_i"]), float(p["q2_i"])]
+    T = float(p["T"])
+    limit = int(p["limit"])
+    if limit not in range(4):
+        raise ValueError(f"Expected limit 0..3 (V1, A1, V2, A2), got {p['limit']!r}")
+    k_target = _check_factor("k", p["k"], 1.1, 5.0)
+    slack = [_check_factor(f"s{j}", p[f"s{j}"], 0.1, 0.8) for j in (1, 2, 3)]
+    traj = tj.JointTrajectory(tuple(tj.quintic(a, a + d, T) for a, d in zip(q_i, dqs)))
+    pv, pa = traj.peak_velocity, traj.peak_acceleration
+    targets = slack[:limit] + [1.0] + slack[limit:]
+    f = [k_target * s for s in targets]  # factors of V1, A1, V2, A2
+    V = [nice(pv[0] / f[0]), nice(pv[1] / f[2])]
+    A = [nice(pa[0] / f[1] ** 2), nice(pa[1] / f[3] ** 2)]
+    sf = ts.scaling_factor_for(traj, v_max=V, a_max=A)
+    k = sf.k
+    letter = "abcd"[2 * sf.joint + (0 if sf.limit == "velocity" else 1)]
+    new = ts.time_scaled(traj, k)
+    steps = [
+        Step("Peaks of the rest-to-rest quintics (eq. 59)",
+             r"|\dot q_i|_{max} = \frac{15 |\Delta q_i|}{8T},\quad |\ddot q_i|_{max} = \frac{10 |\Delta q_i|}{\sqrt3\,T^2}",
+             rf"= {vec(pv)}\ \mathrm{{deg/s}},\quad {vec(pa)}\ \mathrm{{deg/s^2}}"),
+        Step("Ratios to the bounds (erratum 48: accelerations scale with 1/k^2)",
+             r"k_{V,i} = \frac{|\dot q_i|_{max}}{V_i},\quad k_{A,i} = \sqrt{\frac{|\ddot q_i|_{max}}{A_i}}",
+             rf"k_V = {vec(np.array(sf.velocity_ratios))},\quad k_A = {vec(np.sqrt(sf.acceleration_ratios))}"),
+        Step("Scaling factor", r"k = \max_i(k_{V,i}, k_{A,i})",
+             rf"= {n(k)}\ (\text{{{sf.limit} of joint {sf.joint + 1}}})",
+             note="k > 1: the trajectory must be slowed down."),
+        Step("New duration and peaks (eqs. 102-104)", r"T' = kT,\quad \dot q' = \dot q / k,\quad \ddot q' = \ddot q / k^2",
+             rf"T' = {n(k)} \cdot {n(T)} = {n(k * T)}\ \mathrm{{s}},\ "
+             rf"|\dot q'| = {vec(new.peak_velocity)},\ |\ddot q'| = {vec(new.peak_acceleration)}"),
+    ]
+    answers = {"peak_vel": np.array(pv), "peak_acc": np.array(pa), "k": k, "limit": letter, "T_new": new.T,
+               "new_peak_vel": np.array(new.peak_velocity), "new_peak_acc": np.array(new.peak_acceleration)}
+    values = {"V1": V[0], "V2": V[1], "A1": A[0], "A2": A[1], "q1_f": q_i[0] + dqs[0], "q2_f": q_i[1] + dqs[1]}
+    return Solution(answers, steps, values=values)
+
+
+@solver(
+    "scaling.multi_segment",
+    inputs=("t_start", "q0", "d1", "d2", "d3", "h1", "h2", "h3", "limit", "k", "s"),
+    outputs=("peak_vel", "peak_acc", "k", "slows_down", "knot_times", "T_new", "new_peak_vel", "new_peak_acc"),
+)
+def multi_segment(p):
+    """A joint through via points, stopping at each (rest-to-rest cubic segments),
+    scaled uniformly to its bounds: slowed down (``k > 1``) or sped up (``k < 1``,
+    erratum 49); the knot times move as ``t_1 + k (t_i - t_1)`` (eq. 105).
+
+    The bounds are derived from the target factor ``k`` (given to ``limit``, 0 for the
+    velocity, 1 for the acceleration) and ``k s`` for the other, rounded to two
+    significant figures."""
+    t0 = float(p["t_start"])
+    d = [float(p[x]) for x in ("d1", "d2", "d3")]
+    h = [float(p[x]) for x in ("h1", "h2", "h3")]
+    if not all(d):
+        raise ValueError(f"Expected a non-zero displacement on every segment, got {d}")
+    q = np.cumsum([float(p["q0"]), *d])
+    times = t0 + np.concatenate([[0.0], np.cumsum(h)])
+    limit = int(p["limit"])
+    if limit not in (0, 1):
+        raise ValueError(f"Expected limit 0 (velocity) or 1 (acceleration), got {p['limit']!r}")
+    k_target = float(p["k"])
+    if not (0.2 <= k_target <= 0.85 or 1.15 <= k_target <= 5.0):
+        raise ValueError(f"Expected k in [0.2, 0.85] or [1.15, 5], away from 1, got {k_target!r}")
+    s = _check_factor("s", p["s"], 0.1, 0.8)
+    segments = [tj.cubic(q[i], q[i + 1], h[i]) for i in range(3)]
+    seg_v = [c.peak_velocity for c in segments]
+    seg_a = [c.peak_acceleration for c in segments]
+    pv, pa = max(seg_v), max(seg_a)
+    fv, fa = (k_target, k_target * s) if limit == 0 else (k_target * s, k_target)
+    V, A = nice(pv / fv), nice(pa / fa**2)
+    sf = ts.scaling_factor([pv], [pa], v_max=V, a_max=A)
+    k = sf.k
+    knots = ts.scale_knot_times(times, k)
+    steps = [
+        Step("Peaks of each rest-to-rest cubic segment",
+             r"|\dot q|_{max} = \frac{3 |\Delta q_j|}{2 h_j},\quad |\ddot q|_{max} = \frac{6 |\Delta q_j|}{h_j^2}",
+             rf"|\dot q|: {vec(seg_v)}\ \mathrm{{deg/s}},\quad |\ddot q|: {vec(seg_a)}\ \mathrm{{deg/s^2}}"),
+        Step("Peaks of the whole trajectory", r"v_{peak} = \max_j,\quad a_{peak} = \max_j",
+             rf"v_{{peak}} = {n(pv)}\ \mathrm{{deg/s}},\quad a_{{peak}} = {n(pa)}\ \mathrm{{deg/s^2}}"),
+        Step("Scaling factor (errata 48-49)", r"k = \max\left(\frac{v_{peak}}{V}, \sqrt{\frac{a_{peak}}{A}}\right)",
+             rf"= \max\left({n(pv / V)}, {n(math.sqrt(pa / A))}\right) = {n(k)}",
+             note=("k > 1: the trajectory is slowed down." if k > 1 else
+                   "k < 1: the trajectory is sped up until the tight bound is reached; the same formulas hold.")),
+        Step("Knot times (eq. 105: the first one stays)", r"t_i' = t_1 + k (t_i - t_1)",
+             rf"= {vec(knots)}\ \mathrm{{s}}"),
+        Step("New peaks (eqs. 103-104)", r"v' = v_{peak} / k,\quad a' = a_{peak} / k^2",
+             rf"v' = {n(pv / k)}\ \mathrm{{deg/s}},\quad a' = {n(pa / k**2)}\ \mathrm{{deg/s^2}}"),
+    ]
+    answers = {"peak_vel": pv, "peak_acc": pa, "k": k, "slows_down": bool(sf.slows_down), "knot_times": knots,
+               "T_new": float(knots[-1] - knots[0]), "new_peak_vel": pv / k, "new_peak_acc": pa / k**2}
+    values = {"V": V, "A": A, **{f"t{i}": float(times[i]) for i in range(4)}, **{f"q{i}": float(q[i]) for i in range(4)}}
+    return Solution(answers, steps, values=values)
+
+
+@solver(
+    "scaling.trapezoid_new_bounds",
+    inputs=("q_i", "dq", "direction", "V", "A", "fv", "fa"),
+    outputs=("T", "Ts", "k", "T_new", "cruise_new", "Ts_new", "T_replanned"),
+)
+def trapezoid_new_bounds(p):
+    """A minimum-time trapezoidal (or bang-bang) profile planned for ``V, A``; the
+    bounds drop to ``V' = fv V``, ``A' = fa A``: uniform scaling of the old profile
+    against re-planning with the new bounds (the scaled one is never faster)."""
+    d = int(p["direction"])
+    L = float(p["dq"])
+    if d not in (1, -1) or L <= 0:
+        raise ValueError(f"Expected a positive distance and a direction of +1 or -1, got {p['dq']!r}, {p['direction']!r}")
+    q_i = float(p["q_i"])
+    V, A = float(p["V"]), float(p["A"])
+    fv = _check_factor("fv", p["fv"], 0.2, 1.0)
+    fa = _check_factor("fa", p["fa"], 0.2, 0.95)
+    V2, A2 = round(V * fv, 6), round(A * fa, 6)
+    prof = tj.trapezoidal(d * L, V, A, q0=q_i)
+    sf = ts.scaling_factor_for(prof, v_max=V2, a_max=A2)
+    k = sf.k
+    new = ts.time_scaled(prof, k)
+    re = tj.trapezoidal(d * L, V2, A2, q0=q_i)
+    coast = prof.has_coast
+    steps = [
+        Step("Original minimum-time profile",
+             (r"L > \frac{V^2}{A}:\ T_s = \frac{V}{A},\ T = \frac{L}{V} + \frac{V}{A}" if coast else
+              r"L \le \frac{V^2}{A}:\ \text{bang-bang},\ T_s = \sqrt{L/A},\ T = 2T_s,\ v_{peak} = \sqrt{LA}"),
+             rf"\frac{{V^2}}{{A}} = {n(V * V / A)}^\circ:\ T_s = {n(prof.Ts)}\ \mathrm{{s}},\ T = {n(prof.T)}\ \mathrm{{s}},\ "
+             rf"v_{{peak}} = {n(prof.peak_velocity)}\ \mathrm{{deg/s}}"),
+        Step("Scaling factor against the new bounds (erratum 48: use the actual peaks)",
+             r"k = \max\left(\frac{v_{peak}}{V'}, \sqrt{\frac{A}{A'}}\right)",
+             rf"= \max\left(\frac{{{n(prof.peak_velocity)}}}{{{n(V2)}}}, \sqrt{{\frac{{{n(A)}}}{{{n(A2)}}}}}\right)"
+             rf" = \max({n(sf.k_velocity)}, {n(sf.k_acceleration)}) = {n(k)}"),
+        Step("Scaled profile", r"T' = kT,\quad T_s' = k T_s,\quad v' = v_{peak}/k,\quad a' = A/k^2",
+             rf"T' = {n(new.T)}\ \mathrm{{s}},\ T_s' = {n(k * prof.Ts)}\ \mathrm{{s}},\ v' = {n(new.peak_velocity)}\ \mathrm{{deg/s}},"
+             rf"\ a' = {n(new.peak_acceleration)}\ \mathrm{{deg/s^2}}"),
+        Step("Re-planned with the new bounds",
+             r"T^* = \frac{L}{V'} + \frac{V'}{A'}\ \text{if}\ L > \frac{V'^2}{A'},\ \text{else}\ 2\sqrt{L/A'}",
+             rf"\frac{{V'^2}}{{A'}} = {n(V2 * V2 / A2)}^\circ:\ T^* = {n(re.T)}\ \mathrm{{s}} \le T' = {n(new.T)}\ \mathrm{{s}}",
+             note="Uniform scaling keeps the shape (the ratio of the phases); re-planning may use both new bounds fully."),
+    ]
+    answers = {"T": prof.T, "Ts": prof.Ts, "k": k, "T_new": new.T, "cruise_new": new.peak_velocity,
+               "Ts_new": k * prof.Ts, "T_replanned": re.T}
+    return Solution(answers, steps, values={"q_f": q_i + d * L, "V2": V2, "A2": A2})

@@ -1,0 +1,401 @@
+"""Solvers of the joint trajectory exercises (section 9 of the notes, errata 29-38).
+
+Angles are in degrees throughout (as the statements give them): the profiles are
+linear in the displacement, so planning in degrees gives degrees, deg/s and deg/s^2.
+
+Where a statement announces something that depends on the numbers (which bound is
+active, which joint is the slowest), the solver derives one datum so that it holds
+with a clear margin, and returns the data to print as ``values``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from grader.robotics import trajectories as tj
+from grader.robotics.splines import cubic_spline
+
+from .base import Solution, Step, solver
+from .format import latex_number as n
+from .format import latex_vector as vec
+
+SQRT3 = math.sqrt(3.0)
+
+
+def nice(x: float, sig: int = 2) -> float:
+    """``x`` rounded to ``sig`` significant figures, as a datum a statement can print.
+
+    The relative change is at most ``5 / 10^sig`` (5 % for two figures).
+
+    >>> nice(147.8), nice(0.3649), nice(1.05, 3)
+    (150.0, 0.36, 1.05)
+    """
+    if not math.isfinite(x) or x == 0:
+        raise ValueError(f"Expected a finite non-zero number to round, got {x!r}")
+    return float(f"{x:.{sig - 1}e}")
+
+
+def _par(x: float) -> str:
+    """A number for a product in LaTeX, in parentheses when negative."""
+    return n(x) if x >= 0 else rf"({n(x)})"
+
+
+def _t_at(frac: float, T: float) -> float:
+    """An instant ``frac T`` rounded to 0.01 s (printed on the sheet as is)."""
+    return round(float(frac) * T, 2)
+
+
+def _signed(q_i, dq, direction) -> tuple[float, float, float]:
+    """``(q_i, q_f, signed displacement)`` from a start, a distance and a direction."""
+    d = int(direction)
+    if d not in (1, -1) or float(dq) <= 0:
+        raise ValueError(f"Expected a positive distance and a direction of +1 or -1, got {dq!r}, {direction!r}")
+    return float(q_i), float(q_i) + d * float(dq), d * float(dq)
+
+
+# ------------------------------------------------------------------ polynomials (9.1)
+
+
+@solver(
+    "trajectories.rest_to_rest_polynomials",
+    inputs=("q_i", "dq", "direction", "T", "t_frac"),
+    outputs=("cubic_peak_vel", "cubic_peak_acc", "quintic_peak_vel", "quintic_peak_acc",
+             "quintic_peak_acc_time", "quintic_q_t1", "cubic_q_t1"),
+)
+def rest_to_rest_polynomials(p):
+    """Rest-to-rest cubic and quintic in a given time: peaks, the instant of the
+    quintic's peak acceleration (erratum 32) and a position on the way."""
+    q_i, q_f, dq = _signed(p["q_i"], p["dq"], p["direction"])
+    T = float(p["T"])
+    t1 = _t_at(p["t_frac"], T)
+    c, qn = tj.cubic(q_i, q_f, T), tj.quintic(q_i, q_f, T)
+    L = abs(dq)
+    acc_peak = qn.peak(2)
+    tau1 = t1 / T
+    steps = [
+        Step("Doubly normalised cubic, rest to rest (eq. 56)",
+             r"q(\tau) = q_i + \Delta q\,(3\tau^2 - 2\tau^3),\quad \tau = t/T",
+             rf"\Delta q = {n(q_f)} - ({n(q_i)}) = {n(dq)}^\circ,\quad T = {n(T)}\ \mathrm{{s}}"),
+        Step("Cubic: peak velocity at the midpoint", r"\dot q = \frac{6\Delta q}{T}(\tau - \tau^2),\quad "
+             r"|\dot q|_{max} = \frac{3|\Delta q|}{2T}\ (\tau = 1/2)",
+             rf"= \frac{{3 \cdot {n(L)}}}{{2 \cdot {n(T)}}} = {n(c.peak_velocity)}\ \mathrm{{deg/s}}"),
+        Step("Cubic: peak acceleration at the ends", r"\ddot q = \frac{6\Delta q}{T^2}(1 - 2\tau),\quad "
+             r"|\ddot q|_{max} = \frac{6|\Delta q|}{T^2}\ (\tau = 0, 1)",
+             rf"= \frac{{6 \cdot {n(L)}}}{{{n(T)}^2}} = {n(c.peak_acceleration)}\ \mathrm{{deg/s^2}}",
+             note="The acceleration jumps from 0 to this value at the start (erratum 29)."),
+        Step("Doubly normalised quintic, rest to rest (eq. 59)",
+             r"q(\tau) = q_i + \Delta q\,(6\tau^5 - 15\tau^4 + 10\tau^3)",
+             rf"|\dot q|_{{max}} = \frac{{15|\Delta q|}}{{8T}} = {n(qn.peak_velocity)}\ \mathrm{{deg/s}}\ (\tau = 1/2)"),
+        Step("Quintic: peak acceleration where the jerk vanishes (erratum 32)",
+             r"\dddot q \propto 1 - 6\tau + 6\tau^2 = 0 \Rightarrow \tau = \tfrac12 \mp \tfrac{\sqrt3}{6},\quad "
+             r"|\ddot q|_{max} = \frac{10|\Delta q|}{\sqrt3\,T^2}",
+             rf"= \frac{{10 \cdot {n(L)}}}{{\sqrt3 \cdot {n(T)}^2}} = {n(acc_peak.magnitude)}\ \mathrm{{deg/s^2}}"
+             rf"\ \text{{first at}}\ t = {n(T)}\left(\tfrac12 - \tfrac{{\sqrt3}}{{6}}\right) = {n(acc_peak.time)}\ \mathrm{{s}}"),
+        Step(rf"Quintic position at $t_1 = {n(t1)}$ s",
+             r"q(t_1) = q_i + \Delta q\,(6\tau_1^5 - 15\tau_1^4 + 10\tau_1^3),\ \tau_1 = t_1/T",
+             rf"\tau_1 = {n(tau1)},\quad q(t_1) = {n(qn.position(t1))}^\circ"
+             rf"\quad (\text{{cubic: }} {n(c.position(t1))}^\circ)"),
+    ]
+    answers = {
+        "cubic_peak_vel": c.peak_velocity, "cubic_peak_acc": c.peak_acceleration,
+        "quintic_peak_vel": qn.peak_velocity, "quintic_peak_acc": acc_peak.magnitude,
+        "quintic_peak_acc_time": acc_peak.time, "quintic_q_t1": qn.position(t1), "cubic_q_t1": c.position(t1),
+    }
+    return Solution(answers, steps, values={"q_f": q_f, "t1": t1})
+
+
+@solver(
+    "trajectories.polynomial_minimum_time",
+    inputs=("q_i", "dq", "direction", "V", "r"),
+    outputs=("T_vel", "T_acc", "T_min", "active", "T_cubic", "peak_vel_at_T"),
+)
+def polynomial_minimum_time(p):
+    """Minimum time of a rest-to-rest quintic under velocity and acceleration bounds,
+    the active bound, and the cubic for comparison.
+
+    The acceleration bound is derived, ``A = nice(A_eq / r^2)`` with ``A_eq`` the bound
+    at which both bounds give the same time, so that ``T_acc / T_vel`` is about ``r``
+    (never close to 1: the active bound is clear)."""
+    q_i, q_f, dq = _signed(p["q_i"], p["dq"], p["direction"])
+    V, r = float(p["V"]), float(p["r"])
+    if not (r <= 0.85 or r >= 1.15):
+        raise ValueError(f"Expected a ratio r away from 1 (r <= 0.85 or r >= 1.15), got {r!r}")
+    L = abs(dq)
+    T_v = tj.minimum_time_quintic(q_i, q_f, v_max=V)
+    A = nice(10 * L / (SQRT3 * T_v**2) / r**2)
+    T_a = tj.minimum_time_quintic(q_i, q_f, a_max=A)
+    T = tj.minimum_time_quintic(q_i, q_f, v_max=V, a_max=A)
+    T_c = tj.minimum_time_cubic(q_i, q_f, v_max=V, a_max=A)
+    active = "a" if T_v >= T_a else "b"
+    vel_at_T = tj.quintic(q_i, q_f, T).peak_velocity
+    steps = [
+        Step("Quintic rest to rest: peaks for a duration T (eq. 59, erratum 32)",
+             r"|\dot q|_{max} = \frac{15 L}{8 T},\qquad |\ddot q|_{max} = \frac{10 L}{\sqrt3\,T^2}",
+             rf"L = |\Delta q| = {n(L)}^\circ"),
+        Step("Shortest T for the velocity bound", r"\frac{15 L}{8 T} \le V \Rightarrow T_V = \frac{15 L}{8 V}",
+             rf"= \frac{{15 \cdot {n(L)}}}{{8 \cdot {n(V)}}} = {n(T_v)}\ \mathrm{{s}}"),
+        Step("Shortest T for the acceleration bound",
+             r"\frac{10 L}{\sqrt3\,T^2} \le A \Rightarrow T_A = \sqrt{\frac{10 L}{\sqrt3\,A}}",
+             rf"= \sqrt{{\frac{{10 \cdot {n(L)}}}{{\sqrt3 \cdot {n(A)}}}}} = {n(T_a)}\ \mathrm{{s}}"),
+        Step("Minimum time: both bounds must hold", r"T_{min} = \max(T_V, T_A)",
+             rf"= {n(T)}\ \mathrm{{s}}\ (\text{{the {'velocity' if active == 'a' else 'acceleration'} bound is active}})",
+             note=rf"With $T_{{min}}$ the peak velocity is ${n(vel_at_T)}$ deg/s."),
+        Step("Cubic instead (acceleration jumps at the ends, erratum 29)",
+             r"T = \max\left(\frac{3L}{2V}, \sqrt{\frac{6L}{A}}\right)",
+             rf"= \max\left({n(1.5 * L / V)}, {n(math.sqrt(6 * L / A))}\right) = {n(T_c)}\ \mathrm{{s}}"),
+    ]
+    answers = {"T_vel": T_v, "T_acc": T_a, "T_min": T, "active": active, "T_cubic": T_c, "peak_vel_at_T": vel_at_T}
+    return Solution(answers, steps, values={"q_f": q_f, "A": A})
+
+
+@solver(
+    "trajectories.cubic_with_velocities",
+    inputs=("q_i", "dq", "direction", "v_i", "v_f", "T", "t_frac"),
+    outputs=("coefficients", "q_t1", "v_t1", "acc_start", "peak_vel"),
+)
+def cubic_with_velocities(p):
+    """Cubic with non-zero boundary velocities: doubly normalised coefficients (eq. 55,
+    erratum 30), a position and a velocity on the way, the initial acceleration and
+    the peak speed."""
+    q_i, q_f, dq = _signed(p["q_i"], p["dq"], p["direction"])
+    v_i, v_f, T = float(p["v_i"]), float(p["v_f"]), float(p["T"])
+    t1 = _t_at(p["t_frac"], T)
+    c = tj.cubic(q_i, q_f, T, v0=v_i, vf=v_f)
+    a, b, cc, d = c.normalized_coefficients
+    peak = c.peak(1)
+    tau1 = t1 / T
+    steps = [
+        Step("Doubly normalised cubic (eq. 55)", r"q(\tau) = q_i + \Delta q\,(a\tau^3 + b\tau^2 + c\tau + d),\ \tau = t/T",
+             rf"\Delta q = {n(dq)}^\circ,\ T = {n(T)}\ \mathrm{{s}}"),
+        Step("Boundary conditions in tau (erratum 30: dq/dtau = T dq/dt)",
+             r"d = 0,\quad c = \frac{v_i T}{\Delta q},\quad a + b + c = 1,\quad 3a + 2b + c = \frac{v_f T}{\Delta q}",
+             rf"c = \frac{{{_par(v_i)} \cdot {n(T)}}}{{{_par(dq)}}} = {n(cc)},\quad "
+             rf"\frac{{v_f T}}{{\Delta q}} = {n(v_f * T / dq)}"),
+        Step("Solve for a and b", r"a = \frac{v_f T}{\Delta q} + c - 2,\quad b = 3 - 2c - \frac{v_f T}{\Delta q}",
+             rf"(a, b, c, d) = ({n(a)}, {n(b)}, {n(cc)}, {n(d)})"),
+        Step(rf"Position and velocity at $t_1 = {n(t1)}$ s",
+             r"q = q_i + \Delta q\,(a\tau^3 + b\tau^2 + c\tau),\quad \dot q = \frac{\Delta q}{T}(3a\tau^2 + 2b\tau + c)",
+             rf"\tau_1 = {n(tau1)}:\ q = {n(c.position(t1))}^\circ,\ \dot q = {n(c.velocity(t1))}\ \mathrm{{deg/s}}"),
+        Step("Initial acceleration", r"\ddot q(0) = \frac{2 b\,\Delta q}{T^2}",
+             rf"= \frac{{2 \cdot {_par(b)} \cdot {_par(dq)}}}{{{n(T)}^2}} = {n(c.acceleration(0.0))}\ \mathrm{{deg/s^2}}"),
+        Step("Peak speed: the ends and the instant where the acceleration vanishes",
+             r"\ddot q = 0 \Rightarrow \tau^* = -\frac{b}{3a};\quad |\dot q|_{max} = \max(|v_i|, |v_f|, |\dot q(\tau^*)|)",
+             rf"= {n(peak.magnitude)}\ \mathrm{{deg/s}}\ \text{{at}}\ t = {n(peak.time)}\ \mathrm{{s}}",
+             note=r"$\tau^*$ counts only if it lies in $[0, 1]$ (and $a \ne 0$)."),
+    ]
+    answers = {"coefficients": np.array([a, b, cc, d]), "q_t1": c.position(t1), "v_t1": c.velocity(t1),
+               "acc_start": c.acceleration(0.0), "peak_vel": peak.magnitude}
+    return Solution(answers, steps, values={"q_f": q_f, "t1": t1})
+
+
+# ---------------------------------------------------------- bang-bang, trapezoidal (9.2)
+
+
+@solver(
+    "trajectories.trapezoidal_minimum_time",
+    inputs=("q_i", "dq", "direction", "V", "r", "t_frac"),
+    outputs=("coast", "Ts", "Tc", "T", "q_t1", "peak_vel"),
+)
+def trapezoidal_minimum_time(p):
+    """Minimum-time rest-to-rest motion under ``|qdot| <= V``, ``|qddot| <= A``: the
+    coast test (erratum 33), switch and total times (errata 35, 37-38), a position.
+
+    The acceleration bound is derived, ``A = nice(r V^2 / L)``, so that ``L A / V^2``
+    is about ``r`` (never close to 1: the profile type is clear)."""
+    q_i, q_f, dq = _signed(p["q_i"], p["dq"], p["direction"])
+    V, r = float(p["V"]), float(p["r"])
+    if not (r <= 0.85 or r >= 1.15):
+        raise ValueError(f"Expected a ratio r away from 1 (r <= 0.85 or r >= 1.15), got {r!r}")
+    L = abs(dq)
+    A = nice(r * V * V / L)
+    prof = tj.trapezoidal(dq, V, A, q0=q_i)
+    t1 = _t_at(p["t_frac"], prof.T)
+    coast = tj.has_coast_phase(L, V, A)
+    q1 = prof.position(t1)
+    steps = [Step("Coast test (eq. 61, erratum 33)", r"\text{coast phase} \iff L > \frac{V^2}{A}",
+                  rf"L = {n(L)}^\circ,\ \frac{{V^2}}{{A}} = \frac{{{n(V)}^2}}{{{n(A)}}} = {n(V * V / A)}^\circ"
+                  rf"\ \Rightarrow\ \text{{{'bang-coast-bang' if coast else 'bang-bang (no coast)'}}}")]
+    if coast:
+        steps += [
+            Step("Switch time (eq. 68)", r"T_s = \frac{V}{A}", rf"= \frac{{{n(V)}}}{{{n(A)}}} = {n(prof.Ts)}\ \mathrm{{s}}"),
+            Step("Total and coast time (errata 37-38)", r"T = \frac{L}{V} + \frac{V}{A},\quad T_c = T - 2T_s",
+                 rf"T = {n(L / V)} + {n(V / A)} = {n(prof.T)}\ \mathrm{{s}},\quad T_c = {n(prof.Tc)}\ \mathrm{{s}}"),
+            Step("Peak velocity", r"|\dot q|_{max} = V", rf"= {n(V)}\ \mathrm{{deg/s}}"),
+        ]
+    else:
+        steps += [
+            Step("Bang-bang: half the distance accelerating (erratum 35)",
+                 r"T_s = \sqrt{\frac{L}{A}},\quad T = 2T_s = \sqrt{\frac{4L}{A}}",
+                 rf"T_s = \sqrt{{\frac{{{n(L)}}}{{{n(A)}}}}} = {n(prof.Ts)}\ \mathrm{{s}},\quad T = {n(prof.T)}\ \mathrm{{s}},"
+                 r"\quad T_c = 0"),
+            Step("Peak velocity (at T/2, below V)", r"|\dot q|_{max} = A T_s = \sqrt{L A}",
+                 rf"= {n(prof.peak_velocity)}\ \mathrm{{deg/s}} < {n(V)}"),
+        ]
+    s = 1 if dq > 0 else -1
+    if t1 < prof.Ts:
+        branch, formula = "accelerating", r"q = q_i + s\,\frac{A t_1^2}{2}"
+    elif t1 < prof.T - prof.Ts:
+        branch, formula = "coasting", r"q = q_i + s\,V\left(t_1 - \frac{T_s}{2}\right)"
+    else:
+        branch, formula = "decelerating", r"q = q_f - s\,\frac{A (T - t_1)^2}{2}"
+    steps.append(Step(rf"Position at $t_1 = {n(t1)}$ s ({branch}; errata 34, 36)",
+                      formula + r",\quad s = \mathrm{sign}(\Delta q)", rf"s = {s}:\ q(t_1) = {n(q1)}^\circ"))
+    answers = {"coast": bool(coast), "Ts": prof.Ts, "Tc": prof.Tc, "T": prof.T, "q_t1": q1, "peak_vel": prof.peak_velocity}
+    return Solution(answers, steps, values={"q_f": q_f, "A": A, "t1": t1})
+
+
+def _spread(dqs, accs, margin: float = 1.04) -> list[float]:
+    """Displacements (deg) with the slowest joint's bang-bang time at least ``margin``
+    times the next one: if it is not, the slowest joint's distance is lengthened to
+    the next multiple of 5 deg that makes it so (its time grows as sqrt(L))."""
+    dqs = [float(x) for x in dqs]
+    times = [2 * math.sqrt(abs(d) / a) for d, a in zip(dqs, accs)]
+    order = sorted(range(len(dqs)), key=lambda i: -times[i])
+    top, second = order[0], order[1]
+    if times[top] < margin * times[second]:
+        need = abs(dqs[top]) * (margin * times[second] / times[top]) ** 2
+        dqs[top] = math.copysign(5 * math.ceil(need / 5 - 1e-9), dqs[top])
+    return dqs
+
+
+@solver(
+    "trajectories.bang_bang_coordinated",
+    inputs=("q1_i", "q2_i", "q3_i", "dq1", "dq2", "dq3", "A1", "A2", "A3"),
+    outputs=("own_times", "slowest", "T", "accelerations", "mid_velocities"),
+)
+def bang_bang_coordinated(p):
+    """Three joints with bang-bang profiles ending together (section 9.2.2): each
+    joint's minimum time, the slowest joint, the common time, and the slowed joints'
+    ``A_1 = 4 dq / T^2`` (= V_1^2 / dq) and ``V_1 = 2 dq / T``."""
+    accs = [float(p[k]) for k in ("A1", "A2", "A3")]
+    dqs = _spread([p["dq1"], p["dq2"], p["dq3"]], accs)
+    q_i = [float(p[k]) for k in ("q1_i", "q2_i", "q3_i")]
+    q_f = [a + d for a, d in zip(q_i, dqs)]
+    motion = tj.coordinated(dqs, v_max=None, a_max=accs, profile="bang-bang", q0=q_i)
+    own = np.array(motion.minimum_times)
+    T = motion.T
+    signed_acc = np.array([prof.acceleration(0.0) for prof in motion.profiles])
+    mid_vel = np.array([prof.velocity(T / 2) for prof in motion.profiles])
+    k = motion.slowest
+    steps = [
+        Step("Minimum time of each joint alone (bang-bang, rest to rest)", r"T_i = \sqrt{\frac{4 L_i}{A_i}}",
+             ", ".join(rf"T_{i + 1} = \sqrt{{4 \cdot {n(abs(d))} / {n(a)}}} = {n(t)}"
+                       for i, (d, a, t) in enumerate(zip(dqs, accs, own))) + r"\ \mathrm{s}"),
+        Step("Common time: the slowest joint", r"T = \max_i T_i", rf"= T_{k + 1} = {n(T)}\ \mathrm{{s}}"),
+        Step("Slowed joints: peak velocity and acceleration for the time T (section 9.2.2)",
+             r"V_{1,i} = \frac{2\Delta q_i}{T},\quad A_{1,i} = \frac{V_{1,i}^2}{\Delta q_i} = \frac{4\Delta q_i}{T^2}",
+             rf"A_1 = {vec(signed_acc)}\ \mathrm{{deg/s^2}},\quad V_1 = {vec(mid_vel)}\ \mathrm{{deg/s}}",
+             note=rf"Joint {k + 1} keeps its own bound; the others accelerate less than theirs."),
+    ]
+    answers = {"own_times": own, "slowest": k + 1, "T": T, "accelerations": signed_acc, "mid_velocities": mid_vel}
+    values = {f"q{i + 1}_f": q_f[i] for i in range(3)}
+    return Solution(answers, steps, values=values)
+
+
+@solver(
+    "trajectories.trapezoidal_coordinated",
+    inputs=("q1_i", "q2_i", "dq1", "dq2", "V1", "V2", "A1", "A2"),
+    outputs=("own_times", "T", "cruise", "switch_times", "slowest"),
+)
+def trapezoidal_coordinated(p):
+    """Two joints with minimum-time trapezoidal profiles ending together: the faster
+    joint keeps its acceleration bound and lowers its cruise speed,
+    ``v = (A T - sqrt(A^2 T^2 - 4 A L)) / 2`` (from ``T = L/v + v/A``)."""
+    dqs = [float(p["dq1"]), float(p["dq2"])]
+    q_i = [float(p["q1_i"]), float(p["q2_i"])]
+    V = [float(p["V1"]), float(p["V2"])]
+    A = [float(p["A1"]), float(p["A2"])]
+    motion = tj.coordinated(dqs, v_max=V, a_max=A, profile="trapezoidal", q0=q_i, rule="acceleration")
+    own = np.array(motion.minimum_times)
+    T = motion.T
+    cruise = np.array([prof.v for prof in motion.profiles])
+    Ts = np.array([prof.Ts for prof in motion.profiles])
+    k = motion.slowest
+    steps = []
+    for i in range(2):
+        L = abs(dqs[i])
+        coast = tj.has_coast_phase(L, V[i], A[i])
+        if coast:
+            steps.append(Step(rf"Joint {i + 1} alone: $L = {n(L)} > V^2/A = {n(V[i] ** 2 / A[i])}$, bang-coast-bang",
+                              r"T_i = \frac{L}{V} + \frac{V}{A}", rf"= {n(own[i])}\ \mathrm{{s}}"))
+        else:
+            steps.append(Step(rf"Joint {i + 1} alone: $L = {n(L)} \le V^2/A = {n(V[i] ** 2 / A[i])}$, bang-bang",
+                              r"T_i = 2\sqrt{\frac{L}{A}}", rf"= {n(own[i])}\ \mathrm{{s}}"))
+    j = 1 - k
+    Lj = abs(dqs[j])
+    steps += [
+        Step("Common time", r"T = \max(T_1, T_2)", rf"= T_{k + 1} = {n(T)}\ \mathrm{{s}}"),
+        Step(rf"Joint {j + 1} keeps $A_{j + 1}$ and lowers its cruise speed to last $T$",
+             r"T = \frac{L}{v} + \frac{v}{A} \Rightarrow v = \frac{A T - \sqrt{A^2T^2 - 4AL}}{2},\quad T_s = \frac{v}{A}",
+             rf"v = \frac{{{n(A[j])} \cdot {n(T)} - \sqrt{{{n(A[j])}^2 \cdot {n(T)}^2 - 4 \cdot {n(A[j])} \cdot {n(Lj)}}}}}{{2}}"
+             rf" = {n(cruise[j])}\ \mathrm{{deg/s}},\quad T_s = {n(Ts[j])}\ \mathrm{{s}}",
+             note="The smaller root: the larger one gives $T_s = v/A > T/2$."),
+        Step(rf"Joint {k + 1} keeps its own minimum-time profile", r"v = \min(V, \sqrt{LA}),\quad T_s = v / A",
+             rf"v = {n(cruise[k])}\ \mathrm{{deg/s}},\quad T_s = {n(Ts[k])}\ \mathrm{{s}}"),
+    ]
+    answers = {"own_times": own, "T": T, "cruise": cruise, "switch_times": Ts, "slowest": k + 1}
+    return Solution(answers, steps, values={"q1_f": q_i[0] + dqs[0], "q2_f": q_i[1] + dqs[1]})
+
+
+# ------------------------------------------------------------------------ splines
+
+
+def _hermite(qa, va, qb, vb, h, x):
+    """Position, velocity, acceleration at ``x`` of the cubic segment with ends
+    ``(qa, va)``, ``(qb, vb)`` over ``h`` (used only to print the worked steps)."""
+    s = (qb - qa) / h
+    c2 = (3 * s - 2 * va - vb) / h
+    c3 = (va + vb - 2 * s) / h**2
+    return qa + va * x + c2 * x**2 + c3 * x**3, va + 2 * c2 * x + 3 * c3 * x**2, 2 * c2 + 6 * c3 * x
+
+
+@solver(
+    "trajectories.spline_via_points",
+    inputs=("q0", "d1", "d2", "d3", "h1", "h2", "h3", "seg", "frac"),
+    outputs=("knot_velocities", "acc_start", "acc_t", "q_t", "vel_t"),
+)
+def spline_via_points(p):
+    """Cubic spline through four via points, at rest at both ends: velocities at the
+    interior knots (continuity of the acceleration), accelerations and a position."""
+    q = np.cumsum([float(p["q0"]), float(p["d1"]), float(p["d2"]), float(p["d3"])])
+    h = np.array([float(p["h1"]), float(p["h2"]), float(p["h3"])])
+    t = np.concatenate([[0.0], np.cumsum(h)])
+    seg = int(p["seg"])
+    if seg not in (1, 2, 3):
+        raise ValueError(f"Expected a segment number 1, 2 or 3, got {p['seg']!r}")
+    ts = round(float(t[seg - 1] + float(p["frac"]) * h[seg - 1]), 3)
+    sp = cubic_spline(t, q, v0=0.0, vf=0.0)
+    v = sp.knot_velocities
+    a0 = sp.acceleration(0.0)
+    acc_t, q_t, vel_t = sp.acceleration(ts), sp.position(ts), sp.velocity(ts)
+    rhs = [3 * (h[0] / h[1] * (q[2] - q[1]) + h[1] / h[0] * (q[1] - q[0])),
+           3 * (h[1] / h[2] * (q[3] - q[2]) + h[2] / h[1] * (q[2] - q[1]))]
+    i = seg - 1
+    x = ts - t[i]
+    steps = [
+        Step("Each segment is a cubic with given end positions and velocities; the interior velocities "
+             "make the acceleration continuous",
+             r"h_k v_{k-1} + 2(h_{k-1} + h_k) v_k + h_{k-1} v_{k+1} = "
+             r"3\left(\frac{h_{k-1}}{h_k}(q_{k+1} - q_k) + \frac{h_k}{h_{k-1}}(q_k - q_{k-1})\right)",
+             rf"h = ({n(h[0])}, {n(h[1])}, {n(h[2])})\ \mathrm{{s}},\ v_0 = v_3 = 0"),
+        Step("The two equations (knots 1 and 2)",
+             rf"\begin{{bmatrix}} {n(2 * (h[0] + h[1]))} & {n(h[0])} \\ {n(h[2])} & {n(2 * (h[1] + h[2]))} \end{{bmatrix}}"
+             rf"\begin{{bmatrix}} v_1 \\ v_2 \end{{bmatrix}} = {vec(rhs)}",
+             rf"v_1 = {n(v[1])},\ v_2 = {n(v[2])}\ \mathrm{{deg/s}}"),
+        Step("Acceleration at the start (first segment)",
+             r"\ddot q(0) = \frac{6(q_1 - q_0)}{h_1^2} - \frac{4 v_0 + 2 v_1}{h_1}",
+             rf"= \frac{{6 \cdot {_par(q[1] - q[0])}}}{{{n(h[0])}^2}} - \frac{{2 \cdot {_par(v[1])}}}{{{n(h[0])}}} = {n(a0)}\ \mathrm{{deg/s^2}}"),
+        Step(rf"Segment {seg} at $t = {n(ts)}$ s ($x = t - t_{i} = {n(x)}$)",
+             r"q = q_k + v_k x + c_2 x^2 + c_3 x^3,\ c_2 = \frac{3 s_k - 2 v_k - v_{k+1}}{h},\ "
+             r"c_3 = \frac{v_k + v_{k+1} - 2 s_k}{h^2},\ s_k = \frac{q_{k+1} - q_k}{h}",
+             rf"q = {n(q_t)}^\circ,\ \dot q = {n(vel_t)}\ \mathrm{{deg/s}},\ \ddot q = 2c_2 + 6c_3 x = {n(acc_t)}\ \mathrm{{deg/s^2}}"),
+    ]
+    check = _hermite(q[i], v[i], q[i + 1], v[i + 1], h[i], x)
+    if not np.allclose(check, (q_t, vel_t, acc_t), rtol=1e-9, atol=1e-9):
+        raise ArithmeticError(f"Expected the segment cubic to match the spline, got {check} vs {(q_t, vel_t, acc_t)}")
+    values = {"t1": float(t[1]), "t2": float(t[2]), "t3": float(t[3]),
+              "q1": float(q[1]), "q2": float(q[2]), "q3": float(q[3]), "ts": ts}
+    answers = {"knot_velocities": np.array(v[1:3]), "acc_start": a0, "acc_t": acc_t, "q_t": q_t, "vel_t": vel_t}
+    return Solution(answers, steps, values=values)

@@ -1,0 +1,218 @@
+"""Uniform time scaling exercises (section 12, errata 48-49), each answer checked by a
+route independent of the solvers and of grader.robotics: the trajectories written out
+by hand and sampled densely, the scaled trajectory q(t0 + (t - t0)/k) differentiated by
+finite differences, bisection on the factor, closed forms of the trapezoidal profile."""
+
+import math
+
+import numpy as np
+import pytest
+
+from grader.answers import grade_answer
+from grader.bank import Bank, template_variant
+from grader.exercises import get_solver
+from grader.exercises.format import plain_number
+from grader.render import expected_plain
+
+BANK = Bank.bundled()
+SEEDS = range(60)
+TEMPLATES = ("time-scaling-two-joint-quintic", "time-scaling-via-points", "time-scaling-trapezoid-new-bounds")
+
+
+def variant(tid, seed):
+    t = BANK.template(tid)
+    q = template_variant(t, seed)
+    data = {**q.params, **get_solver(t.solver)(q.params).values}
+    return q, data, {p.label: p.expected for p in q.parts}
+
+
+def solve(tid, params):
+    return get_solver(BANK.template(tid).solver)(params)
+
+
+def fd_peaks(t, q):
+    """Peaks of |dq/dt| and |d2q/dt2| by central differences on a uniform grid."""
+    dt = t[1] - t[0]
+    v = (q[2:] - q[:-2]) / (2 * dt)
+    a = (q[2:] - 2 * q[1:-1] + q[:-2]) / dt**2
+    return float(np.max(np.abs(v))), float(np.max(np.abs(a)))
+
+
+# ------------------------------------------------------------------ generic checks
+
+
+@pytest.mark.parametrize("tid", TEMPLATES)
+def test_template_loads_varies_and_is_finite(tid):
+    t = BANK.template(tid)
+    assert t.topic == "time-scaling" and t.section == "12" and 3 <= len(t.parts) <= 5
+    seen = set()
+    for seed in range(60):
+        q = template_variant(t, seed)
+        key = []
+        for p in q.parts:
+            if p.kind in ("number", "integer", "vector"):
+                arr = np.atleast_1d(np.asarray(p.expected, dtype=float))
+                assert np.all(np.isfinite(arr)) and np.all(np.abs(arr) < 1e6), (seed, p.label, p.expected)
+                key.append(tuple(np.round(arr, 6)))
+            else:
+                key.append(p.expected)
+        seen.add(tuple(key))
+        assert "{{" not in q.statement and "nan" not in q.statement.lower()
+        assert len(q.steps) >= 3 and all(s.title and (s.formula or s.result) for s in q.steps)
+    assert len(seen) > 40
+
+
+@pytest.mark.parametrize("tid", TEMPLATES)
+def test_expected_answer_typed_by_a_student_is_right(tid):
+    for seed in range(60):
+        q = template_variant(BANK.template(tid), seed)
+        for p in q.parts:
+            text = p.expected if p.kind == "choice" else expected_plain(p.kind, p.expected, "", p.options)
+            verdict = grade_answer(p.kind, p.expected, text, **(p.options or {}))
+            assert verdict.correct, (tid, seed, p.label, text, p.expected, verdict.message)
+
+
+@pytest.mark.parametrize("tid", TEMPLATES)
+def test_printed_data_is_the_data_used(tid):
+    for seed in range(30):
+        q, data, _ = variant(tid, seed)
+        for name, x in data.items():
+            if isinstance(x, float):
+                assert float(plain_number(x, 6)) == x, (name, x)
+
+
+# ------------------------------------------------------------------ per template
+
+
+def quintic(qi, dq, T, t):
+    s = np.clip(t / T, 0, 1)
+    return qi + dq * (6 * s**5 - 15 * s**4 + 10 * s**3)
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_two_joint_quintic_slow_down(seed):
+    q, d, a = variant("time-scaling-two-joint-quintic", seed)
+    T = d["T"]
+    dq = [d["q1_f"] - d["q1_i"], d["q2_f"] - d["q2_i"]]
+    bounds = [(d["V1"], d["A1"]), (d["V2"], d["A2"])]
+    t = np.linspace(0, T, 40001)
+    peaks = [fd_peaks(t, quintic(d[f"q{i + 1}_i"], dq[i], T, t)) for i in range(2)]
+    np.testing.assert_allclose(a["a"], [p[0] for p in peaks], rtol=1e-6)
+    np.testing.assert_allclose(a["b"], [p[1] for p in peaks], rtol=1e-5)
+
+    def feasible(k):
+        """The scaled trajectory q(t/k), sampled and differentiated, meets every bound."""
+        ts = np.linspace(0, k * T, 40001)
+        return all(
+            pv <= V * (1 + 1e-5) and pa <= A * (1 + 1e-5)
+            for i, (V, A) in enumerate(bounds)
+            for pv, pa in [fd_peaks(ts, quintic(d[f"q{i + 1}_i"], dq[i], T, ts / k))]
+        )
+
+    lo, hi = 0.5, 10.0
+    for _ in range(30):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if feasible(mid) else (mid, hi)
+    assert a["c"] == pytest.approx(hi, rel=1e-4) and a["c"] > 1.1
+    ratios = [peaks[0][0] / bounds[0][0], math.sqrt(peaks[0][1] / bounds[0][1]),
+              peaks[1][0] / bounds[1][0], math.sqrt(peaks[1][1] / bounds[1][1])]
+    order = np.argsort(ratios)
+    assert a["d"] == "abcd"[order[-1]]
+    assert ratios[order[-2]] <= 0.9 * ratios[order[-1]]  # the tight bound is clear
+    assert a["e"] == pytest.approx(a["c"] * T)
+
+
+def cubic_chain(times, qs, t):
+    """Position of rest-to-rest cubics between consecutive knots (held outside)."""
+    out = np.full_like(t, qs[0], dtype=float)
+    for j in range(len(times) - 1):
+        h = times[j + 1] - times[j]
+        s = np.clip((t - times[j]) / h, 0, 1)
+        inside = t >= times[j]
+        out = np.where(inside, qs[j] + (qs[j + 1] - qs[j]) * (3 * s**2 - 2 * s**3), out)
+    return out
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_via_points_speed_up_or_slow_down(seed):
+    q, d, a = variant("time-scaling-via-points", seed)
+    times = np.array([d[f"t{i}"] for i in range(4)])
+    qs = np.array([d[f"q{i}"] for i in range(4)], dtype=float)
+    V, A = d["V"], d["A"]
+    # peaks by dense sampling of each segment's hand-written cubic
+    pv = pa = 0.0
+    for j in range(3):
+        h, L = times[j + 1] - times[j], qs[j + 1] - qs[j]
+        s = np.linspace(0, 1, 20001)
+        pv = max(pv, float(np.max(np.abs(L / h * (6 * s - 6 * s**2)))))
+        pa = max(pa, float(np.max(np.abs(L / h**2 * (6 - 12 * s)))))
+    assert a["a"] == pytest.approx(pv, rel=1e-7) and a["b"] == pytest.approx(pa, rel=1e-12)
+    k = max(pv / V, math.sqrt(pa / A))  # erratum 48, not clipped at 1 (erratum 49)
+    assert a["c"] == pytest.approx(k, rel=1e-12)
+    assert abs(k - 1) > 0.1
+    assert min(pv / V, math.sqrt(pa / A)) <= 0.9 * k  # the tight bound is clear
+    t0 = times[0]
+    new_times = t0 + k * (times - t0)
+    np.testing.assert_allclose(a["d"], new_times, rtol=1e-12)
+    # the scaled trajectory, sampled inside each segment: meets the bounds with equality
+    fv = fa = 0.0
+    for j in range(3):
+        ts = np.linspace(new_times[j], new_times[j + 1], 20001)
+        qq = cubic_chain(times, qs, t0 + (ts - t0) / k)
+        v, acc = fd_peaks(ts, qq)
+        fv, fa = max(fv, v), max(fa, acc)
+        assert qq[0] == pytest.approx(qs[j]) and qq[-1] == pytest.approx(qs[j + 1])
+    assert max(fv / V, fa / A) == pytest.approx(1.0, rel=1e-3)
+    assert a["e"] == pytest.approx(fa, rel=1e-3)
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_trapezoid_new_bounds(seed):
+    q, d, a = variant("time-scaling-trapezoid-new-bounds", seed)
+    L, V, A, V2, A2 = abs(d["q_f"] - d["q_i"]), d["V"], d["A"], d["V2"], d["A2"]
+    assert V2 <= V and A2 < A
+    coast = L * A > V * V
+    T = L / V + V / A if coast else 2 * math.sqrt(L / A)
+    vpeak = V if coast else math.sqrt(L * A)
+    assert a["a"] == pytest.approx(T)
+    k = max(vpeak / V2, math.sqrt(A / A2))
+    assert a["b"] == pytest.approx(k) and k > 1
+    assert a["c"] == pytest.approx(k * T)
+    assert a["d"] == pytest.approx(vpeak / k)
+    assert vpeak / k <= V2 * (1 + 1e-12) and A / k**2 <= A2 * (1 + 1e-12)
+    T_star = L / V2 + V2 / A2 if L * A2 > V2 * V2 else 2 * math.sqrt(L / A2)
+    assert a["e"] == pytest.approx(T_star)
+    assert T_star <= k * T * (1 + 1e-12)  # re-planning is never slower than scaling
+    # the scaled profile, integrated: arrives at rest at q_f at k T
+    Ts = (V / A if coast else math.sqrt(L / A)) * k
+    Tn, An = k * T, A / k**2
+    t = np.linspace(0, Tn, 200001)
+    acc = An * np.where(t < Ts, 1.0, np.where(t >= Tn - Ts, -1.0, 0.0))
+    dt = t[1] - t[0]
+    v = np.concatenate([[0.0], np.cumsum((acc[1:] + acc[:-1]) / 2) * dt])
+    x = np.sum((v[1:] + v[:-1]) / 2) * dt
+    assert x == pytest.approx(L, abs=1e-2) and abs(v[-1]) < 1e-2
+
+
+def test_bounds_derived_for_the_announced_factor():
+    """Over many draws, the derived bounds give k near the target, on the right side of 1."""
+    rng = np.random.default_rng(3)
+    t = BANK.template("time-scaling-via-points")
+    for _ in range(400):
+        p = {s.name: (s.choices[rng.integers(len(s.choices))] if s.form == "choice"
+                      else int(rng.integers(int(s.low), int(s.high) + 1))) for s in t.params}
+        p["q0"] = 10 * (p["q0"] // 10)
+        sol = solve("time-scaling-via-points", p)
+        assert sol.answers["k"] == pytest.approx(p["k"], rel=0.051)
+        assert (sol.answers["k"] > 1) == (p["k"] > 1) == sol.answers["slows_down"]
+
+
+def test_parameter_errors():
+    base = {"t_start": 0, "q0": 0, "d1": 20, "d2": 20, "d3": 20, "h1": 1, "h2": 1, "h3": 1,
+            "limit": 0, "k": 1.0, "s": 0.5}
+    with pytest.raises(ValueError, match="away from 1"):
+        solve("time-scaling-via-points", base)
+    with pytest.raises(ValueError, match="non-zero displacement"):
+        solve("time-scaling-via-points", {**base, "k": 2, "d2": 0})
+    with pytest.raises(ValueError, match="limit"):
+        solve("time-scaling-via-points", {**base, "k": 2, "limit": 3})
