@@ -35,6 +35,8 @@ def latex_to_text(tex: str) -> str:
     'Δθ_m = (2π)/(2¹²) = 1.534 × 10⁻³ rad'
     >>> latex_to_text(r"\eta^* = \sqrt{J_l / J_m}")
     'η^* = √(J_l / J_m)'
+    >>> latex_to_text(r"v_{k-1} + q_{12}")
+    'v_(k-1) + q_12'
     """
     s = tex.replace(r"{}^\circ", "°").replace(r"^\circ", "°").replace(r"^{\circ}", "°")
     for _ in range(4):  # nested constructs, innermost first
@@ -46,7 +48,7 @@ def latex_to_text(tex: str) -> str:
     s = re.sub(r"\\([A-Za-z]+)", lambda m: _SYMBOLS.get(m.group(1), m.group(1)), s)
     s = re.sub(r"\^\{([^{}]*)\}", lambda m: _sup(m.group(1)), s)
     s = re.sub(r"\^([0-9])", lambda m: _sup(m.group(1)), s)
-    s = re.sub(r"_\{([^{}]*)\}", r"_\1", s)
+    s = re.sub(r"_\{([^{}]*)\}", lambda m: f"_{m.group(1)}" if m.group(1).isalnum() else f"_({m.group(1)})", s)
     s = s.replace(r"\ ", " ").replace(r"\,", " ").replace(r"\;", " ").replace(r"\!", "").replace("\\\\", "; ")
     s = s.replace("{}", "").replace("{", "").replace("}", "")
     return re.sub(r"\s+", " ", s).strip()
