@@ -37,8 +37,13 @@ def latex_to_text(tex: str) -> str:
     'η^* = √(J_l / J_m)'
     >>> latex_to_text(r"v_{k-1} + q_{12}")
     'v_(k-1) + q_12'
+    >>> latex_to_text(r"J = \begin{bmatrix} -0.5 & 0 \\ 1 & 2 \end{bmatrix}")
+    'J = [-0.5 0; 1 2]'
     """
     s = tex.replace(r"{}^\circ", "°").replace(r"^\circ", "°").replace(r"^{\circ}", "°")
+    s = re.sub(r"\\begin\{[bpv]?matrix\}(.*?)\\end\{[bpv]?matrix\}",
+               lambda m: "[" + "; ".join(" ".join(c.strip() for c in row.split("&"))
+                                         for row in m.group(1).split("\\\\")) + "]", s, flags=re.S)
     for _ in range(4):  # nested constructs, innermost first
         s = re.sub(r"\\(?:mathrm|text|mathit|mathbf|operatorname|texttt|boldsymbol)" + _BRACED, r"\1", s)
         s = re.sub(r"\\[dt]?frac" + _BRACED + _BRACED, lambda m: f"({m.group(1)})/({m.group(2)})", s)

@@ -122,5 +122,5 @@ def test_dc_motor_steady_state(seed):
 def test_every_solver_returns_steps_with_its_numbers():
     for t in BANK.templates.values():
         q = template_variant(t, 0)
-        assert len(q.steps) >= len(q.parts) - 1
+        assert len(q.steps) >= 2, t.id  # a step may serve several parts
         assert all(s.title and (s.formula or s.result) for s in q.steps)

@@ -46,6 +46,8 @@ def grade_choice(expected: str | int, text: object, *, choices: Sequence[str]) -
     >>> opts = ["elbow up", "elbow down"]
     >>> grade_choice("b", "Elbow down", choices=opts).correct, grade_choice(1, "(b)", choices=opts).correct
     (True, True)
+    >>> grade_choice("b", "b) elbow down", choices=opts).correct
+    True
     """
     letters = string.ascii_lowercase[: len(choices)]
     labels = [_words(c) for c in choices]
@@ -61,8 +63,8 @@ def grade_choice(expected: str | int, text: object, *, choices: Sequence[str]) -
         raw = _words(as_text(text))
     except AnswerError as exc:
         return unreadable(exc)
-    m = re.fullmatch(r"\(?([a-z])[).]?", raw)
-    if m and m.group(1) in letters:
+    m = re.fullmatch(r"\(?([a-z])[).]?", raw) or re.fullmatch(r"\(?([a-z])[).]\s+(.+)", raw)
+    if m and m.group(1) in letters and (m.lastindex == 1 or m.group(2).strip(".") in (labels[letters.index(m.group(1))],)):
         got = letters.index(m.group(1))
     elif raw.strip(".") in labels:
         got = labels.index(raw.strip("."))
