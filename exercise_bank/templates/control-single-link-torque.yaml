@@ -1,0 +1,64 @@
+id: control-single-link-torque
+title: Torque of a single link driven through a reduction
+topic: kinematic-control
+section: "11.1"
+difficulty: 1
+solver: control.single_link
+tags: [single-link, reflected-inertia, gravity, motor-torque]
+params:
+  I_c: {real: [0.02, 0.2], step: 0.01}
+  m: {real: [2.0, 6.0], step: 0.5}
+  d: {real: [0.1, 0.3], step: 0.05}
+  I_m: {choice: [1.0e-5, 2.0e-5, 5.0e-5, 1.0e-4]}
+  n_r: {choice: [80, 100, 120, 160]}
+  q_deg: {integer: [15, 165], step: 15}
+  q_ddot: {real: [1.0, 10.0], step: 0.5}
+  tau_max: {real: [0.3, 1.0], step: 0.05}
+statement: |
+  A link of mass $m = {{ m }}\ \mathrm{kg}$ rotates in a vertical plane about a horizontal
+  joint axis. Its centre of mass is at $d = {{ d }}\ \mathrm{m}$ from the axis and its
+  inertia about the centre of mass (around an axis parallel to the joint axis) is
+  $I_c = {{ I_c }}\ \mathrm{kg\,m^2}$. It is driven by a motor with rotor inertia
+  $I_m = {{ I_m | tex }}\ \mathrm{kg\,m^2}$ through an ideal reduction with ratio
+  $n_r = {{ n_r }}$ (motor speed over link speed). The angle $q$ is measured from the
+  downward vertical; $g_0 = 9.81\ \mathrm{m/s^2}$. Friction is negligible.
+parts:
+  a:
+    prompt: The total inertia $M$ seen at the link side of the reduction.
+    answer: M
+    kind: number
+    unit: kg m^2
+    points: 2
+    mistakes:
+      - answer: M_notes
+        feedback: >-
+          The motor inertia is seen through the reduction as n_r^2 I_m, and I_c is about the centre of mass: M = I_c + m d^2 + n_r^2 I_m.
+      - answer: M_without_md2
+        feedback: >-
+          I_c is the inertia about the centre of mass: move it to the joint axis by adding m d^2 (Steiner).
+  b:
+    prompt: "The gravity torque at $q = {{ q_deg }}^\\circ$."
+    answer: g_q
+    kind: number
+    unit: N m
+    points: 1
+  c:
+    prompt: "The joint torque needed at $q = {{ q_deg }}^\\circ$ for $\\ddot q = {{ q_ddot }}\\ \\mathrm{rad/s^2}$."
+    answer: tau
+    kind: number
+    unit: N m
+    points: 2
+  d:
+    prompt: The corresponding motor torque.
+    answer: tau_m
+    kind: number
+    unit: N m
+    points: 1
+  e:
+    prompt: >-
+      If the motor torque is limited to ${{ tau_max }}\ \mathrm{N\,m}$, the largest
+      (positive) acceleration $\ddot q$ the link can have at $q = {{ q_deg }}^\circ$.
+    answer: acc_max
+    kind: number
+    unit: rad/s^2
+    points: 2

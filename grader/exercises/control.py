@@ -1,0 +1,259 @@
+"""Solvers of the kinematic control exercises (section 11 of the notes, errata 43-47).
+
+With ``e = q_d - q`` (joint space) or ``e = p_d - p`` (Cartesian space) the laws::
+
+    q_dot = q_dot_d + K (q_d - q)                 (erratum 44)
+    q_dot = J(q)^-1 (p_dot_d + K (p_d - p(q)))    (eq. 82)
+
+give ``e_dot = -K e``, so ``e(t) = exp(-K t) e(0)`` (eq. 86): time constant ``1/k``,
+and ``e`` falls to a fraction ``f`` of its start after ``ln(1/f)/k``. Gains given along
+the tangent and normal of a path become ``R K R^T`` in the base frame (eq. 95).
+The single-link model is ``tau = M q_ddot + m g0 d sin q`` with the link-side inertia
+``M = I_l + n_r^2 I_m`` (erratum 43). The mathematics is in :mod:`grader.robotics.control`.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from grader.robotics import control as kc
+from grader.robotics import paths
+from grader.robotics.simulation import simulate_kinematic_control
+
+from .base import Solution, Step, solver
+from .format import latex_matrix as mat
+from .format import latex_number as n
+from .format import latex_vector as vec
+from .format import plain_number
+
+DEG = math.pi / 180.0
+G0 = 9.81
+
+
+def _clean(v) -> np.ndarray:
+    """An array with round-off noise (``|x| < 1e-12``) set to an exact zero."""
+    arr = np.array(v, dtype=float)
+    arr[np.abs(arr) < 1e-12] = 0.0
+    return arr + 0.0
+
+
+def _tuple(v, sig: int = 6) -> str:
+    """A vector as a LaTeX row ``(a,\\ b)`` for statements."""
+    return "(" + r",\ ".join(plain_number(float(x), sig) for x in _clean(v)) + ")"
+
+
+def _fk_2r(q, l1: float, l2: float) -> np.ndarray:
+    """Planar 2R: ``p = (l1 c1 + l2 c12, l1 s1 + l2 s12)``."""
+    return np.array([l1 * math.cos(q[0]) + l2 * math.cos(q[0] + q[1]),
+                     l1 * math.sin(q[0]) + l2 * math.sin(q[0] + q[1])])
+
+
+def _jac_2r(q, l1: float, l2: float) -> np.ndarray:
+    """Planar 2R: ``J = [[-l1 s1 - l2 s12, -l2 s12], [l1 c1 + l2 c12, l2 c12]]``."""
+    s1, c1 = math.sin(q[0]), math.cos(q[0])
+    s12, c12 = math.sin(q[0] + q[1]), math.cos(q[0] + q[1])
+    return np.array([[-l1 * s1 - l2 * s12, -l2 * s12], [l1 * c1 + l2 * c12, l2 * c12]])
+
+
+@solver(
+    "control.cartesian_2r",
+    inputs=("l1", "l2", "q1_deg", "q2_deg", "dx", "dy", "vdx", "vdy", "k1", "k2", "t1", "ts"),
+    outputs=("p", "J", "q_dot", "e_t1", "k_settle", "q_dot_no_feedforward"),
+)
+def cartesian_2r(p):
+    """Cartesian kinematic control of a planar 2R (eq. 82) at ``q``, with the desired
+    ``p_d(t) = p_d + p_dot_d t`` (``p_d`` is ``p(q)`` offset by ``(dx, dy)``, rounded to mm)::
+
+        q_dot = J(q)^-1 (p_dot_d + K (p_d - p(q))),   K = diag(k1, k2)
+        e(t) = (e_x(0) exp(-k1 t), e_y(0) exp(-k2 t)),  k for 1% in t_s: ln(100) / t_s
+
+    The closed loop is also simulated (RK4, a self-check): the closed form holds only if
+    the robot stays away from singularities up to ``t1``.
+    """
+    l1, l2 = float(p["l1"]), float(p["l2"])
+    q = np.array([float(p["q1_deg"]), float(p["q2_deg"])]) * DEG
+    if abs(math.sin(q[1])) < 0.3:
+        raise ValueError(f"Expected q2 away from 0 and 180 deg (|sin q2| >= 0.3), got {p['q2_deg']!r} deg")
+    K = np.array([float(p["k1"]), float(p["k2"])])
+    t1, ts = float(p["t1"]), float(p["ts"])
+    pos = _fk_2r(q, l1, l2)
+    p_d = np.round(pos + [float(p["dx"]), float(p["dy"])], 3)
+    v_d = np.array([float(p["vdx"]), float(p["vdy"])])
+    J = _jac_2r(q, l1, l2)
+    e0 = p_d - pos
+    q_dot = kc.cartesian_control_velocity(J, pos, p_d, v_d, K)
+    e_t1 = _clean(kc.error_at(e0, K, t1))
+    try:
+        run = simulate_kinematic_control(lambda x: _fk_2r(x, l1, l2), lambda x: _jac_2r(x, l1, l2),
+                                         lambda t: p_d + v_d * t, lambda t: v_d, K, q, t1, 0.01)
+        simulated = bool(np.abs(np.sin(run.q[:, 1])).min() > 0.2 and np.allclose(run.e[-1], e_t1, atol=1e-7))
+    except kc.SingularJacobianError:
+        simulated = False
+    k_settle = kc.gain_for_settling_time(ts, 0.01)
+    v = v_d + K * e0
+    steps = [
+        Step("Direct kinematics", r"p = \begin{bmatrix} l_1 c_1 + l_2 c_{12} \\ l_1 s_1 + l_2 s_{12} \end{bmatrix}",
+             rf"= {vec(pos)}\ \mathrm{{m}}"),
+        Step("Jacobian", r"J = \begin{bmatrix} -l_1 s_1 - l_2 s_{12} & -l_2 s_{12} \\ l_1 c_1 + l_2 c_{12} & l_2 c_{12} \end{bmatrix}",
+             rf"= {mat(J)},\quad \det J = l_1 l_2 s_2 = {n(float(np.linalg.det(J)))}"),
+        Step("Position error", r"e = p_d - p", rf"= {vec(e0)}\ \mathrm{{m}}"),
+        Step("Control law (eq. 82)", r"\dot q = J^{-1}\left(\dot p_d + K e\right)",
+             rf"\quad\Rightarrow\quad \dot p_d + K e = {vec(v)}\ \mathrm{{m/s}},\quad \dot q = {vec(q_dot)}\ \mathrm{{rad/s}}"),
+        Step(rf"Error after $t_1 = {n(t1)}\ \mathrm{{s}}$", r"\dot e = -K e\ \Rightarrow\ e_i(t) = e_i(0)\,e^{-k_i t}",
+             rf"= {vec(e_t1)}\ \mathrm{{m}}",
+             note="Exact while J stays invertible (checked by simulating the closed loop)."),
+        Step(r"Scalar gain for 1% in $t_s$", r"e^{-k t_s} = 0.01\ \Rightarrow\ k = \frac{\ln 100}{t_s}",
+             rf"= \frac{{{n(math.log(100))}}}{{{n(ts)}}} = {n(k_settle)}\ \mathrm{{s^{{-1}}}}"),
+    ]
+    answers = {"p": _clean(pos), "J": _clean(J), "q_dot": _clean(q_dot), "e_t1": e_t1, "k_settle": k_settle,
+               "q_dot_no_feedforward": _clean(np.linalg.solve(J, K * e0))}
+    checks = {"J q_dot = p_dot_d + K e": bool(np.allclose(J @ q_dot, v, atol=1e-12)),
+              "the simulated closed loop stays regular and matches exp(-K t) e(0)": simulated}
+    return Solution(answers, steps, values={"pd_tex": _tuple(p_d)}, checks=checks)
+
+
+@solver(
+    "control.joint_decay",
+    inputs=("q0_1", "q0_2", "q0_3", "qd_1", "qd_2", "qd_3", "vd_1", "vd_2", "vd_3", "ts", "percent", "t1_frac"),
+    outputs=("k", "tau", "q_dot0", "e_t1", "q_t1", "q_dot0_no_feedforward"),
+)
+def joint_decay(p):
+    """Joint-space kinematic control ``q_dot = q_dot_d + k (q_d - q)`` tracking
+    ``q_d(t) = q_d(0) + v_d t``, with ``k`` chosen so that the error falls to ``percent``%
+    in ``t_s``, and the state at ``t_1 = t1_frac t_s``::
+
+        k = ln(100 / percent) / t_s,   tau = 1/k,   e(t) = e(0) exp(-k t),   q(t) = q_d(t) - e(t)
+    """
+    q0 = np.array([float(p[f"q0_{i}"]) for i in (1, 2, 3)])
+    qd0 = np.array([float(p[f"qd_{i}"]) for i in (1, 2, 3)])
+    vd = np.array([float(p[f"vd_{i}"]) for i in (1, 2, 3)])
+    ts, frac = float(p["ts"]), float(p["percent"]) / 100.0
+    if not 0 < frac < 1:
+        raise ValueError(f"Expected a percentage in (0, 100), got {p['percent']!r}")
+    t1 = float(p["t1_frac"]) * ts
+    k = kc.gain_for_settling_time(ts, frac)
+    tau = kc.time_constant(k)
+    q_dot0 = _clean(kc.joint_control_velocity(q0, qd0, vd, k))
+    e0 = qd0 - q0
+    e_t1 = _clean(kc.error_at(e0, k, t1))
+    q_t1 = _clean(qd0 + vd * t1 - e_t1)
+    pct = plain_number(float(p["percent"]))
+    steps = [
+        Step(f"Gain for {pct}% of the initial error after $t_s$",
+             r"e^{-k t_s} = f\ \Rightarrow\ k = \frac{\ln(1/f)}{t_s}",
+             rf"= \frac{{\ln({n(1 / frac)})}}{{{n(ts)}}} = {n(k)}\ \mathrm{{s^{{-1}}}}"),
+        Step("Time constant", r"\tau = 1/k", rf"= {n(tau)}\ \mathrm{{s}}"),
+        Step("Command at t = 0 (erratum 44)", r"\dot q = \dot q_d + k\,(q_d - q)",
+             rf"= {vec(vd)} + {n(k)}\,{vec(e0)} = {vec(q_dot0)}\ \mathrm{{rad/s}}"),
+        Step(rf"Error at $t_1 = {n(t1)}\ \mathrm{{s}}$", r"\dot e = -k e\ \Rightarrow\ e(t) = e(0)\,e^{-k t}",
+             rf"= {vec(e0)}\,e^{{-{n(k * t1)}}} = {vec(e_t1)}\ \mathrm{{rad}}"),
+        Step(r"Joint position at $t_1$", r"q(t_1) = q_d(0) + \dot q_d\,t_1 - e(t_1)", rf"= {vec(q_t1)}\ \mathrm{{rad}}"),
+    ]
+    answers = {"k": k, "tau": tau, "q_dot0": q_dot0, "e_t1": e_t1, "q_t1": q_t1,
+               "q_dot0_no_feedforward": _clean(k * e0)}
+    checks = {"e(t_s) = f e(0)": bool(np.allclose(kc.error_at(e0, k, ts), frac * e0, atol=1e-12))}
+    return Solution(answers, steps, values={"t1": t1}, checks=checks)
+
+
+# Unit directions with exact decimal components (Pythagorean triples).
+DIRECTIONS = ((0.6, 0.8), (0.8, 0.6), (-0.6, 0.8), (-0.8, 0.6), (0.6, -0.8), (0.8, -0.6), (1.0, 0.0), (0.0, 1.0))
+
+
+@solver(
+    "control.rotated_gains",
+    inputs=("x0", "y0", "dir_id", "seg", "v", "t0", "ex_mm", "ey_mm", "kt", "kn", "dt"),
+    outputs=("K", "e_task", "p_dot_cmd", "e_after", "t_normal", "K_transposed", "e_task_transposed"),
+)
+def rotated_gains(p):
+    """Cartesian control along a line ``p_d(t) = p_0 + v t u`` (erratum 46) with different
+    gains along the tangent ``t = u`` and the normal ``n`` (``t`` turned by +90 deg)::
+
+        R = [t n],   K = R diag(k_t, k_n) R^T   (eq. 95),   e_task = R^T e   (eq. 94)
+        p_dot = p_dot_d + K e,   e(dt) = R diag(exp(-k_t dt), exp(-k_n dt)) R^T e
+    """
+    i = int(p["dir_id"])
+    if not 0 <= i < len(DIRECTIONS):
+        raise ValueError(f"Expected dir_id in 0..{len(DIRECTIONS) - 1}, got {i!r}")
+    u = np.array(DIRECTIONS[i])
+    p0 = np.array([float(p["x0"]), float(p["y0"])])
+    seg, speed, t0, dt = float(p["seg"]), float(p["v"]), float(p["t0"]), float(p["dt"])
+    pf = np.round(p0 + seg * u, 6)
+    if speed * t0 > seg:
+        raise ValueError(f"Expected the reference still on the segment at t0, got v t0 = {speed * t0!r} > {seg!r}")
+    ref = kc.ConstantSpeedReference(p0, pf, speed)
+    p_d, v_d = ref.position(t0), ref.velocity(t0)
+    e = np.array([float(p["ex_mm"]), float(p["ey_mm"])]) / 1000.0
+    pos = np.round(p_d - e, 6)
+    e = p_d - pos
+    R = paths.Line(p0, pf).frame(0.0)
+    kt, kn = float(p["kt"]), float(p["kn"])
+    K = _clean(kc.rotated_gain(R, [kt, kn]))
+    e_task = _clean(kc.task_error(R, e))
+    p_dot = _clean(v_d + K @ e)
+    e_after = _clean(kc.error_at(e, K, dt))
+    t_n = kc.settling_time(kn, 0.01)
+    steps = [
+        Step("Path frame", r"t = \frac{p_f - p_0}{\|p_f - p_0\|},\quad n = \begin{bmatrix} -t_y \\ t_x \end{bmatrix},\quad R = [t\ \ n]",
+             rf"\quad\Rightarrow\quad R = {mat(_clean(R))}"),
+        Step("Gain in the base frame (eq. 95)", r"K = R \begin{bmatrix} k_t & 0 \\ 0 & k_n \end{bmatrix} R^T",
+             rf"= {mat(K)}\ \mathrm{{s^{{-1}}}}"),
+        Step(rf"Desired point at $t_0 = {n(t0)}\ \mathrm{{s}}$ (erratum 46)", r"p_d = p_0 + v\,t_0\,t,\quad \dot p_d = v\,t",
+             rf"\quad\Rightarrow\quad p_d = {vec(_clean(p_d))}\ \mathrm{{m}},\quad \dot p_d = {vec(_clean(v_d))}\ \mathrm{{m/s}}"),
+        Step("Error and its task components (eq. 94)", r"e = p_d - p,\quad e_{task} = R^T e",
+             rf"\quad\Rightarrow\quad e = {vec(_clean(e))}\ \mathrm{{m}},\quad e_{{task}} = {vec(e_task)}\ \mathrm{{m}}"),
+        Step("Commanded Cartesian velocity", r"\dot p = \dot p_d + K e", rf"= {vec(p_dot)}\ \mathrm{{m/s}}"),
+        Step(rf"Error after $\Delta t = {n(dt)}\ \mathrm{{s}}$",
+             r"e(\Delta t) = R \begin{bmatrix} e_t e^{-k_t \Delta t} \\ e_n e^{-k_n \Delta t} \end{bmatrix}",
+             rf"= {vec(e_after)}\ \mathrm{{m}}"),
+        Step("Normal error down to 1%", r"t = \frac{\ln 100}{k_n}", rf"= {n(t_n)}\ \mathrm{{s}}"),
+    ]
+    answers = {"K": K, "e_task": e_task, "p_dot_cmd": p_dot, "e_after": e_after, "t_normal": t_n,
+               "K_transposed": _clean(R.T @ np.diag([kt, kn]) @ R), "e_task_transposed": _clean(R @ e)}
+    values = {"p0_tex": _tuple(p0), "pf_tex": _tuple(pf), "p_tex": _tuple(pos)}
+    et, en = R[:, 0], R[:, 1]
+    checks = {"K t = k_t t and K n = k_n n": bool(np.allclose(K @ et, kt * et) and np.allclose(K @ en, kn * en)),
+              "R e_task = e": bool(np.allclose(R @ e_task, e, atol=1e-15))}
+    return Solution(answers, steps, values=values, checks=checks)
+
+
+@solver(
+    "control.single_link",
+    inputs=("I_c", "m", "d", "I_m", "n_r", "q_deg", "q_ddot", "tau_max"),
+    outputs=("M", "g_q", "tau", "tau_m", "acc_max", "M_notes", "M_without_md2"),
+)
+def single_link(p):
+    """One link in a vertical plane driven through a reduction ``n_r`` (eq. 77, erratum 43),
+    ``q`` from the downward vertical, link inertia ``I_c`` about its centre of mass::
+
+        M = I_c + m d^2 + n_r^2 I_m,   g(q) = m g0 d sin q,   tau = M q_ddot + g(q)
+        tau_m = tau / n_r,   largest q_ddot at q:  (n_r tau_max - g(q)) / M
+    """
+    I_c, m, d, I_m = (float(p[k]) for k in ("I_c", "m", "d", "I_m"))
+    n_r, q, qdd, tau_max = float(p["n_r"]), float(p["q_deg"]) * DEG, float(p["q_ddot"]), float(p["tau_max"])
+    M = kc.single_link_inertia(I_c, I_m, n_r, mass=m, com_distance=d, about="com")
+    g_q = float(kc.single_link_gravity_torque(q, m, d, G0, "down"))
+    tau = float(kc.single_link_torque(q, qdd, M, m, d, G0, "down"))
+    tau_m = tau / n_r
+    acc_max = (n_r * tau_max - g_q) / M
+    if acc_max <= 0:
+        raise ValueError(f"Expected the motor to overcome gravity, n_r tau_max > g(q), got {n_r * tau_max!r} <= {g_q!r}")
+    steps = [
+        Step("Link-side inertia (erratum 43)", r"M = I_c + m d^2 + n_r^2 I_m",
+             rf"= {n(I_c)} + {n(m)} \cdot {n(d)}^2 + {n(n_r)}^2 \cdot {n(I_m)} = {n(M)}\ \mathrm{{kg\,m^2}}",
+             note="The motor inertia is reflected through the square of the reduction ratio; "
+                  "m d^2 moves the link inertia from its centre of mass to the joint axis."),
+        Step("Gravity torque (q from the downward vertical)", r"g(q) = m g_0 d \sin q",
+             rf"= {n(m)} \cdot {n(G0)} \cdot {n(d)} \cdot \sin({n(float(p['q_deg']))}^\circ) = {n(g_q)}\ \mathrm{{N\,m}}"),
+        Step("Joint torque (eq. 77)", r"\tau = M\ddot q + g(q)",
+             rf"= {n(M)} \cdot {n(qdd)} + {n(g_q)} = {n(tau)}\ \mathrm{{N\,m}}"),
+        Step("Motor torque", r"\tau_m = \tau / n_r", rf"= {n(tau)} / {n(n_r)} = {n(tau_m)}\ \mathrm{{N\,m}}"),
+        Step("Largest acceleration at q", r"\ddot q_{max} = \frac{n_r \tau_{max} - g(q)}{M}",
+             rf"= \frac{{{n(n_r)} \cdot {n(tau_max)} - {n(g_q)}}}{{{n(M)}}} = {n(acc_max)}\ \mathrm{{rad/s^2}}"),
+    ]
+    answers = {"M": M, "g_q": g_q, "tau": tau, "tau_m": tau_m, "acc_max": acc_max,
+               "M_notes": I_c + I_m + m * d * d, "M_without_md2": I_c + n_r * n_r * I_m}
+    checks = {"tau_max gives acc_max": math.isclose(float(kc.single_link_torque(q, acc_max, M, m, d, G0)) / n_r,
+                                                     tau_max, rel_tol=1e-12)}
+    return Solution(answers, steps, checks=checks)
