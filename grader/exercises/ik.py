@@ -1,0 +1,275 @@
+"""Solvers of the inverse-kinematics exercises: Newton-Raphson and gradient iterations
+(section 4 of the notes, errata 15-17), closed forms of the planar 2R and 3R arms, and
+the equation ``a sin t + b cos t = c`` (section 13.2, eqs. 121-122).
+
+The planar arms' direct kinematics and Jacobian are the two-line closed forms::
+
+    p = (l1 c1 + l2 c12, l1 s1 + l2 s12),  J = [[-l1 s1 - l2 s12, -l2 s12], [l1 c1 + l2 c12, l2 c12]]
+
+Targets printed on the sheet are rounded to the millimetre, and the answers are
+computed from the printed (rounded) values.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from grader.robotics import ik
+from grader.robotics import trig_equations as te
+
+from .base import Solution, Step, solver
+from .format import latex_matrix, latex_vector
+from .format import latex_number as n
+
+
+def _tidy(steps) -> list[Step]:
+    """Steps whose result is not a continuation ``= ...`` of the formula get a gap before it."""
+    return [Step(s.title, s.formula, s.result if not s.formula or s.result.lstrip().startswith("=")
+                 else r"\quad " + s.result, s.note) for s in steps]
+
+
+def fk_2r(q, l1: float, l2: float) -> np.ndarray:
+    """Tip position of the planar 2R arm, ``(l1 c1 + l2 c12, l1 s1 + l2 s12)`` [m]."""
+    q1, q12 = q[0], q[0] + q[1]
+    return np.array([l1 * math.cos(q1) + l2 * math.cos(q12), l1 * math.sin(q1) + l2 * math.sin(q12)])
+
+
+def jacobian_2r(q, l1: float, l2: float) -> np.ndarray:
+    """Jacobian of :func:`fk_2r`, ``[[-l1 s1 - l2 s12, -l2 s12], [l1 c1 + l2 c12, l2 c12]]`` [m]."""
+    q1, q12 = q[0], q[0] + q[1]
+    return np.array([[-l1 * math.sin(q1) - l2 * math.sin(q12), -l2 * math.sin(q12)],
+                     [l1 * math.cos(q1) + l2 * math.cos(q12), l2 * math.cos(q12)]])
+
+
+def _vec(v, sig: int = 4) -> str:
+    return latex_vector(np.round(np.asarray(v, dtype=float), 12) + 0.0, sig)
+
+
+def _mat(M, sig: int = 4) -> str:
+    return latex_matrix(np.round(np.asarray(M, dtype=float), 12) + 0.0, sig)
+
+
+def _lengths(p, *names) -> list[float]:
+    out = [float(p[k]) for k in names]
+    if any(x <= 0 for x in out):
+        raise ValueError(f"Expected positive link lengths {names}, got {out}")
+    return out
+
+
+def _sq(x: float) -> str:
+    """``x^2`` in LaTeX, with parentheses around a negative ``x``."""
+    return f"({n(x)})^2" if x < 0 else f"{n(x)}^2"
+
+
+def _set_tex(values) -> str:
+    return r"\left\{" + ",\\ ".join(_vec(v) if np.ndim(v) else n(float(v)) for v in values) + r"\right\}"
+
+
+# ---------------------------------------------------------------- Newton and gradient
+@solver(
+    "ik.newton_gradient_2r",
+    inputs=("l1", "l2", "qd1_deg", "qd2_deg", "dq1_deg", "dq2_deg", "alpha"),
+    outputs=("q1", "q2", "e1_mm", "q1_gradient", "q1_gradient_minus"),
+)
+def newton_gradient_2r(p):
+    """Two Newton-Raphson iterations and one gradient step for a planar 2R target (section 4)::
+
+        q^{k+1} = q^k + J^{-1}(q^k) (p_d - f(q^k))           (eq. 21, erratum 15)
+        q^{k+1} = q^k + alpha J^T(q^k) (p_d - f(q^k))        (eq. 23 with erratum 17)
+
+    The target is ``f(q_d)`` rounded to the millimetre, the initial guess
+    ``q^0 = q_d + dq`` (degrees in the statement, radians in the iterates).
+    """
+    l1, l2 = _lengths(p, "l1", "l2")
+    alpha = float(p["alpha"])
+    qd = np.radians([float(p["qd1_deg"]), float(p["qd2_deg"])])
+    q0_deg = np.array([float(p["qd1_deg"]) + float(p["dq1_deg"]), float(p["qd2_deg"]) + float(p["dq2_deg"])])
+    q0 = np.radians(q0_deg)
+    pd = np.round(fk_2r(qd, l1, l2), 3)
+
+    def f(q):
+        return fk_2r(q, l1, l2)
+
+    def J(q):
+        return jacobian_2r(q, l1, l2)
+
+    newton = ik.newton_raphson(f, J, pd, q0, max_iter=2, tol=0.0)
+    if newton.iterations != 2:
+        raise ValueError(f"Expected two Newton iterations, the method stopped: {newton.message}")
+    it0, it1, it2 = newton.history
+    grad = ik.gradient_method(f, J, pd, q0, alpha, max_iter=1, tol=0.0)
+    q1g = grad.qs[1]
+    J0, J1 = J(it0.q), J(it1.q)
+    g0 = J0.T @ it0.error
+    steps = [
+        Step("Initial error (first-order model around q^k, erratum 15)",
+             r"e^0 = p_d - f(q^0),\quad f(q) = \begin{bmatrix} l_1 c_1 + l_2 c_{12} \\ l_1 s_1 + l_2 s_{12} \end{bmatrix}",
+             rf"q^0 = {_vec(q0)},\ f(q^0) = {_vec(it0.f)},\ e^0 = {_vec(it0.error)}\ \mathrm{{m}}"),
+        Step("Jacobian at q^0", r"J = \begin{bmatrix} -l_1 s_1 - l_2 s_{12} & -l_2 s_{12} \\ l_1 c_1 + l_2 c_{12} & l_2 c_{12} \end{bmatrix}",
+             rf"J(q^0) = {_mat(J0)},\ \det J = l_1 l_2 s_2 = {n(float(np.linalg.det(J0)))}"),
+        Step("First Newton iteration", r"q^1 = q^0 + J^{-1}(q^0)\,e^0",
+             rf"= {_vec(q0)} + {_vec(it0.step)} = {_vec(it1.q)}\ \mathrm{{rad}}"),
+        Step("Error after the first iteration", r"e^1 = p_d - f(q^1)",
+             rf"f(q^1) = {_vec(it1.f)},\ e^1 = {_vec(it1.error)},\ \|e^1\| = {n(it1.error_norm * 1e3)}\ \mathrm{{mm}}"),
+        Step("Second Newton iteration", r"q^2 = q^1 + J^{-1}(q^1)\,e^1",
+             rf"J(q^1) = {_mat(J1)},\ q^2 = {_vec(it1.q)} + {_vec(it1.step)} = {_vec(it2.q)}\ \mathrm{{rad}}"),
+        Step("One gradient step instead (erratum 17: plus sign with e = p_d - f)",
+             r"q^1 = q^0 + \alpha J^T(q^0)\,e^0",
+             rf"= {_vec(q0)} + {n(alpha)} \cdot {_vec(g0)} = {_vec(q1g)}\ \mathrm{{rad}}"),
+    ]
+    answers = {"q1": it1.q, "q2": it2.q, "e1_mm": it1.error_norm * 1e3, "q1_gradient": q1g,
+               # predicted mistake: the notes' minus sign with e = p_d - f (erratum 17)
+               "q1_gradient_minus": q0 - alpha * g0}
+    values = {"px": float(pd[0]), "py": float(pd[1]), "q01_deg": float(q0_deg[0]), "q02_deg": float(q0_deg[1])}
+    checks = {"Newton approaches the target": it2.error_norm < it0.error_norm,
+              "J(q^1) well conditioned": abs(math.sin(it1.q[1])) > 0.2}
+    return Solution(answers, _tidy(steps), values, checks)
+
+
+# ----------------------------------------------------------------- closed-form 2R
+@solver(
+    "ik.planar_2r",
+    inputs=("l1", "l2", "q1_deg", "q2_deg", "k2", "beta2_deg"),
+    outputs=("c2", "solutions", "reachable2", "solutions_deg"),
+)
+def planar_2r(p):
+    """All inverse-kinematics solutions of a planar 2R arm, and whether a second point is
+    reachable (the annulus ``|l1 - l2| <= ||p|| <= l1 + l2``, erratum 51)::
+
+        c2 = (x^2 + y^2 - l1^2 - l2^2) / (2 l1 l2),  s2 = +-sqrt(1 - c2^2),
+        q2 = atan2(s2, c2),  q1 = atan2(y, x) - atan2(l2 s2, l1 + l2 c2)
+    """
+    l1, l2 = _lengths(p, "l1", "l2")
+    q = np.radians([float(p["q1_deg"]), float(p["q2_deg"])])
+    x, y = np.round(fk_2r(q, l1, l2), 3)
+    sols = ik.ik_planar_2r(x, y, l1, l2)
+    if len(sols) != 2:
+        raise ValueError("Expected a target inside the workspace (two solutions), got one on its boundary")
+    c2 = (x * x + y * y - l1 * l1 - l2 * l2) / (2 * l1 * l2)
+    beta = math.radians(float(p["beta2_deg"]))
+    r2 = float(p["k2"]) * (l1 + l2)
+    x2, y2 = round(r2 * math.cos(beta), 3), round(r2 * math.sin(beta), 3)
+    try:
+        ik.ik_planar_2r(x2, y2, l1, l2)
+        reachable = True
+    except ik.UnreachableError:
+        reachable = False
+    d2 = math.hypot(x2, y2)
+    steps = [
+        Step("Cosine of the elbow angle", r"c_2 = \frac{x^2 + y^2 - l_1^2 - l_2^2}{2 l_1 l_2}",
+             rf"= \frac{{{_sq(x)} + {_sq(y)} - {_sq(l1)} - {_sq(l2)}}}{{2 \cdot {n(l1)} \cdot {n(l2)}}} = {n(c2)}"),
+        Step("Both elbow solutions", r"s_2 = \pm\sqrt{1 - c_2^2},\ q_2 = \mathrm{atan2}(s_2, c_2),\ "
+             r"q_1 = \mathrm{atan2}(y, x) - \mathrm{atan2}(l_2 s_2, l_1 + l_2 c_2)",
+             rf"{_set_tex(sols)}\ \mathrm{{rad}}"),
+        Step("Second point: inside the annulus?", r"|l_1 - l_2| \le \|p'\| \le l_1 + l_2",
+             rf"{n(abs(l1 - l2))} \le {n(d2)} \le {n(l1 + l2)}:\ \text{{{'yes' if reachable else 'no'}}}"),
+    ]
+    answers = {"c2": c2, "solutions": list(sols), "reachable2": reachable,
+               # predicted mistake: solutions in degrees
+               "solutions_deg": [np.degrees(s) for s in sols]}
+    values = {"x": float(x), "y": float(y), "x2": x2, "y2": y2}
+    checks = {"solutions reproduce the target": all(np.allclose(fk_2r(s, l1, l2), [x, y], atol=1e-9) for s in sols),
+              "second point not on the boundary": min(abs(d2 - (l1 + l2)), abs(d2 - abs(l1 - l2))) > 0.02 * (l1 + l2)}
+    return Solution(answers, _tidy(steps), values, checks)
+
+
+# ----------------------------------------------------------------- closed-form 3R
+@solver(
+    "ik.planar_3r",
+    inputs=("l1", "l2", "l3", "q1_deg", "q2_deg", "q3_deg"),
+    outputs=("wrist", "c2", "solutions", "wrist_plus"),
+)
+def planar_3r(p):
+    """Planar 3R arm with the end-effector orientation ``phi = q1 + q2 + q3`` given::
+
+        W = (x - l3 cos phi, y - l3 sin phi),  (q1, q2) = 2R IK of W,  q3 = phi - q1 - q2
+    """
+    l1, l2, l3 = _lengths(p, "l1", "l2", "l3")
+    q = np.radians([float(p[k]) for k in ("q1_deg", "q2_deg", "q3_deg")])
+    phi_deg = math.remainder(float(p["q1_deg"]) + float(p["q2_deg"]) + float(p["q3_deg"]), 360.0)
+    phi = math.radians(phi_deg)
+    x = round(l1 * math.cos(q[0]) + l2 * math.cos(q[0] + q[1]) + l3 * math.cos(phi), 3)
+    y = round(l1 * math.sin(q[0]) + l2 * math.sin(q[0] + q[1]) + l3 * math.sin(phi), 3)
+    sols = ik.ik_planar_3r(x, y, phi, l1, l2, l3)
+    if len(sols) != 2:
+        raise ValueError("Expected a wrist point inside the 2R workspace (two solutions)")
+    wrist = np.array([x - l3 * math.cos(phi), y - l3 * math.sin(phi)])
+    c2 = (wrist @ wrist - l1 * l1 - l2 * l2) / (2 * l1 * l2)
+    steps = [
+        Step("Wrist point (back along the last link)", r"W = \begin{bmatrix} x - l_3\cos\phi \\ y - l_3\sin\phi \end{bmatrix}",
+             rf"= \begin{{bmatrix}} {n(x)} - {n(l3)}\cos({n(phi)}) \\ {n(y)} - {n(l3)}\sin({n(phi)}) \end{{bmatrix}} = {_vec(wrist)}\ \mathrm{{m}}"),
+        Step("Planar 2R for the wrist", r"c_2 = \frac{W_x^2 + W_y^2 - l_1^2 - l_2^2}{2 l_1 l_2}", rf"= {n(c2)}"),
+        Step("All solutions", r"q_2 = \mathrm{atan2}(\pm\sqrt{1 - c_2^2}, c_2),\ "
+             r"q_1 = \mathrm{atan2}(W_y, W_x) - \mathrm{atan2}(l_2 s_2, l_1 + l_2 c_2),\ q_3 = \phi - q_1 - q_2",
+             rf"{_set_tex(sols)}\ \mathrm{{rad}}"),
+    ]
+
+    def fk3(s):
+        a, b, c = s[0], s[0] + s[1], s[0] + s[1] + s[2]
+        return np.array([l1 * math.cos(a) + l2 * math.cos(b) + l3 * math.cos(c),
+                         l1 * math.sin(a) + l2 * math.sin(b) + l3 * math.sin(c)])
+
+    answers = {"wrist": wrist, "c2": c2, "solutions": list(sols),
+               # predicted mistake: stepping forward along the last link instead of back
+               "wrist_plus": np.array([x + l3 * math.cos(phi), y + l3 * math.sin(phi)])}
+    values = {"x": x, "y": y, "phi_deg": phi_deg}
+    checks = {"solutions reproduce the pose": all(
+        np.allclose(fk3(s), [x, y], atol=1e-9) and abs(math.remainder(sum(s) - phi, 2 * math.pi)) < 1e-9 for s in sols)}
+    return Solution(answers, _tidy(steps), values, checks)
+
+
+# -------------------------------------------------------- a sin t + b cos t = c
+@solver(
+    "ik.sin_cos_height",
+    inputs=("l1", "l2", "h", "th2_deg"),
+    outputs=("coefficients", "theta1", "kappa", "th2_max", "theta1_tangent", "kappa_no_two"),
+)
+def sin_cos_height(p):
+    """Height ``y = l1 s1 + l2 s12 = h`` of a planar 2R tip as ``a sin(t1) + b cos(t1) = c``
+    (section 13.2)::
+
+        a = l1 + l2 c2,  b = l2 s2,  c = h,   t1 = atan2(a, b) +- atan2(sqrt(a^2 + b^2 - c^2), c)
+
+    Real ``t1`` exist iff ``a^2 + b^2 >= c^2`` (eq. 121), i.e.
+    ``cos(t2) >= kappa = (h^2 - l1^2 - l2^2) / (2 l1 l2)``: ``|t2| <= acos(kappa)``.
+    """
+    l1, l2, h = _lengths(p, "l1", "l2", "h")
+    th2 = math.radians(float(p["th2_deg"]))
+    a, b = l1 + l2 * math.cos(th2), l2 * math.sin(th2)
+    theta1 = te.solve_sin_cos(a, b, h)
+    if len(theta1) != 2:
+        raise ValueError("Expected two solutions for the given theta2 (a^2 + b^2 > h^2)")
+    kappa = (h * h - l1 * l1 - l2 * l2) / (2 * l1 * l2)
+    if not -1 < kappa < 1:
+        raise ValueError(f"Expected |l1 - l2| < h < l1 + l2 so that the set of theta2 is an interval, got "
+                         f"l1 = {l1}, l2 = {l2}, h = {h}")
+    th2_max = math.acos(kappa)
+    at, bt = l1 + l2 * math.cos(th2_max), l2 * math.sin(th2_max)
+    tangent = te.solve_sin_cos(at, bt, h, rtol=1e-9)
+    if len(tangent) != 1:
+        raise RuntimeError("the boundary value of theta2 should give one (double) solution")
+    cond = te.solvability_condition(a, b, h)
+    steps = [
+        Step("The height equation in the form a sin t + b cos t = c",
+             r"l_1 s_1 + l_2 s_{12} = (l_1 + l_2 c_2)\,s_1 + (l_2 s_2)\,c_1 = h",
+             rf"a = {n(a)},\ b = {n(b)},\ c = {n(h)}"),
+        Step("Solvable: a^2 + b^2 >= c^2 (eq. 121)", r"a^2 + b^2 \ge c^2",
+             rf"{n(a * a + b * b)} \ge {n(h * h)}:\ \text{{{'yes' if bool(cond) else 'no'}}}"),
+        Step("Both solutions (eq. 122)", r"\theta_1 = \mathrm{atan2}(a, b) \pm \mathrm{atan2}\left(\sqrt{a^2 + b^2 - c^2}, c\right)",
+             rf"= {n(math.atan2(a, b))} \pm {n(math.atan2(math.sqrt(a * a + b * b - h * h), h))}:\ "
+             rf"{_set_tex(theta1)}\ \mathrm{{rad}}"),
+        Step("Condition on theta2", r"a^2 + b^2 = l_1^2 + l_2^2 + 2 l_1 l_2 c_2 \ge h^2 \iff "
+             r"c_2 \ge \kappa = \frac{h^2 - l_1^2 - l_2^2}{2 l_1 l_2}",
+             rf"\kappa = {n(kappa)},\ |\theta_2| \le \arccos\kappa = {n(th2_max)}\ \mathrm{{rad}}"),
+        Step("At the boundary the two solutions merge", r"\theta_1 = \mathrm{atan2}(a, b) + \mathrm{atan2}(0, c)",
+             rf"a = {n(at)},\ b = {n(bt)}:\ \theta_1 = {n(tangent[0])}\ \mathrm{{rad}}"),
+    ]
+    answers = {"coefficients": np.array([a, b]), "theta1": list(theta1), "kappa": kappa, "th2_max": th2_max,
+               "theta1_tangent": tangent[0],
+               # predicted mistake: the factor 2 of the cross term forgotten
+               "kappa_no_two": 2 * kappa}
+    checks = {"solutions solve the equation": all(abs(a * math.sin(t) + b * math.cos(t) - h) < 1e-9 for t in theta1),
+              "tangent solution reaches h": abs(at * math.sin(tangent[0]) + bt * math.cos(tangent[0]) - h) < 1e-6}
+    return Solution(answers, _tidy(steps), {}, checks)

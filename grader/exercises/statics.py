@@ -1,0 +1,215 @@
+"""Solvers of the statics and inverse differential kinematics exercises (sections 8.1-8.3
+of the notes, errata 16, 26-28): joint torques for a tip force, the velocity and force
+manipulability ellipsoids of a planar 2R arm, and pseudo-inverse and damped
+least-squares joint velocities of a redundant planar 3R arm.
+
+Planar Jacobians are written in closed form (positional rows only, in metres)::
+
+    2R: J = [[-l1 s1 - l2 s12, -l2 s12], [l1 c1 + l2 c12, l2 c12]]
+    3R: J = [[-l1 s1 - l2 s12 - l3 s123, -l2 s12 - l3 s123, -l3 s123],
+             [ l1 c1 + l2 c12 + l3 c123,  l2 c12 + l3 c123,  l3 c123]]
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from grader.robotics import ik
+from grader.robotics import statics as st
+
+from .base import Solution, Step, solver
+from .format import latex_matrix, latex_vector
+from .format import latex_number as n
+from .ik import jacobian_2r
+
+G = 9.81
+"""Gravity [m/s^2]."""
+
+
+def _tidy(steps) -> list[Step]:
+    """Steps whose result is not a continuation ``= ...`` of the formula get a gap before it."""
+    return [Step(s.title, s.formula, s.result if not s.formula or s.result.lstrip().startswith("=")
+                 else r"\quad " + s.result, s.note) for s in steps]
+
+
+def _vec(v, sig: int = 4) -> str:
+    return latex_vector(np.round(np.asarray(v, dtype=float), 12) + 0.0, sig)
+
+
+def _mat(M, sig: int = 4) -> str:
+    return latex_matrix(np.round(np.asarray(M, dtype=float), 12) + 0.0, sig)
+
+
+def _lengths(p, *names) -> list[float]:
+    out = [float(p[k]) for k in names]
+    if any(x <= 0 for x in out):
+        raise ValueError(f"Expected positive link lengths {names}, got {out}")
+    return out
+
+
+def jacobian_3r(q, l1: float, l2: float, l3: float) -> np.ndarray:
+    """Positional Jacobian (2x3) of the planar 3R arm [m]."""
+    a, b, c = q[0], q[0] + q[1], q[0] + q[1] + q[2]
+    s = (l1 * math.sin(a), l2 * math.sin(b), l3 * math.sin(c))
+    k = (l1 * math.cos(a), l2 * math.cos(b), l3 * math.cos(c))
+    return np.array([[-(s[0] + s[1] + s[2]), -(s[1] + s[2]), -s[2]],
+                     [k[0] + k[1] + k[2], k[1] + k[2], k[2]]])
+
+
+def _unit_direction(v) -> np.ndarray:
+    """``v / ||v||`` with the sign fixed (first entry of magnitude > 1e-9 positive)."""
+    v = np.asarray(v, dtype=float)
+    v = v / np.linalg.norm(v)
+    i = int(np.argmax(np.abs(v) > 1e-9))
+    return v if v[i] > 0 else -v
+
+
+# ------------------------------------------------------------------ tau = J^T F
+@solver(
+    "statics.torques_2r",
+    inputs=("l1", "l2", "q1_deg", "q2_deg", "Fx", "Fy", "mass", "q1s_deg"),
+    outputs=("J", "tau_apply", "tau_hold", "null_force", "tau_hold_wrong_sign", "JF_not_transposed"),
+)
+def torques_2r(p):
+    """Joint torques of a planar 2R arm for a force at the tip (eq. 51, erratum 26)::
+
+        tau = J^T F             the arm applies F to the environment
+        tau = -J^T F_ext        the arm holds still against F_ext = (0, -m g) (a hanging mass)
+
+    and, with the arm stretched (``q2 = 0``), the direction of forces ``F in N(J^T)``
+    balanced with zero torque: along the arm, ``(c1, s1)``.
+    """
+    l1, l2 = _lengths(p, "l1", "l2")
+    q = np.radians([float(p["q1_deg"]), float(p["q2_deg"])])
+    F = np.array([float(p["Fx"]), float(p["Fy"])])
+    m = float(p["mass"])
+    J = jacobian_2r(q, l1, l2)
+    if abs(np.linalg.det(J)) < 0.05 * l1 * l2:
+        raise ValueError(f"Expected a configuration away from the singularity q2 = 0, pi, got q2 = {p['q2_deg']} deg")
+    tau = st.joint_torques(J, F)
+    F_ext = np.array([0.0, -m * G])
+    tau_hold = st.balancing_torques(J, F_ext)
+    q1s = math.radians(float(p["q1s_deg"]))
+    Js = jacobian_2r([q1s, 0.0], l1, l2)
+    basis = st.null_space_forces(Js, rtol=1e-9)
+    if basis.shape[1] != 1:
+        raise RuntimeError("the stretched arm should have a one-dimensional N(J^T)")
+    d = _unit_direction(basis[:, 0])
+    steps = [
+        Step("Jacobian (positional, base frame)",
+             r"J = \begin{bmatrix} -l_1 s_1 - l_2 s_{12} & -l_2 s_{12} \\ l_1 c_1 + l_2 c_{12} & l_2 c_{12} \end{bmatrix}",
+             rf"= {_mat(J)}\ \mathrm{{m}}"),
+        Step("Torques with which the arm applies F (virtual work)", r"\tau = J^T F",
+             rf"= {_mat(J.T)} {_vec(F)} = {_vec(tau)}\ \mathrm{{N\,m}}"),
+        Step("Torques that hold a hanging mass (erratum 26: the sign is on tau)",
+             r"F_{ext} = \begin{bmatrix} 0 \\ -m g \end{bmatrix},\quad \tau = -J^T F_{ext}",
+             rf"F_{{ext}} = {_vec(F_ext)}\ \mathrm{{N}},\ \tau = {_vec(tau_hold)}\ \mathrm{{N\,m}}"),
+        Step("Stretched arm: forces balanced by the structure", r"J^T F = 0,\ F \in \mathcal N(J^T)",
+             rf"J = {_mat(Js)},\ F \parallel {_vec(d)}",
+             note="Along the stretched arm: such a force produces no moment about either joint."),
+    ]
+    answers = {"J": J, "tau_apply": tau, "tau_hold": tau_hold, "null_force": d,
+               # predicted mistakes: the sign of the balancing torques; J F instead of J^T F
+               "tau_hold_wrong_sign": -tau_hold, "JF_not_transposed": J @ F}
+    checks = {"virtual work tau.dq = F.J dq": bool(np.isclose(tau @ [0.3, -0.7], F @ (J @ [0.3, -0.7]))),
+              "J^T d = 0": bool(np.allclose(Js.T @ d, 0.0, atol=1e-9))}
+    return Solution(answers, _tidy(steps), {"weight": m * G}, checks)
+
+
+# --------------------------------------------------------------------- ellipsoids
+@solver(
+    "statics.ellipsoids_2r",
+    inputs=("l1", "l2", "q1_deg", "q2_deg"),
+    outputs=("w", "velocity_lengths", "velocity_major", "force_lengths", "force_major", "lengths_swapped"),
+)
+def ellipsoids_2r(p):
+    """Manipulability and the velocity and force ellipsoids of a planar 2R arm (eqs. 52-53,
+    errata 27-28), from the SVD ``J = U Sigma V^T``::
+
+        w = |det J| = l1 l2 |s2|
+        velocity  v^T (J J^T)^{-1} v = 1:  semi-axes sigma_i along u_i
+        force     F^T J J^T F = 1:         semi-axes 1 / sigma_i along u_i
+    """
+    l1, l2 = _lengths(p, "l1", "l2")
+    q = np.radians([float(p["q1_deg"]), float(p["q2_deg"])])
+    J = jacobian_2r(q, l1, l2)
+    w = float(st.manipulability(J))
+    vel = st.velocity_ellipsoid(J)
+    frc = st.force_ellipsoid(J)
+    s1, s2 = (float(x) for x in vel.lengths)
+    if not s2 > 0 or s1 / s2 < 1.2:
+        raise ValueError(f"Expected a configuration far from singular and from isotropic, got sigma = ({s1}, {s2})")
+    u_major = _unit_direction(vel.axes[:, 0])
+    f_major = _unit_direction(frc.axes[:, int(np.argmax(frc.lengths))])
+    JJt = J @ J.T
+    steps = [
+        Step("Jacobian", r"J = \begin{bmatrix} -l_1 s_1 - l_2 s_{12} & -l_2 s_{12} \\ l_1 c_1 + l_2 c_{12} & l_2 c_{12} \end{bmatrix}",
+             rf"= {_mat(J)}\ \mathrm{{m}}"),
+        Step("Manipulability", r"w = \sqrt{\det(J J^T)} = |\det J| = l_1 l_2 |s_2|", rf"= {n(w)}\ \mathrm{{m^2}}"),
+        Step("Eigen-decomposition of J J^T (singular values of J)", r"J J^T = U \Sigma^2 U^T",
+             rf"J J^T = {_mat(JJt)},\ \sigma_1 = {n(s1)},\ \sigma_2 = {n(s2)}"),
+        Step("Velocity ellipsoid (erratum 27)", r"v^T (J J^T)^{-1} v = 1:\ \text{semi-axes } \sigma_i \text{ along } u_i",
+             rf"\{{{n(s1)},\ {n(s2)}\}}\ \mathrm{{m/s}},\ \text{{major axis}}\ u_1 = {_vec(u_major)}"),
+        Step("Force ellipsoid (erratum 28)", r"F^T J J^T F = 1:\ \text{semi-axes } 1/\sigma_i \text{ along } u_i",
+             rf"\{{{n(1 / s1)},\ {n(1 / s2)}\}}\ \mathrm{{N}},\ \text{{major axis}}\ u_2 = {_vec(f_major)}",
+             note="The arm exerts forces best where it moves slowest: the two ellipsoids have the same axes, reciprocal lengths."),
+    ]
+    answers = {"w": w, "velocity_lengths": [s1, s2], "velocity_major": u_major,
+               "force_lengths": [1 / s1, 1 / s2], "force_major": f_major,
+               # predicted mistake: velocity lengths for the force ellipsoid
+               "lengths_swapped": [s1, s2]}
+    checks = {"w = l1 l2 |s2|": abs(w - l1 * l2 * abs(math.sin(q[1]))) < 1e-9,
+              "major axes orthogonal": abs(float(u_major @ f_major)) < 1e-9}
+    return Solution(answers, _tidy(steps), {}, checks)
+
+
+# ---------------------------------------------------------- redundant 3R velocity
+@solver(
+    "statics.redundant_3r_velocity",
+    inputs=("l1", "l2", "l3", "q1_deg", "q2_deg", "q3_deg", "vx", "vy", "damping"),
+    outputs=("J", "qdot_pinv", "qdot_dls", "v_dls", "w", "qdot_transpose"),
+)
+def redundant_3r_velocity(p):
+    """Joint velocities of a planar 3R arm for a tip velocity ``v`` (2 < 3: redundant),
+    sections 8.1-8.2, erratum 16::
+
+        qdot = J^+ v,  J^+ = J^T (J J^T)^{-1}           (minimum-norm solution, eq. 50)
+        qdot = J^T (J J^T + lambda I)^{-1} v            (damped least squares, eq. 49)
+
+    The DLS velocity only approximates ``v``: ``J qdot_DLS != v`` for ``lambda > 0``.
+    """
+    l1, l2, l3 = _lengths(p, "l1", "l2", "l3")
+    q = np.radians([float(p[k]) for k in ("q1_deg", "q2_deg", "q3_deg")])
+    v = np.array([float(p["vx"]), float(p["vy"])])
+    lam = float(p["damping"])
+    J = jacobian_3r(q, l1, l2, l3)
+    w = float(st.manipulability(J))
+    if w < 0.05:
+        raise ValueError(f"Expected a configuration away from singularities, got w = {w:.3g}")
+    Jp = ik.pinv(J)
+    qp = Jp @ v
+    qd = ik.dls(J, v, lam)
+    JJt = J @ J.T
+    steps = [
+        Step("Jacobian (positional rows)",
+             r"J = \begin{bmatrix} -l_1 s_1 - l_2 s_{12} - l_3 s_{123} & -l_2 s_{12} - l_3 s_{123} & -l_3 s_{123} \\"
+             r" l_1 c_1 + l_2 c_{12} + l_3 c_{123} & l_2 c_{12} + l_3 c_{123} & l_3 c_{123} \end{bmatrix}",
+             rf"= {_mat(J)}\ \mathrm{{m}}"),
+        Step("Manipulability (erratum 22: J J^T for m < n)", r"w = \sqrt{\det(J J^T)}",
+             rf"J J^T = {_mat(JJt)},\ w = {n(w)}"),
+        Step("Pseudo-inverse solution (full row rank, erratum 16)", r"\dot q = J^T (J J^T)^{-1} v",
+             rf"J^+ = {_mat(Jp)},\ \dot q = {_vec(qp)}\ \mathrm{{rad/s}}"),
+        Step("Damped least squares (eq. 49)", r"\dot q = J^T (J J^T + \lambda I)^{-1} v",
+             rf"\lambda = {n(lam)}:\ (J J^T + \lambda I)^{{-1}} v = {_vec(np.linalg.solve(JJt + lam * np.eye(2), v))},\ "
+             rf"\dot q = {_vec(qd)}\ \mathrm{{rad/s}}"),
+        Step("Tip velocity obtained with DLS", r"v_{DLS} = J\dot q_{DLS}", rf"= {_vec(J @ qd)}\ \mathrm{{m/s}}",
+             note="Damping trades accuracy for smaller joint velocities near singularities."),
+    ]
+    answers = {"J": J, "qdot_pinv": qp, "qdot_dls": qd, "v_dls": J @ qd, "w": w,
+               # predicted mistake: J^T v instead of J^+ v
+               "qdot_transpose": J.T @ v}
+    checks = {"J qdot_pinv = v": bool(np.allclose(J @ qp, v, atol=1e-9)),
+              "DLS normal equations": bool(np.allclose((J.T @ J + lam * np.eye(3)) @ qd, J.T @ v, atol=1e-9))}
+    return Solution(answers, _tidy(steps), {}, checks)
