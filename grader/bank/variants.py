@@ -87,21 +87,33 @@ def build_question(template: Template, stream: Stream, number: int = 1, points: 
     params = sample_params(template.params, stream, fixed, template.constraints)
     solution = get_solver(template.solver)(params)
     context = {**params, **solution.values}
-    scale = 1.0 if points is None else points / template.points
+    shares = _scaled_points([spec.points for spec in template.parts], points)
     parts = tuple(
         Part(
             key=f"{number}.{spec.key}", label=spec.key, prompt=render_statement(spec.prompt, context),
-            kind=spec.kind, expected=solution.answers[spec.answer], points=round(spec.points * scale, 4),
+            kind=spec.kind, expected=solution.answers[spec.answer], points=share,
             unit=spec.unit, options=dict(spec.options),
             mistakes=tuple((solution.answers[m.answer], m.feedback) for m in spec.mistakes),
             carry=(None if spec.carry is None else
                    (f"{number}.{spec.carry.source}", template_part(template, spec.carry.source).answer, spec.carry.credit)),
             answer=spec.answer,
         )
-        for spec in template.parts
+        for spec, share in zip(template.parts, shares)
     )
     return Question(number, template, params, render_statement(template.statement, context), parts,
                     tuple(solution.steps), dict(solution.checks))
+
+
+def _scaled_points(weights: list[float], total: float | None) -> list[float]:
+    """Part points scaled to a question total, in hundredths, summing to it exactly
+    (the rounding remainder goes to the heaviest part)."""
+    if total is None:
+        return [float(w) for w in weights]
+    raw = [w * total / sum(weights) for w in weights]
+    shares = [round(x, 2) for x in raw]
+    heaviest = max(range(len(shares)), key=lambda i: weights[i])
+    shares[heaviest] = round(shares[heaviest] + total - sum(shares), 2)
+    return shares
 
 
 def template_part(template: Template, key: str):
@@ -120,12 +132,16 @@ def build_variant(exam: Exam, candidates: list[list[Template]], seed: int, stude
     id); which one is drawn from the variant's stream too.
     """
     questions = []
+    fixed = {pool[0].id for q, pool in zip(exam.questions, candidates) if q.template is not None}
+    used: set[str] = set()
     for number, (q, pool) in enumerate(zip(exam.questions, candidates), start=1):
         if len(pool) == 1:
             template = pool[0]
-        else:
+        else:  # drawn by topic: not a template the exam already has, while others remain
+            fresh = [t for t in pool if t.id not in fixed | used] or pool
             pick = Stream(f"rob1/v1/exam/{exam.id}/{int(seed)}/{number}/pick")
-            template = pool[pick.integer(0, len(pool) - 1)]
+            template = fresh[pick.integer(0, len(fresh) - 1)]
+        used.add(template.id)
         stream = Stream(question_key(exam.id, seed, number, template.id))
         questions.append(build_question(template, stream, number, q.points))
     return Variant(exam.id, exam.title, int(seed), tuple(questions), student, exam.instructions, exam.course)

@@ -49,6 +49,7 @@ def latex_to_text(tex: str) -> str:
         s = re.sub(r"\\[dt]?frac" + _BRACED + _BRACED, lambda m: f"({m.group(1)})/({m.group(2)})", s)
         s = re.sub(r"\\sqrt" + _BRACED, lambda m: f"√({m.group(1)})", s)
         s = re.sub(r"\\(?:dot|ddot)" + _BRACED, lambda m: m.group(1) + ("̇" if "ddot" not in m.group(0) else "̈"), s)
+    s = re.sub(r"\\(ddot|dot)\s*([A-Za-z])", lambda m: m.group(2) + ("̈" if m.group(1) == "ddot" else "̇"), s)
     s = re.sub(r"\\left|\\right|\\big|\\Big", "", s)
     s = re.sub(r"\\([A-Za-z]+)", lambda m: _SYMBOLS.get(m.group(1), m.group(1)), s)
     s = re.sub(r"\^\{([^{}]*)\}", lambda m: _sup(m.group(1)), s)

@@ -147,6 +147,17 @@ def test_exam_questions_drawn_by_topic(tmp_path):
     assert len(picked) == len([t for t in BANK.templates.values() if t.topic == "encoders"])
 
 
+def test_a_topic_draw_does_not_repeat_a_question_of_the_exam(tmp_path):
+    exam_file = tmp_path / "e.yaml"
+    exam_file.write_text("id: no-repeat\ntitle: T\nquestions:\n  - absolute-encoder-reduction\n"
+                         "  - {topic: encoders}\n  - {topic: encoders}\n  - {topic: encoders}\n")
+    exam = BANK.exam(exam_file)
+    n_encoders = len([t for t in BANK.templates.values() if t.topic == "encoders"])
+    for seed in range(30):
+        ids = [q.template.id for q in BANK.variant(exam, seed).questions]
+        assert len(set(ids)) == min(4, n_encoders)
+
+
 @pytest.mark.parametrize("question, words", [
     ("{topic: astrology}", "unknown topic"),
     ("{template: dc-motor-steady-state, topic: encoders}", "either a template id"),
