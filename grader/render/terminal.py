@@ -37,6 +37,8 @@ def latex_to_text(tex: str) -> str:
     'η^* = √(J_l / J_m)'
     >>> latex_to_text(r"v_{k-1} + q_{12}")
     'v_(k-1) + q_12'
+    >>> latex_to_text(r"\dot\alpha + \ddot q")
+    'α̇ + q̈'
     >>> latex_to_text(r"J = \begin{bmatrix} -0.5 & 0 \\ 1 & 2 \end{bmatrix}")
     'J = [-0.5 0; 1 2]'
     """
@@ -49,6 +51,8 @@ def latex_to_text(tex: str) -> str:
         s = re.sub(r"\\[dt]?frac" + _BRACED + _BRACED, lambda m: f"({m.group(1)})/({m.group(2)})", s)
         s = re.sub(r"\\sqrt" + _BRACED, lambda m: f"√({m.group(1)})", s)
         s = re.sub(r"\\(?:dot|ddot)" + _BRACED, lambda m: m.group(1) + ("̇" if "ddot" not in m.group(0) else "̈"), s)
+    s = re.sub(r"\\(ddot|dot)\s*\\([A-Za-z]+)",
+               lambda m: _SYMBOLS.get(m.group(2), m.group(2)) + ("̈" if m.group(1) == "ddot" else "̇"), s)
     s = re.sub(r"\\(ddot|dot)\s*([A-Za-z])", lambda m: m.group(2) + ("̈" if m.group(1) == "ddot" else "̇"), s)
     s = re.sub(r"\\left|\\right|\\big|\\Big", "", s)
     s = re.sub(r"\\([A-Za-z]+)", lambda m: _SYMBOLS.get(m.group(1), m.group(1)), s)
