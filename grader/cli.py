@@ -182,7 +182,7 @@ def _solve(template_id, sets, seed, bank_path, json_):
                                            for p in q.parts], title="Answers")
     print("\nWorked solution")
     for i, s in enumerate(q.steps, 1):
-        line = f"{i}. {latex_to_text(s.title)}: {latex_to_text((s.formula + ' ' + s.result).strip())}".rstrip()
+        line = f"{i}. {markdown_to_text(s.title)}: {latex_to_text((s.formula + ' ' + s.result).strip())}".rstrip()
         print(line + (f"  ({s.note})" if s.note else ""))
 
 
@@ -493,7 +493,7 @@ def _show(ref, seed, key, fmt, bank_path, json_):
         if key:
             print("\n  Worked solution:")
             for i, s in enumerate(q.steps, 1):
-                print(f"    {i}. {latex_to_text(s.title)}: {latex_to_text((s.formula + ' ' + s.result).strip())}")
+                print(f"    {i}. {markdown_to_text(s.title)}: {latex_to_text((s.formula + ' ' + s.result).strip())}")
 
 
 # -- validate --------------------------------------------------------------------------

@@ -158,7 +158,7 @@ class PracticeSession:
         self.say("Worked solution:")
         for i, s in enumerate(q.steps, start=1):
             math = latex_to_text(f"{s.formula} {s.result}".strip())
-            self.say(f"  {i}. {latex_to_text(s.title)}: {math}" + (f"  ({s.note})" if s.note else ""))
+            self.say(f"  {i}. {markdown_to_text(s.title)}: {math}" + (f"  ({s.note})" if s.note else ""))
         for p in q.parts:
             self.say(f"  {p.label}) {expected_plain(p.kind, p.expected, p.unit, p.options)}")
 
