@@ -107,6 +107,26 @@ def test_generate_answer_and_grade_exactly(tmp_path):
         assert book.read_bytes() == before
 
 
+def test_a_wrong_secret_is_named_as_such(tmp_path):
+    roster = tmp_path / "class.csv"
+    roster.write_text("student\na1\na2\na3\n")
+    out, manifest = generate(tmp_path, "--roster", str(roster))
+    subs = tmp_path / "subs"
+    subs.mkdir()
+    for e in manifest["variants"]:
+        write(subs / f"{e['student']}.yaml", e["student"], e["seed"], key_answers(e))
+    wrong = tmp_path / "wrong.secret"
+    wrong.write_text("0123456789abcdef0123456789abcdef\n")
+    code, stdout, stderr = run("grade", "sample-midterm", str(subs), "--secret-file", str(wrong), "--out",
+                               str(tmp_path / "g.csv"), "--json")
+    report = json.loads(stdout)
+    assert code == 1 and report["graded"] == []
+    assert "probably not the secret" in report["problems"][0]["message"]
+    code, stdout, _ = run("grade", "sample-midterm", str(subs), "--secret-file", str(out / "exam.secret"), "--out",
+                          str(tmp_path / "g.csv"), "--json")
+    assert code == 0 and len(json.loads(stdout)["graded"]) == 3
+
+
 def test_generation_is_reproducible_and_refuses_to_overwrite(tmp_path):
     out, manifest = generate(tmp_path, "--variants", "3")
     code, _, stderr = run("generate", "sample-midterm", "--out", str(out), "--variants", "3")

@@ -41,6 +41,8 @@ class GradedSubmission:
     parts: tuple[PartResult, ...]
     path: Path | None = None
     notes: tuple[str, ...] = ()
+    claimed_variant: bool = False
+    """the file gave a variant number (and, with a secret, it was the student's own)"""
 
     @property
     def total(self) -> float:
@@ -60,6 +62,8 @@ class Problem:
     path: Path | None
     message: str
     student: str | None = None
+    mismatch: bool = False
+    """the file's variant is not its student's under the exam secret"""
 
     def __str__(self) -> str:
         who = f" ({self.student})" if self.student else ""
@@ -140,7 +144,7 @@ def grade_submission(submission: Submission, variant: Variant) -> GradedSubmissi
         results.append(PartResult(part.key, text, verdict, part.points, earned, part.expected, part.kind, part.unit,
                                   mistake))
     return GradedSubmission(submission.student, variant.exam_id, variant.seed, tuple(results), submission.path,
-                            tuple(notes))
+                            tuple(notes), submission.variant is not None)
 
 
 def submission_files(paths: Iterable[str | Path]) -> list[Path]:
@@ -166,11 +170,15 @@ class _Variants:
         return self.cache[seed]
 
 
+class VariantMismatch(SubmissionError):
+    """A submission's variant is not the one the exam secret gives its student."""
+
+
 def _seed_for(sub: Submission, exam: Exam, secret: bytes | None) -> int:
     if secret is not None:
         own = student_seed(secret, exam.id, sub.student)
         if sub.variant is not None and sub.variant != own:
-            raise SubmissionError(
+            raise VariantMismatch(
                 f"the variant {sub.variant} is not the one of student '{sub.student}' under this exam's secret; "
                 "check the student id, or that --secret-file is the secret the sheets were generated with"
             )
@@ -188,6 +196,8 @@ def _grade_one(path: Path, exam: Exam, variants: _Variants, secret: bytes | None
         if sub.exam != exam.id:
             raise SubmissionError(f"this submission is for exam '{sub.exam}', not '{exam.id}'")
         return grade_submission(sub, variants.get(_seed_for(sub, exam, secret), sub.student))
+    except VariantMismatch as exc:
+        return Problem(path, str(exc), student, mismatch=True)
     except SubmissionError as exc:
         return Problem(path, str(exc), student)
     except Exception as exc:  # noqa: BLE001 -- a bug must not stop the batch; it is reported with the file
@@ -250,4 +260,9 @@ def grade_batch(bank: Bank, exam: Exam, files: Iterable[str | Path], secret: byt
         result.graded.append(outcome)
         result.problems.extend(Problem(outcome.path, note, outcome.student) for note in outcome.notes)
     result.graded.sort(key=lambda g: g.student)
+    mismatched = sum(p.mismatch for p in result.problems)
+    if secret is not None and mismatched >= 2 and not any(g.claimed_variant for g in result.graded):
+        result.problems.insert(0, Problem(None, f"none of the {mismatched} variant numbers in the submissions belongs "
+                                          "to its student under this secret: --secret-file is probably not the "
+                                          "secret these sheets were generated with"))
     return result
