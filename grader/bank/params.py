@@ -8,6 +8,8 @@ Forms accepted in YAML (``docs/authoring.md``)::
     J_m:   {real: [1.0e-5, 9.0e-5], round: 6}   # uniform, rounded to 6 decimals
     k:     {value: 0.05}                  # fixed (a bare scalar means the same)
     L:     {derived: "l1 + l2", round: 3} # computed from the parameters before it
+    arm:   {robot: [planar-3r, scara], lengths: [0.2, 0.8], step: 0.05}
+                                          # a robot family and its lengths (a DH table)
 
 and, at the template level, constraints that a draw must meet (drawn again until it
 does, a bounded number of times)::
@@ -28,7 +30,7 @@ from .rng import Stream
 
 __all__ = ["ParamSpec", "sample_params"]
 
-PARAM_FORMS = ("integer", "real", "choice", "value", "derived")
+PARAM_FORMS = ("integer", "real", "choice", "value", "derived", "robot")
 MAX_DRAWS = 1000
 
 
@@ -52,6 +54,15 @@ class ParamSpec:
     def sample(self, stream: Stream, env: dict[str, Any] | None = None) -> Any:
         if self.form == "value":
             return self.value
+        if self.form == "robot":
+            from grader.exercises.robot_families import FAMILIES
+
+            family = stream.choice(self.choices)
+            lengths = {}
+            for name in FAMILIES[family].lengths:
+                k = stream.integer(0, self.grid_size() - 1)
+                lengths[name] = _clean(self.low + k * self.step)
+            return {"family": family, "lengths": lengths}
         if self.form == "derived":
             x = evaluate_formula(self.formula, env or {})
             return round(x, self.round) if self.round is not None else x
@@ -76,6 +87,8 @@ class ParamSpec:
             return f"fixed {self.value}"
         if self.form == "derived":
             return f"= {self.formula.reading}"
+        if self.form == "robot":
+            return f"robot {', '.join(self.choices)}, lengths {self.low:g}..{self.high:g} step {self.step:g}"
         if self.form == "choice":
             return "choice " + ", ".join(str(c) for c in self.choices)
         step = f" step {self.step:g}" if self.step else ""
@@ -83,6 +96,8 @@ class ParamSpec:
 
     def coerce(self, text: str) -> Any:
         """A value given on the command line (``--set name=value``), typed like the spec."""
+        if self.form == "robot":
+            raise ValueError(f"the robot parameter {self.name} cannot be set with --set; choose a --seed instead")
         if self.form == "choice" or self.form == "value":
             options = self.choices or (self.value,)
             for option in options:

@@ -277,8 +277,24 @@ def _param(doc: Located, name: str, raw: Any, numeric: set[str] | None = None) -
     if len(forms) != 1:
         raise doc.error(where, f"give exactly one of {', '.join(PARAM_FORMS)}, as in {{integer: [10, 16]}}")
     form = forms[0]
-    extra = {"integer": {"step"}, "real": {"step", "round"}, "choice": set(), "value": set(), "derived": {"round"}}[form]
-    _keys(doc, where, raw, {form}, extra)
+    extra = {"integer": {"step"}, "real": {"step", "round"}, "choice": set(), "value": set(), "derived": {"round"},
+             "robot": set()}[form]
+    required = {form} | ({"lengths", "step"} if form == "robot" else set())
+    _keys(doc, where, raw, required, extra)
+    if form == "robot":
+        from grader.exercises.robot_families import family_names
+
+        families = raw["robot"] if isinstance(raw["robot"], list) else [raw["robot"]]
+        for f in families:
+            if f not in family_names():
+                raise doc.error(f"{where}.robot", f"unknown robot family {f!r}; families: {', '.join(family_names())}")
+        bounds, step = raw["lengths"], raw["step"]
+        if not (isinstance(bounds, list) and len(bounds) == 2 and all(isinstance(b, (int, float)) for b in bounds)
+                and 0 < bounds[0] <= bounds[1]):
+            raise doc.error(f"{where}.lengths", f"expected [low, high] positive lengths in metres, got {bounds!r}")
+        if isinstance(step, bool) or not isinstance(step, (int, float)) or step <= 0:
+            raise doc.error(f"{where}.step", f"expected a positive step in metres, got {step!r}")
+        return ParamSpec(name, form, low=bounds[0], high=bounds[1], step=step, choices=tuple(families))
     if form == "value":
         return ParamSpec(name, form, value=raw["value"])
     if form == "derived":

@@ -4,7 +4,9 @@ A statement may use the template's parameters and the extra values its solver
 returns (e.g. a Gray word to read); an unknown name is an error, never a blank.
 Numbers print with :func:`~grader.exercises.format.plain_number` (6 significant
 figures) unless a filter says otherwise: ``{{ J_m | tex }}`` gives LaTeX
-(``1.5 \\times 10^{-5}``), ``{{ x | sig(3) }}`` three significant figures.
+(``1.5 \\times 10^{-5}``), ``{{ x | sig(3) }}`` three significant figures; for a
+``robot`` parameter, ``{{ arm | dh_table }}`` prints its DH table and
+``{{ arm | robot_name }}`` its family.
 """
 
 from __future__ import annotations
@@ -26,6 +28,18 @@ def _finalize(value: Any) -> Any:
     return value
 
 
+def _dh_table(robot) -> str:
+    from grader.exercises.robot_families import dh_table_markdown
+
+    return dh_table_markdown(robot)
+
+
+def _robot_name(robot) -> str:
+    from grader.exercises.robot_families import FAMILIES
+
+    return FAMILIES[robot["family"]].title
+
+
 @lru_cache(maxsize=1)
 def _environment() -> ImmutableSandboxedEnvironment:
     env = ImmutableSandboxedEnvironment(
@@ -33,6 +47,8 @@ def _environment() -> ImmutableSandboxedEnvironment:
     )
     env.filters["tex"] = lambda x, sig=4: latex_number(x, sig)
     env.filters["sig"] = lambda x, sig=4: plain_number(x, sig)
+    env.filters["dh_table"] = _dh_table
+    env.filters["robot_name"] = _robot_name
     return env
 
 

@@ -49,6 +49,15 @@ def _inline(text: str) -> str:
     return "".join(out)
 
 
+def _table(lines: list[str]) -> str:
+    rows = [[c.strip() for c in ln.strip().strip("|").split("|")] for ln in lines
+            if not re.fullmatch(r"\s*\|?[\s:|-]+\|?\s*", ln)]
+    cols = max(len(r) for r in rows)
+    body = [" & ".join(_inline(c) for c in r) + r" \\" for r in rows]
+    return ("\\begin{center}\n\\begin{tabular}{" + "c" * cols + "}\n\\hline\n" + body[0] + "\n\\hline\n"
+            + "\n".join(body[1:]) + "\n\\hline\n\\end{tabular}\n\\end{center}")
+
+
 def markdown_to_latex(text: str) -> str:
     r"""Convert a statement to LaTeX.
 
@@ -59,7 +68,9 @@ def markdown_to_latex(text: str) -> str:
     out = []
     for block in blocks:
         lines = block.splitlines()
-        if lines and all(re.match(r"\s*[-*] ", ln) for ln in lines):
+        if len(lines) >= 2 and all(ln.strip().startswith("|") for ln in lines):
+            out.append(_table(lines))
+        elif lines and all(re.match(r"\s*[-*] ", ln) for ln in lines):
             items = "\n".join(r"  \item " + _inline(re.sub(r"^\s*[-*] ", "", ln)) for ln in lines)
             out.append("\\begin{itemize}\n" + items + "\n\\end{itemize}")
         else:

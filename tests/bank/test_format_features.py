@@ -1,6 +1,7 @@
 """Derived parameters, constraints and predicted mistakes."""
 
 import math
+import re
 
 import pytest
 
@@ -169,3 +170,39 @@ def test_exam_question_errors(tmp_path, question, words):
     exam_file.write_text(f"id: bad\ntitle: Bad\nquestions:\n  - {question}\n")
     with pytest.raises(SchemaError, match=words):
         BANK.exam(exam_file)
+
+
+def test_robot_parameters_draw_a_family_and_its_lengths():
+    text = with_params("  arm: {robot: [planar-3r, scara, stanford], lengths: [0.2, 0.8], step: 0.05}\n")
+    text = text.replace("statement: |\n", "statement: |\n  The {{ arm | robot_name }} of table\n\n  {{ arm | dh_table }}\n\n")
+    t = parse_template(text)
+    families = set()
+    for seed in range(60):
+        q = template_variant(t, seed)
+        arm = q.params["arm"]
+        families.add(arm["family"])
+        for value in arm["lengths"].values():
+            assert 0.2 <= value <= 0.8 and abs(round((value - 0.2) / 0.05) * 0.05 + 0.2 - value) < 1e-9
+        assert "| $i$ | $\\alpha_i$ |" in q.statement and "$q_{1}$" in q.statement
+    assert families == {"planar-3r", "scara", "stanford"}
+
+
+def test_robot_tables_print_in_latex_sheets():
+    from grader.bank import Variant
+    from grader.render import render_sheet
+
+    text = with_params("  arm: {robot: [scara], lengths: [0.2, 0.8], step: 0.05}\n")
+    text = text.replace("statement: |\n", "statement: |\n  {{ arm | dh_table }}\n\n")
+    q = template_variant(parse_template(text), 1)
+    tex = render_sheet(Variant("x", "x", 1, (q,)), "2026-12-13", fmt="tex")
+    assert "\\begin{tabular}{ccccc}" in tex and "$\\alpha_i$ & $a_i$ [m]" in tex
+
+
+@pytest.mark.parametrize("spec, words", [
+    ("{robot: [puma-560], lengths: [0.2, 0.8], step: 0.05}", "unknown robot family 'puma-560'"),
+    ("{robot: [scara], lengths: [-1, 0.8], step: 0.05}", "positive lengths"),
+    ("{robot: [scara], lengths: [0.2, 0.8]}", "the field 'step' is missing"),
+])
+def test_robot_parameter_errors(spec, words):
+    with pytest.raises(SchemaError, match=re.escape(words)):
+        parse_template(with_params(f"  arm: {spec}\n"), "t.yaml")
