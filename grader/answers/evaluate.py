@@ -79,6 +79,9 @@ class _Evaluator:
         self.deadline = deadline
         self.strict = strict
         self.steps = 0
+        sizes = {np.shape(v)[0] for v in env.values() if isinstance(v, np.ndarray) and np.ndim(v) == 1}
+        self.points = sizes.pop() if len(sizes) == 1 else None
+        """the number of sample points in vectorised mode (None: scalar mode)"""
 
     def run(self, node: Node):
         self.steps += 1
@@ -107,6 +110,9 @@ class _Evaluator:
         values = [np.asarray(self.run(item), dtype=float) for item in node.items]
         if not values:
             return np.zeros((0,))
+        if self.points is not None:  # every entry on the sample axis, constants included
+            values = [v if isinstance(item, ListNode) else np.broadcast_to(v, (self.points,))
+                      for item, v in zip(node.items, values)]
         if isinstance(node.items[0], ListNode):
             lengths = {v.shape[0] if v.ndim else 1 for v in values}
             if len(lengths) > 1:
@@ -187,6 +193,8 @@ def evaluate(node: Node, env: Mapping[str, object] | None = None, max_seconds: f
     array([3., 6.])
     >>> evaluate(parse_tree("1/q", ["q"]), {"q": np.array([0.0, 2.0])}, strict=False)
     array([inf, 0.5])
+    >>> evaluate(parse_tree("[q 1; 0 2]", ["q"]), {"q": np.array([3.0, 4.0])}).shape  # (rows, columns, points)
+    (2, 2, 2)
     """
     with np.errstate(all="ignore"):
         env = {k: (float(v) if isinstance(v, int) else v) for k, v in (env or {}).items()}

@@ -189,3 +189,23 @@ class TestChoiceBoolean:
             assert grade_answer("choice", "b", t, choices=opts).correct, t
         assert not grade_answer("choice", "b", "a", choices=opts).correct
         assert not grade_answer("choice", "b", "c", choices=opts).readable
+
+
+class TestSymbolicMatrix:
+    def test_rows_of_constants_beside_rows_of_formulas(self):
+        # regression: a constant row could not be stacked with rows evaluated at sample points
+        import sympy as sp
+
+        q = sp.Symbol("q2")
+        T = sp.Matrix([[sp.cos(q), sp.sin(q), 0, sp.cos(q) / 4], [0, 0, -1, 0], [0, 0, 0, 1]])
+        v = grade_answer("symbolic_matrix", T, "[c2 s2 0 c2/4; 0 0 -1 0; 0 0 0 1]", variables=["q2"])
+        assert v.correct, v.message
+        v = grade_answer("symbolic_matrix", T, "[c2 s2 0 c2/4; 0 0 1 0; 0 0 0 1]", variables=["q2"])
+        assert not v.correct and "(2, 3)" in v.message and v.score == pytest.approx(11 / 12)
+
+    def test_shape(self):
+        import sympy as sp
+
+        q = sp.Symbol("q1")
+        v = grade_answer("symbolic_matrix", sp.Matrix([[q, 1], [0, q]]), "[q1 1 0; 0 q1 0]", variables=["q1"])
+        assert not v.correct and "2x3" in v.message
