@@ -84,10 +84,14 @@ def expected_plain(kind: str, value: Any, unit: str = "", options: dict | None =
         text = plain_number(float(value), 4)
     elif kind == "vector":
         text = "[" + ", ".join(_plain(v) for v in _list(value)) + "]"
-    elif kind in ("matrix", "rotation", "symbolic_matrix"):
+    elif kind in ("matrix", "rotation"):
         rows = _list(value)
         rows = [r if isinstance(r, (list, tuple)) else [r] for r in rows]
         text = "[" + "; ".join(" ".join(_plain(x) for x in r) for r in rows) + "]"
+    elif kind == "symbolic_matrix":  # commas: inside brackets a space would separate entries
+        rows = _list(value)
+        rows = [r if isinstance(r, (list, tuple)) else [r] for r in rows]
+        text = "[" + ", ".join("[" + ", ".join(_plain(x) for x in r) + "]" for r in rows) + "]"
     elif kind in ("set", "vector_set", "subspace"):
         items = [expected_plain("vector", v) if kind != "set" else _plain(v) for v in _list(value)]
         text = "{" + ", ".join(items) + "}"

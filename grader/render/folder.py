@@ -43,8 +43,8 @@ def _filename(text: str) -> str:
 
 
 def _jsonable(value: Any) -> Any:
-    if hasattr(value, "tolist"):
-        return value.tolist()
+    if hasattr(value, "tolist"):  # numpy arrays and sympy matrices (whose entries are sympy)
+        return _jsonable(value.tolist())
     if isinstance(value, float | int | str | bool) or value is None:
         return value
     if isinstance(value, (list, tuple)):

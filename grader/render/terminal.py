@@ -70,7 +70,8 @@ def markdown_to_text(text: str) -> str:
     >>> markdown_to_text("A joint with $\\\\eta = 80$ and **N = 12** bits.")
     'A joint with η = 80 and N = 12 bits.'
     """
-    out = re.sub(r"\$([^$]+)\$", lambda m: latex_to_text(m.group(1)), text)
+    out = re.sub(r"\$\$(.+?)\$\$", lambda m: latex_to_text(m.group(1)), text, flags=re.S)
+    out = re.sub(r"\$([^$]+)\$", lambda m: latex_to_text(m.group(1)), out)
     out = re.sub(r"\*\*(.+?)\*\*", r"\1", out)
     out = re.sub(r"(?<![*\w])\*(?!\s)(.+?)(?<!\s)\*(?![*\w])", r"\1", out)
     return out

@@ -377,8 +377,11 @@ class _ShorthandLatexPrinter(_ShorthandMixin, LatexPrinter):
 
     def _trig(self, letter, expr, exp):
         s = self._short(letter, expr)
-        if s is None:
-            return LatexPrinter._print_Function(self, expr, exp)
+        if s is None:  # not a sum of joint variables: the usual notation
+            # (LatexPrinter._print_Function would dispatch back to _print_cos: written out here)
+            name = r"\cos" if letter == "c" else r"\sin"
+            head = name if exp is None else f"{name}^{{{exp}}}"
+            return f"{head}{{\\left({self._print(expr.args[0])} \\right)}}"
         s = f"{letter}_{{{s[1:].lstrip('_').replace('_', ',')}}}"
         return s if exp is None else f"{s}^{{{exp}}}"
 
@@ -414,5 +417,7 @@ def shorthand_latex(expr, joint_symbols: Sequence[sp.Symbol] | None = None) -> s
     >>> q1, q2, l1, l2 = sp.symbols("q1 q2 l1 l2")
     >>> shorthand_latex(l1 * sp.cos(q1) + l2 * sp.cos(q1 + q2) ** 2)
     'l_{1} c_{1} + l_{2} c_{12}^{2}'
+    >>> print(shorthand_latex(sp.cos(q1 - q2)))  # not a sum of joints: written in full
+    \\cos{\\left(q_{1} - q_{2} \\right)}
     """
     return _ShorthandLatexPrinter({"joint_index": _index_setting(joint_symbols)}).doprint(expr)
