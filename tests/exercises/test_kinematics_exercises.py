@@ -1,0 +1,312 @@
+"""DH and direct-kinematics templates (section 3), each answer checked by a route
+independent of the solver and of grader.robotics: the DH matrix and the textbook closed
+forms written out here (Siciliano et al., Robotics, 2009, eqs. 2.63-2.70), and for the
+which-table question the four tables read back from the printed statement."""
+
+import functools
+import math
+import re
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from grader.answers import grade_answer
+from grader.bank import Bank, template_variant
+from grader.render import expected_plain
+
+BANK = Bank.bundled()
+SEEDS = range(60)
+TEMPLATES = ("dh-anthropomorphic-arm", "dh-scara-pose", "dh-stanford-arm", "dh-which-table")
+RNG = np.random.default_rng(31)
+
+
+def variant(template_id, seed):
+    q = template_variant(BANK.template(template_id), seed)
+    return q, q.params, {p.label: p.expected for p in q.parts}
+
+
+def A(alpha, a, d, theta):
+    """Standard DH: Rz(theta) Tz(d) Tx(a) Rx(alpha), written out."""
+    ct, st, ca, sa = math.cos(theta), math.sin(theta), math.cos(alpha), math.sin(alpha)
+    return np.array([[ct, -st * ca, st * sa, a * ct], [st, ct * ca, -ct * sa, a * st],
+                     [0, sa, ca, d], [0, 0, 0, 1.0]])
+
+
+def chain(*mats):
+    T = np.eye(4)
+    for M in mats:
+        T = T @ M
+    return T
+
+
+@functools.lru_cache(maxsize=None)
+def _compiled(M):
+    syms = sorted(M.free_symbols, key=str)
+    return tuple(s.name for s in syms), sp.lambdify(syms, M, "numpy")
+
+
+def sym_eval(M, values):
+    """A sympy matrix evaluated at {name: value} (symbols matched by name), compiled once."""
+    names, f = _compiled(sp.ImmutableMatrix(M if isinstance(M, sp.MatrixBase) else [M]))
+    missing = [n for n in names if n not in values]
+    assert not missing, missing
+    return np.array(f(*(values[n] for n in names)), dtype=float)
+
+
+def typed(part, value=None):
+    """The expected answer as a student types it: the key's plain form, except symbolic
+    matrices, written row by row with commas (``[[a, b], [c, d]]``) since spaces between
+    formulas would read as products."""
+    value = part.expected if value is None else value
+    if part.kind == "symbolic_matrix":
+        M = sp.Matrix(value)
+        text = lambda e: str(e).replace("**", "^")  # noqa: E731
+        if M.cols == 1:
+            return "[" + ", ".join(text(e) for e in M) + "]"
+        return "[" + ", ".join("[" + ", ".join(text(e) for e in M.row(i)) + "]" for i in range(M.rows)) + "]"
+    return expected_plain(part.kind, value, "", part.options)
+
+
+
+
+def rad(p, *names):
+    return [math.radians(p[k]) for k in names]
+
+
+# ----------------------------------------------------------------------------- anthropomorphic
+def anthropomorphic_p(q, d1, a2, a3):
+    q1, q2, q3 = q
+    r = a2 * math.cos(q2) + a3 * math.cos(q2 + q3)
+    return np.array([math.cos(q1) * r, math.sin(q1) * r, d1 + a2 * math.sin(q2) + a3 * math.sin(q2 + q3)])
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_anthropomorphic_arm(seed):
+    _, p, a = variant("dh-anthropomorphic-arm", seed)
+    d1, a2, a3 = p["d1"], p["a2"], p["a3"]
+    q = rad(p, "q1_deg", "q2_deg", "q3_deg")
+    elbow = np.array([math.cos(q[0]) * a2 * math.cos(q[1]), math.sin(q[0]) * a2 * math.cos(q[1]),
+                      d1 + a2 * math.sin(q[1])])
+    assert np.allclose(a["a"], elbow, atol=1e-9)
+    assert np.allclose(a["b"], anthropomorphic_p(q, d1, a2, a3), atol=1e-9)
+    # orientation: x3 along the forearm, z3 = z1 horizontal (Siciliano eq. 2.66)
+    c1, s1, c23, s23 = math.cos(q[0]), math.sin(q[0]), math.cos(q[1] + q[2]), math.sin(q[1] + q[2])
+    R = np.array([[c1 * c23, -c1 * s23, s1], [s1 * c23, -s1 * s23, -c1], [s23, c23, 0]])
+    assert np.allclose(a["c"], R, atol=1e-9)
+    for _ in range(5):
+        qr = RNG.uniform(-np.pi, np.pi, 3)
+        got = sym_eval(a["d"], {"q1": qr[0], "q2": qr[1], "q3": qr[2]}).ravel()
+        assert np.allclose(got, anthropomorphic_p(qr, d1, a2, a3), atol=1e-12)
+
+
+# ----------------------------------------------------------------------------- SCARA
+def scara_T(q, a1, a2, d1, d4):
+    q1, q2, q3, q4 = q
+    c, s = math.cos(q1 + q2 - q4), math.sin(q1 + q2 - q4)
+    return np.array([[c, s, 0, a1 * math.cos(q1) + a2 * math.cos(q1 + q2)],
+                     [s, -c, 0, a1 * math.sin(q1) + a2 * math.sin(q1 + q2)],
+                     [0, 0, -1, d1 - q3 - d4], [0, 0, 0, 1]])
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_scara_pose(seed):
+    _, p, a = variant("dh-scara-pose", seed)
+    L = (p["a1"], p["a2"], p["d1"], p["d4"])
+    q = [math.radians(p["q1_deg"]), math.radians(p["q2_deg"]), p["q3"], math.radians(p["q4_deg"])]
+    assert np.allclose(a["a"], scara_T(q, *L), atol=1e-9)
+    for _ in range(4):
+        qr = [*RNG.uniform(-np.pi, np.pi, 2), RNG.uniform(0, 0.4), RNG.uniform(-np.pi, np.pi)]
+        vals = dict(zip(("q1", "q2", "q3", "q4"), qr))
+        T = scara_T(qr, *L)
+        assert np.allclose(sym_eval(a["b"], vals).ravel(), T[:3, 3], atol=1e-12)
+        assert float(a["c"].subs({s: vals[s.name] for s in a["c"].free_symbols})) == pytest.approx(T[0, 0], abs=1e-12)
+        assert np.allclose(sym_eval(a["d"], vals), A(math.pi, p["a2"], 0, qr[1]), atol=1e-12)
+
+
+# ----------------------------------------------------------------------------- Stanford arm
+def wrist_R(q4, q5, q6):
+    """3R6 of the spherical wrist, Siciliano eq. 2.67."""
+    c4, s4, c5, s5, c6, s6 = (f(x) for x in (q4, q5, q6) for f in (math.cos, math.sin))
+    return np.array([[c4 * c5 * c6 - s4 * s6, -c4 * c5 * s6 - s4 * c6, c4 * s5],
+                     [s4 * c5 * c6 + c4 * s6, -s4 * c5 * s6 + c4 * c6, s4 * s5],
+                     [-s5 * c6, s5 * s6, c5]])
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_stanford_arm(seed):
+    _, p, a = variant("dh-stanford-arm", seed)
+    d2, d6, q3 = p["d2"], p["d6"], p["q3"]
+    q1, q2, q4, q5, q6 = rad(p, "q1_deg", "q2_deg", "q4_deg", "q5_deg", "q6_deg")
+    c1, s1, c2, s2 = math.cos(q1), math.sin(q1), math.cos(q2), math.sin(q2)
+    pw = np.array([c1 * s2 * q3 - s1 * d2, s1 * s2 * q3 + c1 * d2, c2 * q3])  # eq. 2.65
+    R03 = np.array([[c1 * c2, -s1, c1 * s2], [s1 * c2, c1, s1 * s2], [-s2, 0, c2]])
+    assert np.allclose(a["b"], pw, atol=1e-9)
+    assert np.allclose(a["c"], wrist_R(q4, q5, q6), atol=1e-9)
+    R06 = R03 @ wrist_R(q4, q5, q6)
+    assert np.allclose(a["d"], R06, atol=1e-9)
+    c4, s4, c5, s5 = math.cos(q4), math.sin(q4), math.cos(q5), math.sin(q5)
+    tip = np.array([c1 * s2 * q3 - s1 * d2 + (c1 * (c2 * c4 * s5 + s2 * c5) - s1 * s4 * s5) * d6,
+                    s1 * s2 * q3 + c1 * d2 + (s1 * (c2 * c4 * s5 + s2 * c5) + c1 * s4 * s5) * d6,
+                    c2 * q3 + (-s2 * c4 * s5 + c2 * c5) * d6])  # eq. 2.68
+    assert np.allclose(a["e"], tip, atol=1e-9)
+    for _ in range(4):
+        r1, r2, r3 = RNG.uniform(-np.pi, np.pi), RNG.uniform(-np.pi, np.pi), RNG.uniform(0.2, 1)
+        want = [math.cos(r1) * math.sin(r2) * r3 - math.sin(r1) * d2,
+                math.sin(r1) * math.sin(r2) * r3 + math.cos(r1) * d2, math.cos(r2) * r3]
+        assert np.allclose(sym_eval(a["a"], {"q1": r1, "q2": r2, "q3": r3}).ravel(), want, atol=1e-12)
+
+
+# ----------------------------------------------------------------------------- which table
+_FRAC = re.compile(r"^(-)?\s*\\frac\{\\pi\}\{(\d+)\}$")
+
+
+def _angle(text):
+    text = text.strip()
+    if text in ("0", ""):
+        return 0.0
+    if text in (r"\pi",):
+        return math.pi
+    if text in (r"- \pi", r"-\pi"):
+        return -math.pi
+    m = _FRAC.match(text)
+    assert m, text
+    return (-1 if m.group(1) else 1) * math.pi / int(m.group(2))
+
+
+def _cell(text):
+    """('const', value) or ('q', index, offset) from a printed table cell."""
+    text = text.strip()
+    if text.startswith("$"):
+        text = text.strip("$").strip()
+        m = re.match(r"^q_\{(\d)\}\s*(?:([+-])\s*(.+))?$", text)
+        if m:
+            off = _angle(m.group(3)) if m.group(3) and "pi" in m.group(3) else float(m.group(3) or 0)
+            return ("q", int(m.group(1)), -off if m.group(2) == "-" else off)
+        return ("const", _angle(text))
+    return ("const", float(text))
+
+
+def parse_tables(statement):
+    tables = {}
+    for letter, body in re.findall(r"\*\*Table ([A-D])\*\*\s*\n\s*\n((?:\|.*\|\s*\n?)+)", statement):
+        rows = [ln for ln in body.strip().splitlines() if ln.startswith("|")][2:]
+        tables[letter] = [[_cell(c) for c in ln.strip("|").split("|")[1:]] for ln in rows]
+    assert sorted(tables) == ["A", "B", "C", "D"], statement
+    return tables
+
+
+def table_T(rows, q):
+    mats = []
+    for row in rows:
+        vals = [(q[c[1] - 1] + c[2]) if c[0] == "q" else c[1] for c in row]
+        mats.append(A(*vals))
+    return chain(*mats)
+
+
+def target_p(robot, p, q):
+    q1, q2, q3 = q
+    if robot == "cylindrical":  # RPP
+        return np.array([-math.sin(q1) * q3, math.cos(q1) * q3, p["La"] + q2])
+    if robot == "prr":
+        a2, a3 = p["La"], p["Lb"]
+        return np.array([a2 * math.cos(q2) + a3 * math.cos(q2 + q3), a2 * math.sin(q2) + a3 * math.sin(q2 + q3), q1])
+    if robot == "spherical":
+        d2 = p["Lb"]
+        return np.array([math.cos(q1) * math.sin(q2) * q3 - math.sin(q1) * d2,
+                         math.sin(q1) * math.sin(q2) * q3 + math.cos(q1) * d2, math.cos(q2) * q3])
+    return anthropomorphic_p(q, p["Lc"], p["La"], p["Lb"])
+
+
+TYPES = {"cylindrical": "RPP", "prr": "PRR", "spherical": "RRP", "anthropomorphic": "RRR"}
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_which_table(seed):
+    qn, p, a = variant("dh-which-table", seed)
+    robot, types = p["robot"], TYPES[p["robot"]]
+    tables = parse_tables(qn.statement)
+    rng = np.random.default_rng(seed)
+    matches = []
+    for letter, rows in tables.items():
+        ok = True
+        for _ in range(8):
+            q = [rng.uniform(-np.pi, np.pi) if t == "R" else rng.uniform(0.1, 1.0) for t in types]
+            if not np.allclose(table_T(rows, q)[:3, 3], target_p(robot, p, q), atol=1e-9):
+                ok = False
+                break
+        if ok:
+            matches.append(letter.lower())
+    assert matches == [a["a"]]  # exactly one table reproduces p(q), and it is the key
+    right = tables[a["a"].upper()]
+    angles = iter([p["qa_deg"], p["qb_deg"], p["qc_deg"]])
+    ext = iter([p["da"], p["db"]])
+    q = [math.radians(next(angles)) if t == "R" else next(ext) for t in types]
+    assert np.allclose(a["b"], table_T(right, q)[:3, :3], atol=1e-9)
+    for _ in range(3):
+        x = rng.uniform(-np.pi, np.pi)
+        row = [(x + c[2]) if c[0] == "q" else c[1] for c in right[1]]
+        assert np.allclose(sym_eval(a["c"], {"q2": x}), A(*row), atol=1e-12)
+
+
+# ----------------------------------------------------------------------------- common
+@pytest.mark.parametrize("template_id", TEMPLATES)
+def test_loads_varies_and_finite(template_id):
+    t = BANK.template(template_id)
+    assert t.topic == "dh" and t.section.startswith("3")
+    seen = set()
+    for seed in range(25):
+        q = template_variant(t, seed)
+        seen.add(q.statement)
+        assert len(q.steps) >= 3 and all(s.title and (s.formula or s.result) for s in q.steps)
+        assert all(q.checks.values()), q.checks
+        for part in q.parts:
+            v = part.expected
+            if isinstance(v, (sp.Basic, sp.MatrixBase)):
+                assert not sp.Matrix([v]).has(sp.nan, sp.zoo, sp.oo)
+            elif not isinstance(v, str):
+                assert np.all(np.isfinite(np.asarray(v, dtype=float)))
+    assert len(seen) >= 20
+
+
+@pytest.mark.parametrize("template_id", TEMPLATES)
+def test_expected_answer_as_typed_is_graded_right(template_id):
+    for seed in range(6):
+        q = template_variant(BANK.template(template_id), seed)
+        for part in q.parts:
+            text = typed(part)
+            verdict = grade_answer(part.kind, part.expected, text, **(part.options or {}))
+            assert verdict.correct, (template_id, seed, part.label, text, verdict.message)
+            for wrong, _ in part.mistakes:  # a predicted mistake is never graded right
+                assert not grade_answer(part.kind, part.expected, typed(part, wrong), **(part.options or {})).correct
+
+
+def test_shorthand_typed_answers():
+    q = template_variant(BANK.template("dh-scara-pose"), 3)
+    parts = {p.label: p for p in q.parts}
+    a1, a2, d1, d4 = (q.params[k] for k in ("a1", "a2", "d1", "d4"))
+    text = f"[{a1}*c1 + {a2}*c12; {a1}*s1 + {a2}*s12; {d1} - q3 - {d4}]"
+    assert grade_answer("symbolic_matrix", parts["b"].expected, text, **parts["b"].options).correct
+    assert grade_answer("expression", parts["c"].expected, "cos(q1 + q2 - q4)", **parts["c"].options).correct
+    v = grade_answer("expression", parts["c"].expected, "c124", **parts["c"].options)
+    assert not v.correct and parts["c"].mistakes
+
+
+def test_symbolic_matrix_with_a_constant_row():  # was a bug of grader.answers.evaluate, now fixed
+    q = template_variant(BANK.template("dh-scara-pose"), 0)
+    part = next(p for p in q.parts if p.label == "d")  # A_2(q2): rows 3 and 4 are constants
+    assert grade_answer(part.kind, part.expected, typed(part), **part.options).correct
+
+
+def test_which_table_varies_and_refuses_unknown_robots():
+    from grader.exercises import get_solver
+
+    seen = [variant("dh-which-table", s) for s in range(40)]
+    assert {p["robot"] for _, p, _ in seen} == set(TYPES)
+    assert {a["a"] for _, _, a in seen} == {"a", "b", "c", "d"}
+    params = {**seen[0][1], "robot": "hexapod"}
+    with pytest.raises(ValueError, match="robot among"):
+        get_solver("kinematics.which_dh_table")(params)
+    with pytest.raises(ValueError, match="positive extension"):
+        get_solver("kinematics.stanford_dk")({"d2": 0.2, "d6": 0.1, "q1_deg": 0, "q2_deg": 30, "q3": 0,
+                                             "q4_deg": 0, "q5_deg": 30, "q6_deg": 0})
