@@ -71,6 +71,7 @@ FAMILIES = {
     "prr": (robots.prr_arm, ("a2", "a3")),
     "spherical": (robots.spherical_arm, ("d2",)),
     "planar3r": (robots.planar_3r, ("l1", "l2", "l3")),
+    "planar2r": (robots.planar_2r, ("l1", "l2")),
 }
 """Robot family -> (factory with symbolic lengths by default, names of its lengths)."""
 
@@ -472,3 +473,66 @@ def which_dh_table(p):
     checks = {"exactly one table matches": sum(same) == 1 and same[slot]}
     answers = {"letter": letter, "R_tip": T[:3, :3], "A2": A2, "R_tip_transposed": T[:3, :3].T}
     return Solution(clean_answers(answers), steps, values, checks)
+
+
+# --------------------------------------------------------------------------- any robot family
+_REVOLUTE_DEG = tuple(range(-150, 151, 15))
+_PRISMATIC_M = tuple(round(0.1 + 0.05 * k, 2) for k in range(9))
+
+
+def _pick(seed: int, i: int, choices: tuple):
+    """The i-th joint value of a configuration, from its integer seed (SHA-256, so the
+    same on every machine)."""
+    import hashlib
+
+    digest = hashlib.sha256(f"rob1/config/{int(seed)}/{i}".encode()).digest()
+    return choices[int.from_bytes(digest[:8], "big") % len(choices)]
+
+
+@solver(
+    "kinematics.family_pose",
+    inputs=("arm", "config"),
+    outputs=("p_frame2", "p_tip", "R_tip", "z_sym", "p_tip_reversed"),
+)
+def family_pose(p):
+    """Direct kinematics of a robot drawn from a family (the ``robot`` parameter): the
+    origin of frame 2 and the end-effector pose at a configuration, and the height of
+    the end effector as a function of the joint variables."""
+    from .robot_families import dh_table, family
+
+    robot = p["arm"]
+    key, values = family(robot).key, tuple(kinematics_lengths(robot))
+    table = dh_table(robot)
+    types = "".join(table.joint_types)
+    q = np.array([math.radians(_pick(p["config"], i, _REVOLUTE_DEG)) if t == "R" else _pick(p["config"], i, _PRISMATIC_M)
+                  for i, t in enumerate(types)])
+    A = dh.numeric_chain(table).transforms(q)
+    T = np.eye(4)
+    frames = []
+    for Ai in A:
+        T = T @ Ai
+        frames.append(T)
+    reversed_T = np.eye(4)
+    for Ai in A:
+        reversed_T = Ai @ reversed_T  # A_n ... A_1: the classic wrong order
+    z = symbolic_frames(key, values)[-1][2, 3]
+    z_at = float(at(z, table.joint_symbols, q)[0])
+    steps = _product_steps(table, q, len(A)) + [
+        Step("Origin of frame 2", r"{}^0T_2 = A_1 A_2,\quad {}^0p_2 = {}^0T_2[1{:}3, 4]", rf"= {_vec(frames[1][:3, 3])}\ \mathrm{{m}}"),
+        Step(f"End-effector pose: the product of all {len(A)} transforms, in order",
+             rf"{{}}^0T_{len(A)} = A_1 \cdots A_{len(A)}", rf"= {_mat(frames[-1])}"),
+        Step("Height of the end effector as a function of q", rf"z(q) = {{}}^0T_{len(A)}[3, 4]", rf"= {tex_sym(z)}"),
+    ]
+    answers = clean_answers({
+        "p_frame2": frames[1][:3, 3], "p_tip": frames[-1][:3, 3], "R_tip": frames[-1][:3, :3], "z_sym": z,
+        "p_tip_reversed": reversed_T[:3, 3],
+    })
+    checks = {"z(q) at the configuration is the height of the end effector": abs(z_at - frames[-1][2, 3]) < 1e-9}
+    q_text = ",\\ ".join(f"{math.degrees(x):g}^\\circ" if t == "R" else f"{x:g}\\ \\mathrm{{m}}" for x, t in zip(q, types))
+    return Solution(answers, steps, values={"q_text": q_text, "n": len(A), "joint_types": types}, checks=checks)
+
+
+def kinematics_lengths(robot) -> tuple:
+    from .robot_families import length_values
+
+    return length_values(robot)

@@ -17,7 +17,7 @@ _SYMBOLS = {
     "cdot": "·", "times": "×", "circ": "°", "le": "≤", "leq": "≤", "ge": "≥", "geq": "≥", "ne": "≠",
     "approx": "≈", "infty": "∞", "pm": "±", "mp": "∓", "oplus": "⊕", "Rightarrow": "⇒", "to": "→",
     "rightarrow": "→", "lceil": "⌈", "rceil": "⌉", "lfloor": "⌊", "rfloor": "⌋", "sum": "Σ", "prod": "Π",
-    "partial": "∂", "nabla": "∇", "in": "∈", "dots": "…", "ldots": "…", "quad": "  ", "qquad": "    ",
+    "partial": "∂", "nabla": "∇", "in": "∈", "dots": "…", "ldots": "…", "cdots": "⋯", "quad": "  ", "qquad": "    ",
     "sin": "sin", "cos": "cos", "tan": "tan", "log": "log", "exp": "exp", "det": "det", "max": "max", "min": "min",
 }
 _SUP = str.maketrans("0123456789+-()n", "⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁽⁾ⁿ")
@@ -54,6 +54,7 @@ def latex_to_text(tex: str) -> str:
     s = re.sub(r"\\(ddot|dot)\s*\\([A-Za-z]+)",
                lambda m: _SYMBOLS.get(m.group(2), m.group(2)) + ("̈" if m.group(1) == "ddot" else "̇"), s)
     s = re.sub(r"\\(ddot|dot)\s*([A-Za-z])", lambda m: m.group(2) + ("̈" if m.group(1) == "ddot" else "̇"), s)
+    s = re.sub(r"\\bar\s*\{?([A-Za-z])\}?", lambda m: m.group(1) + "̄", s)
     s = re.sub(r"\\left|\\right|\\big|\\Big", "", s)
     s = re.sub(r"\\([A-Za-z]+)", lambda m: _SYMBOLS.get(m.group(1), m.group(1)), s)
     s = re.sub(r"\^\{([^{}]*)\}", lambda m: _sup(m.group(1)), s)

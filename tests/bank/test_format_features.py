@@ -183,7 +183,7 @@ def test_robot_parameters_draw_a_family_and_its_lengths():
         families.add(arm["family"])
         for value in arm["lengths"].values():
             assert 0.2 <= value <= 0.8 and abs(round((value - 0.2) / 0.05) * 0.05 + 0.2 - value) < 1e-9
-        assert "| $i$ | $\\alpha_i$ |" in q.statement and "$q_{1}$" in q.statement
+        assert "| $i$ | $\\alpha_i$ [rad] |" in q.statement and "$q_{1}$" in q.statement
     assert families == {"planar-3r", "scara", "stanford"}
 
 
@@ -195,7 +195,7 @@ def test_robot_tables_print_in_latex_sheets():
     text = text.replace("statement: |\n", "statement: |\n  {{ arm | dh_table }}\n\n")
     q = template_variant(parse_template(text), 1)
     tex = render_sheet(Variant("x", "x", 1, (q,)), "2026-12-13", fmt="tex")
-    assert "\\begin{tabular}{ccccc}" in tex and "$\\alpha_i$ & $a_i$ [m]" in tex
+    assert "\\begin{tabular}{ccccc}" in tex and "$\\alpha_i$ [rad] & $a_i$ [m]" in tex
 
 
 @pytest.mark.parametrize("spec, words", [
