@@ -1,8 +1,9 @@
 """Validation of a bank: every template checked on many sampled variants.
 
 For each template: it loads (schema, solver, statement), and on ``samples`` seeds its
-statement and prompts render with no undefined name, every answer is finite, the
-solver's own checks pass, and the samples vary (not one variant repeated). For each
+statement and prompts render with no undefined name, every answer is finite and
+within its part's declared ``range``, the solver's own checks pass, and the samples
+vary (not one variant repeated). For each
 exam: its templates exist and a variant builds and renders.
 """
 
@@ -87,9 +88,15 @@ def validate_template(template: Template, samples: int = 200) -> TemplateReport:
             continue
         report.samples += 1
         seen.add(_fingerprint(q.params))
-        for part in q.parts:
+        for part, spec in zip(q.parts, template.parts):
             if not finite_answer(part.expected):
                 first_error.setdefault(f"part {part.label}: the answer is not finite ({part.expected!r})", seed)
+            elif spec.range is not None:
+                values = np.asarray(part.expected, dtype=float).reshape(-1)
+                lo, hi = spec.range
+                if values.size and (values.min() < lo or values.max() > hi):
+                    first_error.setdefault(f"part {part.label}: an answer is outside its declared range "
+                                           f"[{lo:g}, {hi:g}]", seed)
         for name, ok in (q.checks or {}).items():
             if not ok:
                 first_error.setdefault(f"the solver's check '{name}' fails", seed)

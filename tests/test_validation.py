@@ -40,6 +40,9 @@ def test_defects_are_reported(tmp_path):
         .replace("R: {real: [0.5, 3.0], step: 0.1}", "R: {value: 2.0}")
         .replace("k: {real: [0.05, 0.2], step: 0.01}", "k: {value: 0.1}")
         .replace("tau_load: {real: [0.05, 0.4], step: 0.05}", "tau_load: {choice: [0.1, 0.2]}"))
+    # an answer outside its declared range
+    (t / "harmonic-drive-chain.yaml").write_text(
+        (t / "harmonic-drive-chain.yaml").read_text().replace("    answer: eta_hd\n", "    answer: eta_hd\n    range: [60, 1000]\n"))
     # a schema error
     (t / "broken.yaml").write_text("id: broken\n")
     report = validate_bank(Bank(root), samples=60)
@@ -48,6 +51,7 @@ def test_defects_are_reported(tmp_path):
     assert any("positive link inertia" in p and "first at seed" in p for p in by_id["optimal-reduction-ratio"].problems)
     assert any("distinct variants" in p for p in by_id["dc-motor-steady-state"].problems)
     assert by_id["absolute-encoder-reduction"].ok
+    assert any("outside its declared range [60, 1000]" in p for p in by_id["harmonic-drive-chain"].problems)
     assert any("broken.yaml" in e for e in report.errors)
     result = runner.invoke(app, ["validate", str(root), "--samples", "30"])
     assert result.exit_code == 1 and "bank has problems" in result.stdout

@@ -156,6 +156,8 @@ class PartSpec:
     options: dict[str, Any] = field(default_factory=dict)
     mistakes: tuple[Mistake, ...] = ()
     carry: CarryForward | None = None
+    range: tuple[float, float] | None = None
+    """where every answer of this part must lie (checked by ``rob1 validate``)"""
 
 
 @dataclass(frozen=True)
@@ -342,7 +344,7 @@ def _part(doc: Located, key: str, raw: Any, kinds: set[str]) -> PartSpec:
     option_names = set(KIND_OPTIONS.get(kind, {}))
     required = REQUIRED_OPTIONS.get(kind, set())
     _keys(doc, where, raw, {"prompt", "answer", "kind", "points"} | required,
-          {"unit", "mistakes", "carry_forward"} | option_names)
+          {"unit", "mistakes", "carry_forward", "range"} | option_names)
     prompt = _get(doc, f"{where}.prompt", raw["prompt"], str, "text")
     answer = _get(doc, f"{where}.answer", raw["answer"], str, "the name of a solver output")
     points = _get(doc, f"{where}.points", raw["points"], (int, float), "a number of points")
@@ -371,7 +373,19 @@ def _part(doc: Located, key: str, raw: Any, kinds: set[str]) -> PartSpec:
         if isinstance(credit, bool) or not isinstance(credit, (int, float)) or not 0 < credit <= 1:
             raise doc.error(f"{cw}.credit", f"expected a share of the points in (0, 1], got {credit!r}")
         carry = CarryForward(str(_get(doc, f"{cw}.from", c["from"], str, "the key of an earlier part")), float(credit))
-    return PartSpec(key, prompt, answer, kind, points, unit, options, tuple(mistakes), carry)
+    bounds = None
+    if "range" in raw:
+        rw = f"{where}.range"
+        r = raw["range"]
+        if kind not in ("number", "integer", "vector", "matrix", "set"):
+            raise doc.error(rw, f"a range applies to numeric answers, not to {kind}")
+        try:
+            bounds = (_constant(r[0]), _constant(r[1])) if isinstance(r, list) and len(r) == 2 else None
+        except ValueError as exc:
+            raise doc.error(rw, str(exc)) from None
+        if bounds is None or not bounds[0] <= bounds[1]:
+            raise doc.error(rw, f"expected [low, high] with low <= high, got {r!r}")
+    return PartSpec(key, prompt, answer, kind, points, unit, options, tuple(mistakes), carry, bounds)
 
 
 def parse_template(text: str, path: str | Path | None = None, kinds: set[str] | None = None) -> Template:

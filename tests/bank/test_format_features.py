@@ -72,9 +72,9 @@ def test_predicted_mistakes_give_their_feedback():
     assert not verdict.correct and mistake is None
 
 
-def test_at_least_fifteen_parts_of_the_bank_predict_mistakes():
+def test_at_least_fifteen_templates_of_the_bank_predict_mistakes():
     with_mistakes = [t.id for t in BANK.templates.values() if any(p.mistakes for p in t.parts)]
-    assert len(with_mistakes) >= 8
+    assert len(with_mistakes) >= 15  # issue 6
     for t in BANK.templates.values():
         for seed in range(20):
             q = template_variant(t, seed)

@@ -67,7 +67,7 @@ def test_every_template_gives_varied_finite_variants(template_id):
         q = template_variant(t, seed)
         for p in q.parts:
             assert finite_answer(p.expected), (p.key, p.expected)
-        seen.add(tuple(sorted(q.params.items())))
+        seen.add(repr(sorted(q.params.items())))
         assert "{{" not in q.statement and "{%" not in q.statement
     assert len(seen) > 20
 
