@@ -422,8 +422,18 @@ def _quiz(topic, template, difficulty, count, seed, bank_path, json_):
             print(line.rstrip("\n"), file=stream)  # echo piped answers, so the transcript reads well
         return line.rstrip("\n")
 
+    show = None
+    if interactive and not json_ and sys.stdout.isatty():
+        from rich.console import Console
+        from rich.panel import Panel
+
+        console = Console()
+
+        def show(title: str, text: str) -> None:
+            console.print(Panel(text, title=title, title_align="left", expand=False))
+
     say(f"Practice session, seed {seed} (repeat it with --seed {seed}).")
-    session = PracticeSession(questions, ask, say)
+    session = PracticeSession(questions, ask, say, show)
     outcomes = session.run()
     totals = session.by_topic()
     if json_:

@@ -71,10 +71,25 @@ def choose_questions(bank: Bank, *, topic: str | None = None, template: str | No
     return chosen
 
 
+def _pointer(text: str, variables) -> str:
+    """The student's text with a caret under the column the parser stopped at."""
+    from grader.answers import AnswerError, parse
+
+    try:
+        parse(text, variables)
+    except AnswerError as exc:
+        return exc.pointer()
+    return ""
+
+
 class PracticeSession:
-    def __init__(self, questions: Sequence[Question], ask: Callable[[str], str | None], say: Callable[[str], None]):
+    def __init__(self, questions: Sequence[Question], ask: Callable[[str], str | None], say: Callable[[str], None],
+                 show: Callable[[str, str], None] | None = None):
+        """``show(title, text)`` displays a statement (a terminal may draw a panel);
+        by default it is said like everything else."""
         self.questions = list(questions)
         self.ask, self.say = ask, say
+        self.show = show or (lambda title, text: (say(title), say(""), say(text)))
         self.outcomes: list[QuestionOutcome] = []
         self.stopped = False
 
@@ -90,9 +105,8 @@ class PracticeSession:
     def question(self, number: int, q: Question) -> None:
         t = q.template
         self.say("")
-        self.say(f"Question {number} of {len(self.questions)}: {t.title}  [{t.id}, {t.topic}, section {t.section}]")
-        self.say("")
-        self.say(markdown_to_text(q.statement))
+        self.show(f"Question {number} of {len(self.questions)}: {t.title}  [{t.id}, {t.topic}, section {t.section}]",
+                  markdown_to_text(q.statement))
         outcome = QuestionOutcome(t.id, t.topic, t.title)
         self.outcomes.append(outcome)
         revealed = False
@@ -139,9 +153,7 @@ class PracticeSession:
             verdict, _ = grade_part(part, text)
             if not verdict.readable:
                 self.say(f"Could not read that: {verdict.message}")
-                from grader.answers import AnswerError  # the caret under the column, when there is one
-
-                pointer = AnswerError(verdict.message, None, text).pointer()
+                pointer = _pointer(text, (part.options or {}).get("variables", ()))
                 if pointer:
                     self.say(pointer)
                 self.say("Try again (help shows how to write this answer).")

@@ -41,6 +41,7 @@ def test_commands_and_a_parse_error_that_asks_again():
     assert s.outcomes[0].earned == parts[0].points
     assert "Write a number or an exact form" in text
     assert "Could not read that" in text and "Try again" in text
+    assert "((\n  ^" in text  # the caret under the column
     assert "Hint: " in text and "Skipped. The answer is" in text and "Expected: " in text
 
 
