@@ -118,6 +118,13 @@ class Comparison:
     """a point where they differ"""
 
 
+def _rms(x: np.ndarray) -> np.ndarray:
+    """Root mean square over the sample axis, without overflow (values near 1e200 square to inf)."""
+    m = np.max(np.abs(x), axis=-1, keepdims=True)
+    m = np.where((m > 0) & np.isfinite(m), m, 1.0)
+    return m * np.sqrt(np.mean((x / m) ** 2, axis=-1, keepdims=True))
+
+
 def _seed(expected, names) -> int:
     return int.from_bytes(hashlib.sha256(repr((str(expected), tuple(names))).encode()).digest()[:8], "big")
 
@@ -181,8 +188,9 @@ def _compare(node, expected, domains, rtol, atol, points, mode, max_seconds) -> 
         return Comparison(False, 0, student_undefined)
     # symmetric in the two sides: the scale of a point is the larger of |a| and |b|,
     # floored at 1% of the RMS value so that zero crossings do not demand exactness
-    scale = np.maximum(np.sqrt(np.mean(b**2, axis=-1, keepdims=True)), np.sqrt(np.mean(a**2, axis=-1, keepdims=True)))
+    scale = np.maximum(_rms(a), _rms(b))
     tol = atol + rtol * np.maximum(np.maximum(np.abs(a), np.abs(b)), 1e-2 * scale)
+    tol = np.where(np.isfinite(tol), tol, 0.0)  # an infinite tolerance would accept anything
     factor = None
     if mode == "factor":
         big = np.abs(b) > 1e-3 * scale

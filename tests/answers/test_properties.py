@@ -138,6 +138,14 @@ def test_up_to_sign_and_factor():
     assert "wrong sign" in msg
 
 
+def test_huge_values_do_not_make_the_tolerance_infinite():
+    # regression (found by hypothesis): the RMS of values near 1e170 overflowed to inf
+    v = {"variables": {"q1": (-2, 2), "q2": (-2, 2)}}
+    assert not grade_answer("expression", "q1", "exp(21^q2)", **v).correct
+    assert not grade_answer("expression", "exp(21^q2)", "q1", **v).correct
+    assert grade_answer("expression", "exp(21^q2)", "exp(21^q2)", **v).correct
+
+
 def test_constant_expressions_and_exact_values():
     assert grade_answer("expression", "sqrt(2)/2", "1/sqrt(2)", variables=[]).correct
     assert grade_answer("number", math.sqrt(2) / 2, "sin(pi/4)").correct
