@@ -422,18 +422,9 @@ def _quiz(topic, template, difficulty, count, seed, bank_path, json_):
             print(line.rstrip("\n"), file=stream)  # echo piped answers, so the transcript reads well
         return line.rstrip("\n")
 
-    show = None
-    if interactive and not json_ and sys.stdout.isatty():
-        from rich.console import Console
-        from rich.panel import Panel
-
-        console = Console()
-
-        def show(title: str, text: str) -> None:
-            console.print(Panel(text, title=title, title_align="left", expand=False))
-
+    panel = _rich_panel() if interactive and not json_ and sys.stdout.isatty() else None
     say(f"Practice session, seed {seed} (repeat it with --seed {seed}).")
-    session = PracticeSession(questions, ask, say, show)
+    session = PracticeSession(questions, ask, say, panel)
     outcomes = session.run()
     totals = session.by_topic()
     if json_:
@@ -445,6 +436,15 @@ def _quiz(topic, template, difficulty, count, seed, bank_path, json_):
     table(["topic", "score", "points", "percent"],
           [(k, f"{e:g}", f"{p:g}", f"{100 * e / p:.0f}%" if p else "-") for k, (e, p) in totals.items()],
           title="Summary")
+
+
+def _rich_panel():
+    """Statements in a panel, for a practice session on a terminal."""
+    from rich.console import Console
+    from rich.panel import Panel
+
+    console = Console()
+    return lambda title, text: console.print(Panel(text, title=title, title_align="left", expand=False))
 
 
 # -- show ----------------------------------------------------------------------------

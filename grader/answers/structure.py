@@ -7,7 +7,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from .errors import AnswerError
-from .nodes import BinOp, Call, Degrees, ListNode, Name, Neg, Node, Num, SetNode
+from .nodes import Call, Degrees, ListNode, Name, Neg, Node, Num, SetNode
 
 __all__ = ["Shape", "shape_of"]
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-from .nodes import BinOp, Call, Degrees, ListNode, Name, Neg, Node, Num, SetNode
+from .nodes import Call, Degrees, ListNode, Name, Neg, Node, Num, SetNode
 
 __all__ = ["to_sympy"]
 

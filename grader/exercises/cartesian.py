@@ -360,7 +360,7 @@ def euler_orientation(p):
         Step(rf"Normalised law at $t_1 = {n(t1)}\ \mathrm{{s}}$, $\tau_1 = {n(frac)}$",
              r"\sigma = 6\tau^5 - 15\tau^4 + 10\tau^3,\quad \dot\sigma = \frac{30}{T}\tau^2(1-\tau)^2",
              rf"\quad\Rightarrow\quad \sigma = {n(sig)},\quad \dot\sigma = {n(sd)}\ \mathrm{{s^{{-1}}}}"),
-        Step("Angles", rf"\phi(t_1) = \phi_A + (\phi_B - \phi_A)\,\sigma",
+        Step("Angles", r"\phi(t_1) = \phi_A + (\phi_B - \phi_A)\,\sigma",
              rf"= {vec(_clean(phi1 / DEG))}^\circ"),
         Step("Angle rates", r"\dot\phi = (\phi_B - \phi_A)\,\dot\sigma", rf"= {vec(rates)}\ \mathrm{{rad/s}}"),
         Step("Angular velocity (base frame)", r"\omega = T(\phi)\,\dot\phi",

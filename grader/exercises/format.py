@@ -86,3 +86,32 @@ def latex_expr(expr) -> str:
     import sympy as sp
 
     return sp.latex(expr)
+
+
+def clean(a):
+    """A numeric array rounded to 12 decimals, without -0.0 (``cos(pi/2)`` prints 0)."""
+    import numpy as np
+
+    return np.round(np.asarray(a, dtype=float), 12) + 0.0
+
+
+def tex_vector(v, sig: int = 4) -> str:
+    """A numeric vector as a LaTeX column, rounding residues away (see :func:`clean`)."""
+    return latex_vector(clean(v), sig)
+
+
+def tex_matrix(M, sig: int = 4) -> str:
+    """A numeric matrix as a LaTeX ``bmatrix``, rounding residues away (see :func:`clean`)."""
+    return latex_matrix(clean(M), sig)
+
+
+def positive_lengths(p, *names) -> list[float]:
+    """The parameters ``names`` as floats, all positive (link lengths) or a ValueError.
+
+    >>> positive_lengths({"l1": 0.5, "l2": 0.3}, "l1", "l2")
+    [0.5, 0.3]
+    """
+    out = [float(p[k]) for k in names]
+    if any(not x > 0 for x in out):
+        raise ValueError(f"Expected positive link lengths {names}, got {out}")
+    return out

@@ -20,8 +20,8 @@ from grader.robotics import ik
 from grader.robotics import trig_equations as te
 
 from .base import Solution, Step, solver
-from .format import latex_matrix, latex_vector
 from .format import latex_number as n
+from .format import positive_lengths as _lengths, tex_matrix as _mat, tex_vector as _vec
 
 
 def _tidy(steps) -> list[Step]:
@@ -41,21 +41,6 @@ def jacobian_2r(q, l1: float, l2: float) -> np.ndarray:
     q1, q12 = q[0], q[0] + q[1]
     return np.array([[-l1 * math.sin(q1) - l2 * math.sin(q12), -l2 * math.sin(q12)],
                      [l1 * math.cos(q1) + l2 * math.cos(q12), l2 * math.cos(q12)]])
-
-
-def _vec(v, sig: int = 4) -> str:
-    return latex_vector(np.round(np.asarray(v, dtype=float), 12) + 0.0, sig)
-
-
-def _mat(M, sig: int = 4) -> str:
-    return latex_matrix(np.round(np.asarray(M, dtype=float), 12) + 0.0, sig)
-
-
-def _lengths(p, *names) -> list[float]:
-    out = [float(p[k]) for k in names]
-    if any(x <= 0 for x in out):
-        raise ValueError(f"Expected positive link lengths {names}, got {out}")
-    return out
 
 
 def _sq(x: float) -> str:

@@ -31,8 +31,8 @@ from grader.robotics import jacobians as jac
 from grader.robotics import mobility as mob
 
 from .base import Solution, Step, solver
-from .format import latex_matrix, latex_vector
 from .format import latex_number as n
+from .format import clean as _clean, tex_matrix as _mat, tex_vector as _vec
 from .kinematics import (
     _symbolic_family,
     at,
@@ -57,18 +57,6 @@ __all__ = [
 TWO_PI = 2.0 * math.pi
 GEOMETRIC = (r"J_i = \begin{bmatrix} z_{i-1} \times (p_E - p_{i-1}) \\ z_{i-1} \end{bmatrix}\ \text{(revolute)},\quad "
              r"J_i = \begin{bmatrix} z_{i-1} \\ 0 \end{bmatrix}\ \text{(prismatic)}")
-
-
-def _clean(a) -> np.ndarray:
-    return np.round(np.asarray(a, dtype=float), 12) + 0.0
-
-
-def _mat(M) -> str:
-    return latex_matrix(_clean(M))
-
-
-def _vec(v) -> str:
-    return latex_vector(_clean(v))
 
 
 def _basis(B) -> list[list[float]]:

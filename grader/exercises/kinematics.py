@@ -31,8 +31,9 @@ from grader.robotics import dh, robots
 from grader.robotics.jacobians import shorthand_latex
 
 from .base import Solution, Step, solver
-from .format import latex_matrix, latex_vector, plain_number
+from .format import plain_number
 from .format import latex_number as n
+from .format import clean as _clean, tex_matrix as _mat, tex_vector as _vec
 
 __all__ = [
     "FAMILIES",
@@ -202,22 +203,10 @@ def dh_markdown(table: dh.DHTable) -> str:
     return "\n".join(lines)
 
 
-def _clean(a) -> np.ndarray:
-    return np.round(np.asarray(a, dtype=float), 12) + 0.0
-
-
 def clean_answers(answers: dict) -> dict:
     """Numeric arrays rounded to 12 decimals (no -0.0 and no 1e-17 residues of
     cos(pi/2) in the keys); everything else unchanged."""
     return {k: (_clean(v) if isinstance(v, np.ndarray) else v) for k, v in answers.items()}
-
-
-def _mat(M, sig: int = 4) -> str:
-    return latex_matrix(_clean(M), sig)
-
-
-def _vec(v, sig: int = 4) -> str:
-    return latex_vector(_clean(v), sig)
 
 
 def _q_tex(q, joint_types: str) -> str:

@@ -18,8 +18,9 @@ from grader.robotics import angular_rates as ar
 from grader.robotics import rotations as rt
 
 from .base import Solution, Step, solver
-from .format import latex_expr, latex_matrix, latex_vector
+from .format import latex_expr, latex_matrix
 from .format import latex_number as n
+from .format import tex_vector as _vec
 
 PHI = sp.symbols("phi1 phi2 phi3", real=True)
 """Symbols of the Euler angles in symbolic answers (declared as phi1, phi2, phi3)."""
@@ -43,10 +44,6 @@ def _shown(M, decimals: int = 4) -> str:
     A = np.round(np.asarray(M, dtype=float), decimals) + 0.0
     rows = [" & ".join(str(int(x)) if x.is_integer() else f"{x:.{decimals}f}" for x in row) for row in A.tolist()]
     return r"\begin{bmatrix} " + r" \\ ".join(rows) + r" \end{bmatrix}"
-
-
-def _vec(v) -> str:
-    return latex_vector(np.round(np.asarray(v, dtype=float), 12) + 0.0)
 
 
 def _angles(v) -> str:

@@ -20,8 +20,8 @@ from grader.robotics import ik
 from grader.robotics import statics as st
 
 from .base import Solution, Step, solver
-from .format import latex_matrix, latex_vector
 from .format import latex_number as n
+from .format import positive_lengths as _lengths, tex_matrix as _mat, tex_vector as _vec
 from .ik import jacobian_2r
 
 G = 9.81
@@ -32,21 +32,6 @@ def _tidy(steps) -> list[Step]:
     """Steps whose result is not a continuation ``= ...`` of the formula get a gap before it."""
     return [Step(s.title, s.formula, s.result if not s.formula or s.result.lstrip().startswith("=")
                  else r"\quad " + s.result, s.note) for s in steps]
-
-
-def _vec(v, sig: int = 4) -> str:
-    return latex_vector(np.round(np.asarray(v, dtype=float), 12) + 0.0, sig)
-
-
-def _mat(M, sig: int = 4) -> str:
-    return latex_matrix(np.round(np.asarray(M, dtype=float), 12) + 0.0, sig)
-
-
-def _lengths(p, *names) -> list[float]:
-    out = [float(p[k]) for k in names]
-    if any(x <= 0 for x in out):
-        raise ValueError(f"Expected positive link lengths {names}, got {out}")
-    return out
 
 
 def jacobian_3r(q, l1: float, l2: float, l3: float) -> np.ndarray:
