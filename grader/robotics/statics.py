@@ -25,7 +25,7 @@ from typing import Any
 import numpy as np
 import sympy
 
-from .ik import _as_matrix, _as_sym_matrix, _as_vector, _is_symbolic
+from ._inputs import _as_matrix, _as_sym_matrix, _as_vector, _is_symbolic
 
 __all__ = [
     "Ellipsoid",
