@@ -161,7 +161,7 @@ def _compare(node, expected, domains, rtol, atol, points, mode, max_seconds) -> 
     lo = np.array([domains[n][0] for n in names])
     hi = np.array([domains[n][1] for n in names])
     got_a, got_b, envs = [], [], []
-    student_undefined = False
+    defined_b = undefined_a = 0
     total = 0
     for _ in range(6):
         k = 2 * points
@@ -172,7 +172,8 @@ def _compare(node, expected, domains, rtol, atol, points, mode, max_seconds) -> 
         a = np.broadcast_to(np.asarray(a, dtype=float), b.shape)
         ok_b = np.isfinite(b).reshape(-1, k).all(axis=0)
         ok_a = np.isfinite(a).reshape(-1, k).all(axis=0)
-        student_undefined |= bool(np.any(ok_b & ~ok_a))
+        defined_b += int(ok_b.sum())
+        undefined_a += int((ok_b & ~ok_a).sum())
         keep = ok_a & ok_b
         got_a.append(a[..., keep])
         got_b.append(b[..., keep])
@@ -180,6 +181,9 @@ def _compare(node, expected, domains, rtol, atol, points, mode, max_seconds) -> 
         total += int(keep.sum())
         if total >= points or not names:
             break
+    # the student's side undefined at more than 1 in 10 of the points where the expected
+    # side is defined (log(q1) for log(q1^2)/2) is another function, not a rounding issue
+    student_undefined = defined_b > 0 and undefined_a > 0.1 * defined_b
     a = np.concatenate(got_a, axis=-1)[..., :points]
     b = np.concatenate(got_b, axis=-1)[..., :points]
     xs = np.concatenate(envs, axis=-1)[:, :points]
@@ -192,8 +196,9 @@ def _compare(node, expected, domains, rtol, atol, points, mode, max_seconds) -> 
     tol = atol + rtol * np.maximum(np.maximum(np.abs(a), np.abs(b)), 1e-2 * scale)
     tol = np.where(np.isfinite(tol), tol, 0.0)  # an infinite tolerance would accept anything
     factor = None
+    scale_b = _rms(b)  # ratios are taken where the expected side is not near zero
     if mode == "factor":
-        big = np.abs(b) > 1e-3 * scale
+        big = np.abs(b) > 1e-3 * scale_b
         ratios = a[big] / b[big]
         if ratios.size and np.all(np.isfinite(ratios)):
             factor = float(np.median(ratios))
@@ -213,7 +218,7 @@ def _compare(node, expected, domains, rtol, atol, points, mode, max_seconds) -> 
     if bad.size and names:
         witness = {nm: float(xs[i, bad[0]]) for i, nm in enumerate(names)}
     if mode != "factor":
-        big = np.abs(b) > 1e-3 * scale
+        big = np.abs(b) > 1e-3 * scale_b
         ratios = a[big] / b[big] if big.any() else np.array([])
         if ratios.size and np.all(np.isfinite(ratios)) and np.ptp(ratios) <= 1e-6 * max(1.0, abs(np.median(ratios))):
             factor = float(np.median(ratios))
@@ -238,7 +243,10 @@ def exact_difference_is_zero(node: Node, expected, seconds: float = 2.0) -> bool
         import sympy as sp
 
         try:
-            q.put(bool(sp.simplify(to_sympy(node) - expected) == 0))
+            by_name = {s.name: s for s in expected.free_symbols}  # the expected answer's own symbols
+            student = to_sympy(node)
+            student = student.xreplace({s: by_name[s.name] for s in student.free_symbols if s.name in by_name})
+            q.put(bool(sp.simplify(student - expected) == 0))
         except Exception:  # noqa: BLE001 -- any failure means "no answer"
             q.put(None)
 

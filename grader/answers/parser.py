@@ -239,6 +239,8 @@ class _Parser:
         self.leave()
         if len(rows) == 1 and not (";" in seps):
             return self.make(ListNode, tuple(rows[0]), column=opening.column)
+        # [[1 2]; [3 4]]: rows written as bracketed lists are those rows
+        rows = [list(r[0].items) if len(r) == 1 and isinstance(r[0], ListNode) else r for r in rows]
         return self.make(ListNode, tuple(self.make(ListNode, tuple(r), column=opening.column) for r in rows),
                          column=opening.column)
 

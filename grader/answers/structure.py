@@ -68,7 +68,8 @@ def shape_of(node: Node, text: str | None = None) -> Shape:
             lengths = {s.dims[0] for s in shapes}
             if len(lengths) > 1:
                 raise _err("The rows of your matrix have different lengths "
-                           f"({', '.join(str(s.dims[0]) for s in shapes)})", node, text)
+                           f"({', '.join(str(s.dims[0]) for s in shapes)}); inside brackets without commas a space "
+                           "separates entries (as in MATLAB): write 2*q1, or separate entries with commas", node, text)
             return Shape("matrix", (len(shapes), shapes[0].dims[0]))
         raise _err("Each entry of a vector must be a number, and each row of a matrix a list of numbers", node, text)
     left, right = shape_of(node.left, text), shape_of(node.right, text)

@@ -148,11 +148,16 @@ def grade_submission(submission: Submission, variant: Variant) -> GradedSubmissi
 
 
 def submission_files(paths: Iterable[str | Path]) -> list[Path]:
-    """The submission files among ``paths``: files as given, folders searched recursively."""
+    """The submission files among ``paths``: files as given, folders searched recursively.
+
+    Everything in a folder with a submission suffix that is not itself a folder is
+    returned, links, pipes and devices included, so that each is reported (and none
+    is passed over in silence).
+    """
     found: list[Path] = []
     for p in map(Path, paths):
         if p.is_dir():
-            found.extend(sorted(f for f in p.rglob("*") if f.is_file() and f.suffix.lower() in SUFFIXES))
+            found.extend(sorted(f for f in p.rglob("*") if f.suffix.lower() in SUFFIXES and not f.is_dir()))
         else:
             found.append(p)
     return found

@@ -41,9 +41,17 @@ class Submission:
 
 
 def _decode(raw: bytes) -> str:
-    for bom, encoding in ((codecs.BOM_UTF8, "utf-8-sig"), (codecs.BOM_UTF16_LE, "utf-16"), (codecs.BOM_UTF16_BE, "utf-16")):
+    boms = ((codecs.BOM_UTF8, "utf-8-sig"), (codecs.BOM_UTF32_LE, "utf-32"), (codecs.BOM_UTF32_BE, "utf-32"),
+            (codecs.BOM_UTF16_LE, "utf-16"), (codecs.BOM_UTF16_BE, "utf-16"))  # UTF-32 first: its BOM starts like UTF-16's
+    for bom, encoding in boms:
         if raw.startswith(bom):
-            return raw.decode(encoding)
+            try:
+                return raw.decode(encoding)
+            except UnicodeDecodeError:
+                raise SubmissionError(f"the file starts like {encoding.upper()} text but is not; save it as UTF-8") from None
+    if b"\x00" in raw:
+        raise SubmissionError("the file contains NUL bytes (binary, or UTF-16/UTF-32 without a byte-order mark); "
+                              "save it as UTF-8 text")
     try:
         return raw.decode("utf-8")
     except UnicodeDecodeError as exc:
@@ -52,10 +60,12 @@ def _decode(raw: bytes) -> str:
         ) from None
 
 
-def _raw_yaml(node: yaml.Node, depth: int = 0, seen: set[int] | None = None) -> Any:
+def _raw_yaml(node: yaml.Node, depth: int = 0, seen: set[int] | None = None, source: str = "") -> Any:
     """YAML nodes to Python with every scalar kept as its text.
 
-    Aliases are refused: the composer shares aliased nodes, so a few lines of
+    Below the answers mapping (depth 2 and more), a list or mapping is kept as the
+    exact text the student wrote (``{0, pi}`` unquoted is a YAML mapping, but it is the
+    set the student meant). Aliases are refused: the composer shares aliased nodes, so a few lines of
     ``&a``/``*a`` could otherwise expand into billions of values.
     """
     seen = set() if seen is None else seen
@@ -66,8 +76,10 @@ def _raw_yaml(node: yaml.Node, depth: int = 0, seen: set[int] | None = None) -> 
     seen.add(id(node))
     if isinstance(node, yaml.ScalarNode):
         return node.value
+    if depth >= 2 and source and isinstance(node, (yaml.SequenceNode, yaml.MappingNode)):
+        return " ".join(source[node.start_mark.index:node.end_mark.index].split())
     if isinstance(node, yaml.SequenceNode):
-        return [_raw_yaml(n, depth + 1, seen) for n in node.value]
+        return [_raw_yaml(n, depth + 1, seen, source) for n in node.value]
     if isinstance(node, yaml.MappingNode):
         out: dict[str, Any] = {}
         for k, v in node.value:
@@ -75,7 +87,7 @@ def _raw_yaml(node: yaml.Node, depth: int = 0, seen: set[int] | None = None) -> 
                 raise SubmissionError(f"line {k.start_mark.line + 1}: a key must be plain text")
             if k.value in out:
                 raise SubmissionError(f"line {k.start_mark.line + 1}: the key '{k.value}' appears twice; keep one")
-            out[k.value] = _raw_yaml(v, depth + 1, seen)
+            out[k.value] = _raw_yaml(v, depth + 1, seen, source)
         return out
     raise SubmissionError("the file holds YAML this tool does not read (aliases or tags)")
 
@@ -92,9 +104,14 @@ def _load_yaml(text: str) -> Any:
         where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark else ""
         problem = getattr(exc, "problem", None) or "it cannot be read"
         raise SubmissionError(f"not valid YAML ({where}{problem})") from None
+    except RecursionError:
+        raise SubmissionError("the file is nested too deeply") from None
     if node is None:
         raise SubmissionError("the file is empty")
-    return _raw_yaml(node)
+    try:
+        return _raw_yaml(node, source=text)
+    except RecursionError:
+        raise SubmissionError("the file is nested too deeply") from None
 
 
 def _load_json(text: str) -> Any:
@@ -143,6 +160,8 @@ def parse_submission(text: str, fmt: str, path: Path | None = None) -> Submissio
     for required in ("student", "exam", "answers"):
         if required not in data:
             raise SubmissionError(f"the field '{required}' is missing")
+    if not isinstance(data["student"], str) or not isinstance(data["exam"], str):
+        raise SubmissionError("the fields 'student' and 'exam' must each be one piece of text")
     student = _text(data["student"], "student").strip()
     exam = _text(data["exam"], "exam").strip()
     if not student:
@@ -163,7 +182,15 @@ def parse_submission(text: str, fmt: str, path: Path | None = None) -> Submissio
         raise SubmissionError("'answers' must map part keys (like 1.a) to answers")
     if len(raw_answers) > MAX_ANSWERS:
         raise SubmissionError(f"'answers' has {len(raw_answers)} entries; at most {MAX_ANSWERS} are read")
-    answers = {str(k).strip(): _text(v, f"the answer to {k}") for k, v in raw_answers.items()}
+    answers: dict[str, str] = {}
+    try:
+        for k, v in raw_answers.items():
+            key = str(k).strip()
+            if key in answers:
+                raise SubmissionError(f"the part key '{key}' appears twice (once with extra spaces); keep one")
+            answers[key] = _text(v, f"the answer to {key}")
+    except RecursionError:
+        raise SubmissionError("an answer is nested too deeply") from None
     return Submission(student, exam, answers, variant, path, tuple(notes))
 
 
@@ -175,10 +202,15 @@ def load_submission(path: str | Path) -> Submission:
     if fmt is None:
         raise SubmissionError("submissions are .yaml, .yml or .json files")
     try:
-        size = path.stat().st_size
-        if size > MAX_SUBMISSION_BYTES:
-            raise SubmissionError(f"the file is {size:,} bytes; submissions are at most {MAX_SUBMISSION_BYTES:,}")
-        raw = path.read_bytes()
+        if not path.exists() and not path.is_symlink():
+            raise SubmissionError("the file does not exist")
+        if not path.is_file():  # a pipe, a device, a dangling link: never opened (a pipe would block)
+            what = "a broken link" if path.is_symlink() and not path.exists() else "not a regular file"
+            raise SubmissionError(f"the path is {what}; submissions are plain files")
+        with path.open("rb") as f:
+            raw = f.read(MAX_SUBMISSION_BYTES + 1)  # never more than the limit, whatever stat says
+        if len(raw) > MAX_SUBMISSION_BYTES:
+            raise SubmissionError(f"the file is larger than {MAX_SUBMISSION_BYTES:,} bytes, the limit for a submission")
     except OSError as exc:
-        raise SubmissionError(f"the file cannot be read ({exc.strerror})") from None
+        raise SubmissionError(f"the file cannot be read ({exc.strerror or exc})") from None
     return parse_submission(_decode(raw), fmt, path)

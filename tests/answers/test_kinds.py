@@ -209,3 +209,51 @@ class TestSymbolicMatrix:
         q = sp.Symbol("q1")
         v = grade_answer("symbolic_matrix", sp.Matrix([[q, 1], [0, q]]), "[q1 1 0; 0 q1 0]", variables=["q1"])
         assert not v.correct and "2x3" in v.message
+
+
+class TestReviewFindings:
+    """Defects found by review, kept as regressions."""
+
+    def test_symbolic_matrix_undefined_everywhere_is_a_verdict_not_a_crash(self):
+        import sympy as sp
+
+        q1 = sp.Symbol("q1")
+        v = grade_answer("symbolic_matrix", sp.Matrix([[q1, 0], [0, 1]]), "[log(-1-q1^2) 0; 0 1]", variables=["q1"])
+        assert not v.correct and "undefined" in v.message
+
+    def test_subspace_does_not_depend_on_vector_sizes(self):
+        assert not grade_answer("subspace", [[1, 0, 0]], "[0, 10000, 0]").correct
+        assert not grade_answer("subspace", [[1, 0, 0]], "[0, 0.001, 0]").correct
+        assert grade_answer("subspace", [[1, 0, 0]], "[0.001, 0, 0]").correct
+        assert grade_answer("subspace", [[1, 0, 0], [0, 1, 0]], "{[1000, 0, 0], [0, 0.5, 0]}").correct
+
+    def test_matlab_rows_written_as_brackets(self):
+        for text in ["[[1 2]; [3 4]]", "[[1, 2]; [3, 4]]"]:
+            assert grade_answer("matrix", [[1, 2], [3, 4]], text).correct, text
+
+    def test_large_constant_factor(self):
+        import sympy as sp
+
+        q1 = sp.Symbol("q1")
+        assert grade_answer("expression", sp.sin(q1), "2000*sin(q1)", variables=["q1"], up_to_factor=True).correct
+
+    def test_undefined_where_the_expected_answer_is_defined(self):
+        import sympy as sp
+
+        q1 = sp.Symbol("q1")
+        assert not grade_answer("expression", sp.log(q1**2) / 2, "log(q1)", variables=["q1"]).correct
+        assert not grade_answer("expression", sp.Abs(q1), "sqrt(q1)^2", variables=["q1"]).correct
+
+    def test_exact_fallback_matches_symbols_by_name(self):
+        import sympy as sp
+
+        q1 = sp.Symbol("q1")  # no assumptions, unlike the symbols of a student's answer
+        assert grade_answer("expression", sp.sqrt(q1 - sp.Rational(299, 100)), "sqrt(q1-2.99)", variables=["q1"]).correct
+
+    def test_sets_are_bounded(self):
+        v = grade_answer("set", [1.0], "{" + ", ".join(str(i) for i in range(500)) + "}")
+        assert not v.readable and "limit is 100" in v.message
+
+    def test_spaces_in_matlab_rows_are_explained(self):
+        v = grade_answer("matrix", [[1, 2], [3, 4]], "[1 2 3; 4 5]")
+        assert "a space separates entries" in v.message

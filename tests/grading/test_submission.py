@@ -29,9 +29,23 @@ def test_json_numbers_keep_their_digits():
     assert sub.answers == {"1.a": "0.100", "1.b": "7"}
 
 
-def test_lists_become_bracketed_text():
-    sub = parse_submission(BASE + '  "1.a": [1, 2, 3]\n', "yaml")
-    assert sub.answers["1.a"] == "[1, 2, 3]"
+def test_lists_and_sets_are_kept_as_written():
+    sub = parse_submission(BASE + '  "1.a": [1, 2,   3]\n  "1.b": {0, pi}\n  "1.c": {[0.5, 1], [1.2, -1]}\n'
+                           '  "1.d": [1 2; 3 4]\n', "yaml")
+    assert sub.answers == {"1.a": "[1, 2, 3]", "1.b": "{0, pi}", "1.c": "{[0.5, 1], [1.2, -1]}", "1.d": "[1 2; 3 4]"}
+
+
+def test_keys_differing_only_by_spaces_are_refused():
+    with pytest.raises(SubmissionError, match="appears twice"):
+        parse_submission('{"student": "s", "exam": "e", "answers": {"1.b": "1", "1.b ": "2"}}', "json")
+
+
+def test_deep_nesting_inside_an_answer():
+    with pytest.raises(SubmissionError, match="nested too deeply"):
+        parse_submission(BASE + '  "1.a": ' + "[" * 1000 + "]" * 1000 + "\n", "yaml")
+    deep = '{"student": "s", "exam": "e", "answers": {"1.a": ' + "[" * 900 + "]" * 900 + "}}"
+    with pytest.raises(SubmissionError, match="nested too deeply"):
+        parse_submission(deep, "json")
 
 
 def test_unknown_fields_are_noted_not_fatal():
@@ -46,7 +60,8 @@ def test_unknown_fields_are_noted_not_fatal():
     ("student: s\nexam: e\nanswers: [1, 2]\n", "yaml", "must map part keys"),
     ("student: s\nexam: e\nvariant: abc\nanswers: {}\n", "yaml", "variant must be the number"),
     ("student: s\nexam: e\nanswers: {a: 1, a: 2}\n", "yaml", "appears twice"),
-    ("student: s\nexam: e\nanswers: {a: {b: 1}}\n", "yaml", "not a mapping"),
+    ('{"student": "s", "exam": "e", "answers": {"a": {"b": 1}}}', "json", "not a mapping"),
+    ("student: [a, b]\nexam: e\nanswers: {}\n", "yaml", "one piece of text"),
     ("student: [s\n", "yaml", "not valid YAML (line"),
     ("student: s\nexam: e\nanswers: {a: &x [1], b: *x}\n", "yaml", "aliases"),
     ("a: &a [x, x, x, x, x, x, x, x, x]\nb: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a]\n"
@@ -81,10 +96,18 @@ def test_files(tmp_path):
 
     huge = tmp_path / "huge.json"
     huge.write_text(" " * 300_000)
-    with pytest.raises(SubmissionError, match="at most 256,000"):
+    with pytest.raises(SubmissionError, match="larger than 256,000 bytes"):
         load_submission(huge)
 
     with pytest.raises(SubmissionError, match=".yaml, .yml or .json"):
         load_submission(tmp_path / "notes.txt")
-    with pytest.raises(SubmissionError, match="cannot be read"):
+    with pytest.raises(SubmissionError, match="does not exist"):
         load_submission(tmp_path / "missing.yaml")
+    import os
+
+    os.mkfifo(tmp_path / "pipe.yaml")  # would block a reader forever
+    with pytest.raises(SubmissionError, match="not a regular file"):
+        load_submission(tmp_path / "pipe.yaml")
+    (tmp_path / "dangling.json").symlink_to(tmp_path / "nowhere.json")
+    with pytest.raises(SubmissionError, match="broken link"):
+        load_submission(tmp_path / "dangling.json")

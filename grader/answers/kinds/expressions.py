@@ -63,6 +63,10 @@ def grade_expression(expected, text: object, *, variables=None, rtol: float = 1e
                            "defined: check divisions, square roots and logarithms.", expr.reading)
         return Verdict(False, 0.0, "Your expression could not be checked at enough points of the domain; "
                        "write it another way.", expr.reading)
+    if cmp.equal and cmp.student_undefined:
+        return Verdict(False, 0.0, "Your expression is undefined at points where the expected one is defined "
+                       "(a square root or a logarithm of a negative number, or a division by zero): it is not the "
+                       "same function on the whole domain.", expr.reading)
     if cmp.equal:
         return Verdict(True, 1.0, "Correct.", expr.reading)
     hint = ""
@@ -112,10 +116,10 @@ def grade_symbolic_matrix(expected, text: object, *, variables=None, rtol: float
         cmp = compare(expr.node, target, domains, rtol=rtol, atol=atol, points=points, max_seconds=limits.max_seconds)
     except AnswerError as exc:
         return unreadable(exc)
-    ok = np.asarray(cmp.equal, dtype=bool).reshape(rows, cols)
     if cmp.valid_points < max(3, points // 2):
         return Verdict(False, 0.0, "Your matrix is undefined at most points of the domain: check divisions and "
                        "square roots.", expr.reading)
+    ok = np.asarray(cmp.equal, dtype=bool).reshape(rows, cols)
     if ok.all():
         return Verdict(True, 1.0, "Correct.", expr.reading)
     wrong = [f"({i + 1}, {j + 1})" for i, j in zip(*np.nonzero(~ok))]

@@ -13,9 +13,16 @@ from .common import DEFAULT_RTOL, read_collection, unreadable
 __all__ = ["grade_set", "grade_subspace", "grade_vector_set"]
 
 
+MAX_ITEMS = 100
+"""Elements a set answer may have (matching is quadratic in their number)."""
+
+
 def _items(text: object, limits: Limits, *, vectors: bool) -> tuple[list[np.ndarray], str]:
     """The values of a collection answer: ``{a, b}``, ``[a, b]``, ``a, b`` (or one value)."""
     expr = read_collection(text, (), limits)
+    n_items = len(getattr(expr.node, "items", ()))
+    if n_items > MAX_ITEMS:
+        raise AnswerError(f"Your answer lists {n_items} elements; the limit is {MAX_ITEMS}")
     if expr.names:
         raise AnswerError(f"Your answer should contain only numbers, but it uses {', '.join(sorted(expr.names))}")
     try:
@@ -134,7 +141,12 @@ def _rank(a: np.ndarray, rtol: float) -> int:
 
 
 def _basis_matrix(vectors: list[np.ndarray], n: int) -> np.ndarray:
-    return np.array(vectors, dtype=float).reshape(len(vectors), n).T if vectors else np.zeros((n, 0))
+    """Columns of unit length: a span does not depend on the vectors' sizes, and ranks
+    must not either (a tiny vector is not a zero vector)."""
+    if not vectors:
+        return np.zeros((n, 0))
+    M = np.array(vectors, dtype=float).reshape(len(vectors), n).T
+    return M / np.linalg.norm(M, axis=0, keepdims=True)
 
 
 def grade_subspace(expected, text: object, *, rtol: float = 1e-3, limits: Limits = DEFAULT_LIMITS) -> Verdict:
