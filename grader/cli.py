@@ -239,6 +239,10 @@ def _generate(exam_ref, out, n_variants, roster, secret_file, date, force, forma
             students = read_roster(roster)
         except RosterError as exc:
             raise UsageError(str(exc)) from None
+    if out.exists() and not out.is_dir():
+        raise UsageError(f"--out {out} is a file; give a folder")
+    if secret_file is not None and secret_file.is_dir():
+        raise UsageError(f"--secret-file {secret_file} is a folder; give a file")
     if out.exists() and any(out.iterdir()):
         if not force:
             raise UsageError(f"{out} exists and is not empty; choose another --out or add --force")
@@ -282,6 +286,9 @@ def grade(
         help="Folder for one feedback file per student (default: next to the gradebook, <name>-feedback/).")] = None,
     jobs: Annotated[Optional[int], typer.Option("--jobs", "-j", help="Worker processes (default: the number of cores).",
                                                 min=1, max=256)] = None,
+    manifest: Annotated[Optional[Path], typer.Option(
+        help="The exam's manifest.json: students not on it are reported, not graded "
+             "(default: the manifest.json beside --secret-file, if there is one).")] = None,
     bank: BankOpt = None,
     json_: JsonOpt = False,
 ) -> None:
@@ -292,15 +299,48 @@ def grade(
 
     Example: rob1 grade sample-midterm midterm/submissions --secret-file midterm/exam.secret
     """
-    _run(_grade, exam, paths, secret_file, out, feedback, jobs, bank, json_)
+    _run(_grade, exam, paths, secret_file, out, feedback, jobs, manifest, bank, json_)
 
 
-def _grade(exam_ref, paths, secret_file, out, feedback, jobs, bank_path, json_):
+def _writable_file(path: Path, option: str) -> None:
+    """Fail early (exit 2) on an output path that cannot be written, not after grading."""
+    if path.is_dir():
+        raise UsageError(f"{option} {path} is a folder; give a file name")
+    for parent in path.parents:
+        if parent.exists():
+            if not parent.is_dir():
+                raise UsageError(f"{option} {path}: {parent} is a file, not a folder")
+            break
+
+
+def _writable_folder(path: Path, option: str) -> None:
+    if path.exists() and not path.is_dir():
+        raise UsageError(f"{option} {path} is a file; give a folder")
+    _writable_file(path / "x", option)
+
+
+def _roster_of(manifest: Path | None, secret_file: Path | None) -> set[str] | None:
+    """The students of a generated exam, from its manifest (given, or beside the secret)."""
+    import json
+
+    if manifest is None and secret_file is not None and (secret_file.parent / "manifest.json").is_file():
+        manifest = secret_file.parent / "manifest.json"
+    if manifest is None:
+        return None
+    try:
+        data = json.loads(manifest.read_text(encoding="utf-8"))
+        students = {v["student"] for v in data["variants"] if v.get("student")}
+    except (OSError, ValueError, KeyError, TypeError) as exc:
+        raise UsageError(f"cannot read the manifest {manifest}: {exc}") from None
+    return students or None  # anonymous variants: no roster to check against
+
+
+def _grade(exam_ref, paths, secret_file, out, feedback, jobs, manifest, bank_path, json_):
     import os
 
     from grader.bank import load_secret
-    from grader.grading import (feedback_markdown, grade_batch, gradebook_csv, part_columns, submission_files,
-                                summarise, write_atomic)
+    from grader.grading import (feedback_filenames, feedback_markdown, grade_batch, gradebook_csv, part_columns,
+                                submission_files, summarise, write_atomic)
     from grader.output import Progress, emit_json, table, warn
 
     bank = _bank(bank_path)
@@ -316,14 +356,18 @@ def _grade(exam_ref, paths, secret_file, out, feedback, jobs, bank_path, json_):
             secret = load_secret(secret_file)
         except ValueError as exc:
             raise UsageError(str(exc)) from None
+    feedback = feedback or out.with_name(out.stem + "-feedback")
+    _writable_file(out, "--out")
+    _writable_folder(feedback, "--feedback")
+    roster = _roster_of(manifest, secret_file)
     files = submission_files(paths)
     jobs = jobs or os.cpu_count() or 1
-    result = grade_batch(bank, exam, files, secret, jobs=jobs, progress=Progress("grading", len(files)))
+    result = grade_batch(bank, exam, files, secret, jobs=jobs, progress=Progress("grading", len(files)),
+                         roster=roster)
     write_atomic(out, gradebook_csv(result.graded, part_columns(result.graded, bank.variant(exam, 0))))
-    feedback = feedback or out.with_name(out.stem + "-feedback")
+    names = feedback_filenames([g.student for g in result.graded])
     for g in result.graded:
-        name = "".join(c if c.isalnum() or c in "._-" else "_" for c in g.student) or "student"
-        write_atomic(feedback / f"{name}.md", feedback_markdown(g, exam.title))
+        write_atomic(feedback / names[g.student], feedback_markdown(g, exam.title))
     summary = summarise(result.graded)
     if json_:
         emit_json({

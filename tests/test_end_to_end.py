@@ -172,3 +172,41 @@ def test_help_does_not_import_sympy_or_numpy():
 def test_python_m_grader_runs_the_same_app():
     out = subprocess.run([sys.executable, "-m", "grader", "--help"], capture_output=True, text=True, check=True)
     assert "generate" in out.stdout and "grade" in out.stdout
+
+
+def test_review_findings_on_the_grading_workflow(tmp_path):
+    """Defects found by fuzzing rob1 grade, kept as regressions."""
+    roster = tmp_path / "class.csv"
+    roster.write_text('student\na/b\na_b\na b\n=HYPERLINK("x")\n')
+    out, manifest = generate(tmp_path, "--roster", str(roster))
+    subs = tmp_path / "subs"
+    subs.mkdir()
+    for i, e in enumerate(manifest["variants"]):
+        write(subs / f"{i}.yaml", e["student"], e["seed"], key_answers(e))
+    (subs / "typo.json").write_text(json.dumps({"student": "A/B", "exam": "sample-midterm", "answers": {}}))
+    book = tmp_path / "g.csv"
+    code, stdout, _ = run("grade", "sample-midterm", str(subs), "--secret-file", str(out / "exam.secret"),
+                          "--out", str(book), "--json")
+    report = json.loads(stdout)
+    # every student graded, each with their own feedback file
+    assert sorted(g["student"] for g in report["graded"]) == sorted(e["student"] for e in manifest["variants"])
+    assert len(list((tmp_path / "g-feedback").glob("*.md"))) == 4
+    # a student not on the roster is reported and not graded
+    assert code == 1 and any("not on this exam's roster" in p["message"] for p in report["problems"])
+    # a spreadsheet does not run a student id as a formula
+    assert "'=HYPERLINK" in book.read_text()
+    # output paths are checked before grading (exit 2, no traceback)
+    assert run("grade", "sample-midterm", str(subs), "--out", str(tmp_path))[0] == 2
+    assert run("grade", "sample-midterm", str(subs), "--out", str(book / "x.csv"))[0] == 2
+    assert run("generate", "sample-midterm", "--variants", "1", "--out", str(book))[0] == 2
+
+
+def test_rosters_and_parameters_are_checked_like_submissions(tmp_path):
+    long_id = tmp_path / "long.csv"
+    long_id.write_text("student\n" + "x" * 300 + "\n")
+    code, _, stderr = run("generate", "sample-midterm", "--roster", str(long_id), "--out", str(tmp_path / "o"))
+    assert code == 2 and "at most 100 printable characters" in stderr
+    twice = tmp_path / "twice.csv"
+    twice.write_text("student,student\na,b\n")
+    assert run("generate", "sample-midterm", "--roster", str(twice), "--out", str(tmp_path / "o2"))[0] == 2
+    assert run("solve", "absolute-encoder-reduction", "--set", "L=inf")[0] == 2

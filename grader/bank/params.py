@@ -111,11 +111,14 @@ class ParamSpec:
 
 
 def _number(text: str, name: str, integer: bool) -> int | float:
+    kind = "a whole number" if integer else "a finite number"
     try:
-        return int(text) if integer else float(text)
+        value = int(text) if integer else float(text)
     except ValueError:
-        kind = "a whole number" if integer else "a number"
         raise ValueError(f"Expected {kind} for parameter {name}, got {text!r}") from None
+    if not math.isfinite(value):
+        raise ValueError(f"Expected {kind} for parameter {name}, got {text!r}")
+    return value
 
 
 def _clean(x: float) -> float:

@@ -36,6 +36,8 @@ def read_roster(path: str | Path) -> list[Student]:
         raise RosterError(f"{path}: the roster is not UTF-8 text; save it as UTF-8 CSV") from None
     reader = csv.DictReader(io.StringIO(text))
     fields = [f.strip().lower() for f in reader.fieldnames or []]
+    if len(set(fields)) != len(fields):
+        raise RosterError(f"{path}: the header names a column twice ({', '.join(fields)})")
     id_col = next((c for c in ("student", "id", "student_id") if c in fields), None)
     if id_col is None:
         raise RosterError(f"{path}: the roster needs a header with a 'student' column (and optionally 'name')")
@@ -47,6 +49,9 @@ def read_roster(path: str | Path) -> list[Student]:
             if any(row.values()):
                 raise RosterError(f"{path}:{line}: the student id is empty")
             continue
+        if len(sid) > 100 or not sid.isprintable():
+            raise RosterError(f"{path}:{line}: a student id must be at most 100 printable characters "
+                              "(no tabs or line breaks)")
         if sid in seen:
             raise RosterError(f"{path}:{line}: the student '{sid}' is already on line {seen[sid]}")
         seen[sid] = line

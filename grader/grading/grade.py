@@ -224,8 +224,13 @@ def _worker_chunk(paths: list[Path]) -> list[GradedSubmission | Problem]:
 
 
 def grade_batch(bank: Bank, exam: Exam, files: Iterable[str | Path], secret: bytes | None = None, *,
-                jobs: int = 1, progress: Callable[[int, int], None] | None = None) -> BatchResult:
+                jobs: int = 1, progress: Callable[[int, int], None] | None = None,
+                roster: set[str] | None = None) -> BatchResult:
     """Grade every file; a bad file becomes a :class:`Problem` and never stops the batch.
+
+    With ``roster`` (the students of the generated exam), a student not on it is a
+    problem and is not graded: a mistyped id would otherwise get a variant nobody was
+    given.
 
     With ``jobs > 1`` files are graded in that many worker processes. The result does
     not depend on ``jobs``: files are taken in sorted order, and when a student has
@@ -256,6 +261,10 @@ def grade_batch(bank: Bank, exam: Exam, files: Iterable[str | Path], secret: byt
     for outcome in outcomes:
         if isinstance(outcome, Problem):
             result.problems.append(outcome)
+            continue
+        if roster is not None and outcome.student not in roster:
+            result.problems.append(Problem(outcome.path, f"student '{outcome.student}' is not on this exam's roster "
+                                           "(manifest.json); check the id: the file was not graded", outcome.student))
             continue
         if outcome.student in seen:
             result.problems.append(Problem(outcome.path, f"student '{outcome.student}' already has a submission "

@@ -31,13 +31,25 @@ def _num(x: float) -> str:
     return f"{x:.4f}".rstrip("0").rstrip(".")
 
 
+def _cell(text: str) -> str:
+    """Text a spreadsheet will not run as a formula (=, +, @ or - then not a digit at the start)."""
+    if text[:1] in ("=", "+", "@", "\t", "\r") or (text[:1] == "-" and not text[1:2].isdigit()):
+        return "'" + text
+    return text
+
+
 def gradebook_csv(graded: Sequence[GradedSubmission], part_keys: Sequence[str]) -> str:
-    """CSV text: student, exam, variant, one column of points per part, total, max, percent."""
+    """CSV text: student, exam, variant, one column of points per part (blank where the
+    student's variant has no such part), total, max, percent.
+
+    A student id that a spreadsheet would read as a formula is written with a leading
+    apostrophe, the usual escape.
+    """
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(["student", "exam", "variant", *part_keys, "total", "max", "percent"])
     for g in sorted(graded, key=lambda g: g.student):
         earned = {p.key: p.earned for p in g.parts}
-        w.writerow([g.student, g.exam, g.seed, *(_num(earned.get(k, 0.0)) for k in part_keys),
+        w.writerow([_cell(g.student), g.exam, g.seed, *(_num(earned[k]) if k in earned else "" for k in part_keys),
                     _num(g.total), _num(g.max_points), f"{g.percent:.2f}"])
     return buf.getvalue()

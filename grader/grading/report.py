@@ -11,7 +11,26 @@ from dataclasses import dataclass
 
 from .grade import GradedSubmission
 
-__all__ = ["PartSummary", "Summary", "feedback_markdown", "summarise"]
+__all__ = ["PartSummary", "Summary", "feedback_filenames", "feedback_markdown", "summarise"]
+
+
+def feedback_filenames(students: Sequence[str]) -> dict[str, str]:
+    """A distinct, safe file name for each student's feedback. An id that is not already
+    safe gets a short hash of itself, so 'a/b', 'a b' and 'a_b' never share a file.
+
+    >>> feedback_filenames(["s1", "a/b", "a_b"])["a/b"] != feedback_filenames(["s1", "a/b", "a_b"])["a_b"]
+    True
+    """
+    import hashlib
+    import re
+
+    out: dict[str, str] = {}
+    for sid in students:
+        safe = re.sub(r"[^A-Za-z0-9._-]+", "_", sid).strip("._")[:80] or "student"
+        if safe != sid:
+            safe += "-" + hashlib.sha256(sid.encode()).hexdigest()[:8]
+        out[sid] = safe + ".md"
+    return out
 
 
 def _plain(kind: str, value, unit: str) -> str:
