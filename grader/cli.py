@@ -319,6 +319,22 @@ def _writable_folder(path: Path, option: str) -> None:
     _writable_file(path / "x", option)
 
 
+FEEDBACK_MARK = ".rob1-feedback"
+
+
+def _clear_old_feedback(folder: Path, keep: set[str]) -> None:
+    """Remove feedback files a previous grading run left (only in a folder rob1 made
+    for feedback, marked by a hidden file), so the folder matches this gradebook."""
+    mark = folder / FEEDBACK_MARK
+    if folder.is_dir() and mark.is_file():
+        for old in folder.glob("*.md"):
+            if old.name not in keep:
+                old.unlink()
+    folder.mkdir(parents=True, exist_ok=True)
+    if not any(p for p in folder.iterdir() if p.name != FEEDBACK_MARK) or mark.is_file():
+        mark.write_text("feedback files written by rob1 grade; files here not from the last run are removed\n")
+
+
 def _roster_of(manifest: Path | None, secret_file: Path | None) -> set[str] | None:
     """The students of a generated exam, from its manifest (given, or beside the secret)."""
     import json
@@ -366,6 +382,7 @@ def _grade(exam_ref, paths, secret_file, out, feedback, jobs, manifest, bank_pat
                          roster=roster)
     write_atomic(out, gradebook_csv(result.graded, part_columns(result.graded, bank.variant(exam, 0))))
     names = feedback_filenames([g.student for g in result.graded])
+    _clear_old_feedback(feedback, set(names.values()))
     for g in result.graded:
         write_atomic(feedback / names[g.student], feedback_markdown(g, exam.title))
     summary = summarise(result.graded)
@@ -462,8 +479,9 @@ def _quiz(topic, template, difficulty, count, seed, bank_path, json_):
         if not line:
             print(file=stream)
             return None
-        if not interactive:
-            print(line.rstrip("\n"), file=stream)  # echo piped answers, so the transcript reads well
+        if not interactive:  # echo piped answers, so the transcript reads well (printable, and not too long)
+            shown = "".join(c if c.isprintable() else "?" for c in line.rstrip("\n"))
+            print(shown if len(shown) <= 200 else shown[:200] + f"... ({len(shown)} characters)", file=stream)
         return line.rstrip("\n")
 
     panel = _rich_panel() if interactive and not json_ and sys.stdout.isatty() else None

@@ -195,6 +195,10 @@ def test_review_findings_on_the_grading_workflow(tmp_path):
     assert code == 1 and any("not on this exam's roster" in p["message"] for p in report["problems"])
     # a spreadsheet does not run a student id as a formula
     assert "'=HYPERLINK" in book.read_text()
+    # a re-run with fewer files leaves no feedback of the previous run behind
+    (subs / "0.yaml").unlink()
+    run("grade", "sample-midterm", str(subs), "--secret-file", str(out / "exam.secret"), "--out", str(book))
+    assert len(list((tmp_path / "g-feedback").glob("*.md"))) == 3
     # output paths are checked before grading (exit 2, no traceback)
     assert run("grade", "sample-midterm", str(subs), "--out", str(tmp_path))[0] == 2
     assert run("grade", "sample-midterm", str(subs), "--out", str(book / "x.csv"))[0] == 2

@@ -25,7 +25,7 @@ _TOKEN = re.compile(
     (?P<number>(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)
   | (?P<name>[A-Za-z_][A-Za-z0-9_]*)
   | (?P<op>\*\*|[-+*/^(),\[\]{};])
-  | (?P<space>[ \t\r\n]+)
+  | (?P<space>[ \t\r\n\u00a0\u2009\u202f\ufeff]+)
     """,
     re.VERBOSE,
 )

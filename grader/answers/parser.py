@@ -264,8 +264,8 @@ class _Parser:
         if not m:
             return None
         names = [f"q{d}" for d in m.group(2)]
-        if not all(n in self.variables for n in names):
-            return None
+        if len(set(names)) != len(names) or not all(n in self.variables for n in names):
+            return None  # c11 is not a shorthand of the course
         arg: Node = self.make(Name, names[0], column=tok.column)
         for n in names[1:]:
             arg = self.make(BinOp, "+", arg, self.make(Name, n, column=tok.column), column=tok.column)

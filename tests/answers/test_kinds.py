@@ -254,6 +254,13 @@ class TestReviewFindings:
         v = grade_answer("set", [1.0], "{" + ", ".join(str(i) for i in range(500)) + "}")
         assert not v.readable and "limit is 100" in v.message
 
+    def test_pasted_spaces_and_unknown_shorthands(self):
+        assert grade_answer("number", 0.5, "\ufeff1/2\u00a0").correct
+        import sympy as sp
+
+        v = grade_answer("expression", sp.cos(2 * sp.Symbol("q1")), "c11", variables=["q1"])
+        assert not v.readable and "c11" in v.message
+
     def test_spaces_in_matlab_rows_are_explained(self):
         v = grade_answer("matrix", [[1, 2], [3, 4]], "[1 2 3; 4 5]")
         assert "a space separates entries" in v.message
