@@ -254,6 +254,11 @@ class TestReviewFindings:
         v = grade_answer("set", [1.0], "{" + ", ".join(str(i) for i in range(500)) + "}")
         assert not v.readable and "limit is 100" in v.message
 
+    def test_set_matching_is_one_to_one_and_keeps_close_values_apart(self):
+        assert grade_answer("set", [1.0, 1.009], "{1.004, 1.0}", rtol=0.01).correct
+        assert not grade_answer("set", [1.0, 1.004], "{1}", rtol=0.01).correct
+        assert grade_answer("set", [1.0, 1.0], "{1}").correct  # a true repeat counts once
+
     def test_pasted_spaces_and_unknown_shorthands(self):
         assert grade_answer("number", 0.5, "\ufeff1/2\u00a0").correct
         import sympy as sp

@@ -55,24 +55,34 @@ def _close(a: np.ndarray, b: np.ndarray, rtol: float, atol: float, period: float
 
 
 def _unique(items: list[np.ndarray], rtol: float, atol: float, period: float | None) -> list[np.ndarray]:
+    """Items without repeats: values that agree to rounding level (1e-9) count once.
+    Values merely within the grading tolerance of each other stay distinct, so two
+    close expected solutions are both required."""
     out: list[np.ndarray] = []
     for it in items:
-        if not any(_close(it, o, rtol, atol, period) for o in out):
+        if not any(_close(it, o, 1e-9, 1e-12, period) for o in out):
             out.append(it)
     return out
 
 
-def _match(got: list[np.ndarray], want: list[np.ndarray], rtol, atol, period) -> Verdict | tuple[int, int, int]:
-    """(matched, missing, extra) between distinct student and expected elements."""
-    used = [False] * len(got)
-    matched = 0
-    for w in want:
-        for i, g in enumerate(got):
-            if not used[i] and g.shape == w.shape and _close(g, w, rtol, atol, period):
-                used[i] = True
-                matched += 1
-                break
-    return matched, len(want) - matched, used.count(False)
+def _match(got: list[np.ndarray], want: list[np.ndarray], rtol, atol, period) -> tuple[int, int, int]:
+    """(matched, missing, extra): a maximum one-to-one matching between the student's
+    and the expected elements, each pair within tolerance (augmenting paths; sets are
+    at most :data:`MAX_ITEMS` long)."""
+    ok = [[g.shape == w.shape and _close(g, w, rtol, atol, period) for g in got] for w in want]
+    owner = [-1] * len(got)  # expected index matched to each student element
+
+    def augment(i: int, seen: list[bool]) -> bool:
+        for j, fits in enumerate(ok[i]):
+            if fits and not seen[j]:
+                seen[j] = True
+                if owner[j] < 0 or augment(owner[j], seen):
+                    owner[j] = i
+                    return True
+        return False
+
+    matched = sum(augment(i, [False] * len(got)) for i in range(len(want)))
+    return matched, len(want) - matched, len(got) - matched
 
 
 def _set_verdict(matched: int, missing: int, extra: int, total: int, reading: str, noun: str, value) -> Verdict:
