@@ -174,7 +174,8 @@ def tex_sym(expr, joints=None) -> str:
 
 def _cell(e) -> str:
     """One DH-table entry as Markdown: numbers plain, angles with pi, joint variables named."""
-    e = sp.sympify(e) if not isinstance(e, sp.Basic) else e
+    if not isinstance(e, sp.Basic):  # a plain number of the table
+        e = sp.Integer(e) if isinstance(e, int) else sp.Float(float(e))
     if not e.free_symbols:
         if e.has(sp.pi):
             return f"${sp.latex(e)}$"
