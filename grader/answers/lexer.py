@@ -37,6 +37,7 @@ class Token:
     text: str
     column: int  # 1-based, in the student's original text
     space_before: bool = False  # white space separates it from the previous token
+    newline_before: bool = False  # that white space holds a line break
 
 
 def _describe(ch: str) -> str:
@@ -63,14 +64,14 @@ def tokenize(text: str, limits: Limits = DEFAULT_LIMITS) -> list[Token]:
         )
     tokens: list[Token] = []
     pos, n = 0, len(text)
-    space = False
+    space = newline = False
     while pos < n:
         ch = text[pos]
         if ch in _ALIASES:
             alias = _ALIASES[ch]
             kind = "name" if alias.isalpha() else "op"
-            tokens.append(Token(kind, alias, pos + 1, space))
-            space = False
+            tokens.append(Token(kind, alias, pos + 1, space, newline))
+            space = newline = False
             pos += 1
             continue
         m = _TOKEN.match(text, pos)
@@ -86,6 +87,7 @@ def tokenize(text: str, limits: Limits = DEFAULT_LIMITS) -> list[Token]:
         kind = m.lastgroup
         if kind == "space":
             space = True
+            newline = newline or "\n" in m.group()
         else:
             value = m.group()
             if kind == "number" and len(value) > limits.max_literal_digits:
@@ -94,8 +96,8 @@ def tokenize(text: str, limits: Limits = DEFAULT_LIMITS) -> list[Token]:
                     f"the limit is {limits.max_literal_digits}",
                     pos + 1, text,
                 )
-            tokens.append(Token(kind, value, pos + 1, space))
-            space = False
+            tokens.append(Token(kind, value, pos + 1, space, newline))
+            space = newline = False
         pos = m.end()
-    tokens.append(Token("end", "", n + 1, space))
+    tokens.append(Token("end", "", n + 1, space, newline))
     return tokens

@@ -15,8 +15,9 @@ Grammar (``^`` and ``**`` are the same operator; ``deg`` and ``°`` mark degrees
 Implicit multiplication is read only where it is unambiguous: before a name or an
 opening parenthesis (``2pi``, ``3(q1+q2)``, ``2 q1``, ``(a)(b)``, ``l2 (q1 + q2)``),
 never between two numbers, and not in ``q1(q2)``, which could mean a function. Brackets with commas separate items by commas (``[[1, 2], [3, 4]]``); brackets
-with semicolons or without commas follow MATLAB: rows end at ``;`` and white space
-separates items (``[1 2; 3 4]``, ``[1 -2]`` is two items, ``[1 - 2]`` one).
+with semicolons or without commas follow MATLAB: rows end at ``;`` or at a line
+break, and white space separates items (``[1 2; 3 4]``, ``[1 -2]`` is two items,
+``[1 - 2]`` one).
 When the variables include ``q1, q2, ...``, the course shorthands ``c1 = cos(q1)``,
 ``s23 = sin(q2 + q3)`` are read as what they stand for (unless declared themselves). Names come from a whitelist (:mod:`.functions`) and the part's declared
 variables; anything else is an error that says what was expected and where.
@@ -231,13 +232,15 @@ class _Parser:
             elif tok.kind == "op" and tok.text == "]":
                 break
             elif self.matlab and tok.space_before and tok.kind != "end":
+                if tok.newline_before:  # a line break ends a row, as in MATLAB
+                    rows.append([])
                 continue
             else:
                 self.expect("]", opening)
         self.advance()
         self.matlab = saved
         self.leave()
-        if len(rows) == 1 and not (";" in seps):
+        if len(rows) == 1 and ";" not in seps:
             return self.make(ListNode, tuple(rows[0]), column=opening.column)
         # [[1 2]; [3 4]]: rows written as bracketed lists are those rows
         rows = [list(r[0].items) if len(r) == 1 and isinstance(r[0], ListNode) else r for r in rows]

@@ -259,6 +259,10 @@ class TestReviewFindings:
         assert not grade_answer("set", [1.0, 1.004], "{1}", rtol=0.01).correct
         assert grade_answer("set", [1.0, 1.0], "{1}").correct  # a true repeat counts once
 
+    def test_line_breaks_end_rows_in_matlab_brackets(self):
+        for text in ["[1 2\n3 4]", "[1 2;\n 3 4]", "[[1, 2],\n [3, 4]]", "[1 2\n 3 4\n]"]:
+            assert grade_answer("matrix", [[1, 2], [3, 4]], text).correct, repr(text)
+
     def test_pasted_spaces_and_unknown_shorthands(self):
         assert grade_answer("number", 0.5, "\ufeff1/2\u00a0").correct
         import sympy as sp
