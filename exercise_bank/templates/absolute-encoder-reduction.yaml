@@ -21,10 +21,6 @@ parts:
     kind: number
     unit: rad
     points: 2
-    mistakes:
-      - answer: res_motor_2n_minus_1
-        feedback: >-
-          You divided by 2^N - 1: an N-bit absolute encoder distinguishes 2^N positions per turn.
   b:
     prompt: The angular resolution of the link.
     answer: res_link_deg

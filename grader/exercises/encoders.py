@@ -16,7 +16,7 @@ DEG = 180.0 / math.pi
     "encoders.absolute_through_reduction",
     inputs=("bits", "eta", "L"),
     outputs=("res_motor", "res_link_deg", "res_tip_mm", "bits_on_link",
-             "res_motor_2n_minus_1", "res_motor_deg", "res_link_times_eta_deg", "bits_on_link_floor"),
+             "res_motor_deg", "res_link_times_eta_deg", "bits_on_link_floor"),
     carries=("res_link_deg",),
 )
 def absolute_through_reduction(p, given=None):
@@ -43,7 +43,7 @@ def absolute_through_reduction(p, given=None):
     ]
     answers = {"res_motor": res_m, "res_link_deg": res_l * DEG, "res_tip_mm": tip * 1e3, "bits_on_link": on_link,
                # predicted mistakes
-               "res_motor_2n_minus_1": 2 * math.pi / (2**N - 1), "res_motor_deg": res_m * DEG,
+               "res_motor_deg": res_m * DEG,
                "res_link_times_eta_deg": res_m * eta * DEG, "bits_on_link_floor": on_link - 1}
     return Solution(answers, steps)
 

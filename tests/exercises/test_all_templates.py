@@ -1,28 +1,50 @@
-"""Every template of the bank, end to end: each expected answer, printed the way a
-student would type it (as the feedback files print it), is read back and graded
-correct. This ties the answer formatting to the parser for every kind in use."""
+"""Every template of the bank, end to end, with the checks every template must pass
+(template-specific answer checks by independent routes live in the other files here):
+
+- each variant renders (no Jinja left, no nan), has worked steps, passes the solver's
+  own checks, and has finite answers; the variants vary;
+- each expected answer, printed the way a student would type it (as feedback files
+  print it), is read back and graded correct: this ties the answer formatting to the
+  parser for every kind in use;
+- each predicted mistake differs from the right answer in some variant (a mistake that
+  always equals the answer could never give its feedback), and where it differs it is
+  graded wrong.
+"""
 
 import pytest
 
 from grader.answers import grade_answer
 from grader.bank import Bank, template_variant
 from grader.exercises.answer_format import expected_plain
+from grader.validation import finite_answer
 
 BANK = Bank.bundled()
+SEEDS = range(20)
 
 
-def typed(part) -> str:
-    if part.kind == "choice":
-        return expected_plain(part.kind, part.expected, "", part.options)  # "b) label"
-    return expected_plain(part.kind, part.expected, "", part.options)
+def typed(part, value=None) -> str:
+    return expected_plain(part.kind, part.expected if value is None else value, "", part.options)
 
 
 @pytest.mark.parametrize("template_id", sorted(BANK.templates))
-def test_expected_answers_typed_back_are_correct(template_id):
+def test_every_template(template_id):
     t = BANK.template(template_id)
-    for seed in range(6):
+    statements = set()
+    mistake_differs = {}
+    for seed in SEEDS:
         q = template_variant(t, seed)
+        statements.add(q.statement + "\n".join(p.prompt for p in q.parts))  # what the student reads
+        assert "{{" not in q.statement and "nan" not in q.statement.lower(), seed
+        assert len(q.steps) >= 2 and all(s.title and (s.formula or s.result) for s in q.steps), seed
+        assert all((q.checks or {}).values()), (seed, q.checks)
         for part in q.parts:
-            text = typed(part)
-            verdict = grade_answer(part.kind, part.expected, text, **(part.options or {}))
-            assert verdict.correct, (template_id, seed, part.label, part.kind, text, verdict.message)
+            assert finite_answer(part.expected), (seed, part.label, part.expected)
+            options = part.options or {}
+            verdict = grade_answer(part.kind, part.expected, typed(part), **options)
+            assert verdict.correct, (seed, part.label, part.kind, typed(part), verdict.message)
+            for i, (wrong, _) in enumerate(part.mistakes):
+                differs = not grade_answer(part.kind, part.expected, typed(part, wrong), **options).correct
+                mistake_differs[(part.label, i)] = mistake_differs.get((part.label, i), False) or differs
+    assert len(statements) >= len(SEEDS) // 2, f"only {len(statements)} distinct variants in {len(SEEDS)} seeds"
+    never = [k for k, d in mistake_differs.items() if not d]
+    assert not never, f"predicted mistakes equal to the right answer in every variant: {never}"

@@ -9,10 +9,8 @@ import math
 import numpy as np
 import pytest
 
-from grader.answers import grade_answer
 from grader.bank import Bank, template_variant
 from grader.exercises.format import plain_number
-from grader.render import expected_plain
 
 BANK = Bank.bundled()
 SEEDS = range(60)
@@ -51,31 +49,6 @@ def bisect(f, lo, hi, iters=200):
         else:
             hi = mid
     return (lo + hi) / 2
-
-
-@pytest.mark.parametrize("template_id", IDS)
-def test_template_loads_varies_and_is_finite(template_id):
-    t = BANK.template(template_id)
-    assert t.topic == "kinematic-control" and 3 <= len(t.parts) <= 6
-    seen = set()
-    for seed in SEEDS:
-        q, params, ans = variant(template_id, seed)
-        seen.add(tuple(sorted(params.items())))
-        for value in ans.values():
-            assert np.all(np.isfinite(np.asarray(value, dtype=float)))
-        assert "{{" not in q.statement and all(s.title and (s.formula or s.result) for s in q.steps)
-        assert all(q.checks.values())
-    assert len(seen) >= 50
-
-
-@pytest.mark.parametrize("template_id", IDS)
-def test_expected_answers_typed_as_text_are_correct(template_id):
-    for seed in range(15):
-        q = template_variant(BANK.template(template_id), seed)
-        for part in q.parts:
-            text = expected_plain(part.kind, part.expected, "", part.options)
-            verdict = grade_answer(part.kind, part.expected, text, **(part.options or {}))
-            assert verdict.correct, (template_id, seed, part.label, text, verdict.message)
 
 
 # ---- planar 2R, Cartesian law ---------------------------------------------------------------

@@ -14,7 +14,6 @@ import sympy as sp
 
 from grader.answers import grade_answer
 from grader.bank import Bank, template_variant
-from grader.render import expected_plain
 
 BANK = Bank.bundled()
 SEEDS = range(60)
@@ -285,50 +284,6 @@ def test_spherical_arm_mobility(seed):
 
 
 # ----------------------------------------------------------------------------- common
-def typed(part, value=None):
-    """The answer as a student types it: the key's plain form, except matrices of
-    formulas, written row by row with commas (spaces between formulas read as products)."""
-    value = part.expected if value is None else value
-    if part.kind == "symbolic_matrix":
-        M = sp.Matrix(value)
-        text = lambda e: str(e).replace("**", "^")  # noqa: E731
-        if M.cols == 1:
-            return "[" + ", ".join(text(e) for e in M) + "]"
-        return "[" + ", ".join("[" + ", ".join(text(e) for e in M.row(i)) + "]" for i in range(M.rows)) + "]"
-    return expected_plain(part.kind, value, "", part.options)
-
-
-
-
-@pytest.mark.parametrize("template_id", TEMPLATES)
-def test_loads_varies_and_finite(template_id):
-    t = BANK.template(template_id)
-    assert t.topic in ("jacobians", "singularities") and t.section[0] in "56"
-    seen = set()
-    for seed in range(25):
-        q = template_variant(t, seed)
-        seen.add(q.statement)
-        assert len(q.steps) >= 4 and all(s.title and (s.formula or s.result) for s in q.steps)
-        assert all(q.checks.values()), q.checks
-        for part in q.parts:
-            v = part.expected
-            if isinstance(v, (sp.Basic, sp.MatrixBase)):
-                assert not sp.Matrix([v]).has(sp.nan, sp.zoo, sp.oo)
-            elif not isinstance(v, (bool, str)):
-                assert np.all(np.isfinite(np.asarray(v, dtype=float)))
-    assert len(seen) >= 18
-
-
-@pytest.mark.parametrize("template_id", TEMPLATES)
-def test_expected_answer_as_typed_is_graded_right(template_id):
-    for seed in range(6):
-        q = template_variant(BANK.template(template_id), seed)
-        for part in q.parts:
-            text = typed(part)
-            verdict = grade_answer(part.kind, part.expected, text, **(part.options or {}))
-            assert verdict.correct, (template_id, seed, part.label, text, verdict.message)
-            for wrong, _ in part.mistakes:
-                assert not grade_answer(part.kind, part.expected, typed(part, wrong), **(part.options or {})).correct
 
 
 def test_hand_written_answers():

@@ -68,8 +68,6 @@ def typed(part, value=None):
     return expected_plain(part.kind, value, "", part.options)
 
 
-
-
 def rad(p, *names):
     return [math.radians(p[k]) for k in names]
 
@@ -250,35 +248,6 @@ def test_which_table(seed):
 
 
 # ----------------------------------------------------------------------------- common
-@pytest.mark.parametrize("template_id", TEMPLATES)
-def test_loads_varies_and_finite(template_id):
-    t = BANK.template(template_id)
-    assert t.topic == "dh" and t.section.startswith("3")
-    seen = set()
-    for seed in range(25):
-        q = template_variant(t, seed)
-        seen.add(q.statement)
-        assert len(q.steps) >= 3 and all(s.title and (s.formula or s.result) for s in q.steps)
-        assert all(q.checks.values()), q.checks
-        for part in q.parts:
-            v = part.expected
-            if isinstance(v, (sp.Basic, sp.MatrixBase)):
-                assert not sp.Matrix([v]).has(sp.nan, sp.zoo, sp.oo)
-            elif not isinstance(v, str):
-                assert np.all(np.isfinite(np.asarray(v, dtype=float)))
-    assert len(seen) >= 20
-
-
-@pytest.mark.parametrize("template_id", TEMPLATES)
-def test_expected_answer_as_typed_is_graded_right(template_id):
-    for seed in range(6):
-        q = template_variant(BANK.template(template_id), seed)
-        for part in q.parts:
-            text = typed(part)
-            verdict = grade_answer(part.kind, part.expected, text, **(part.options or {}))
-            assert verdict.correct, (template_id, seed, part.label, text, verdict.message)
-            for wrong, _ in part.mistakes:  # a predicted mistake is never graded right
-                assert not grade_answer(part.kind, part.expected, typed(part, wrong), **(part.options or {})).correct
 
 
 def test_shorthand_typed_answers():

@@ -10,9 +10,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from grader.answers import grade_answer
 from grader.bank import Bank, template_variant
-from grader.render import expected_plain
 
 BANK = Bank.bundled()
 SEEDS = range(60)
@@ -186,33 +184,6 @@ def test_rot_axis_angle_motion(seed):
 
 
 # --------------------------------------------------------------------------- common
-def typed(part):
-    """The expected answer as a student would type it."""
-    if part.kind == "choice":
-        return part.expected
-    return expected_plain(part.kind, part.expected, "", part.options)
-
-
-@pytest.mark.parametrize("template_id", TEMPLATES)
-def test_templates_load_vary_and_grade_their_own_answers(template_id):
-    t = BANK.template(template_id)
-    assert t.id == template_id
-    seen = set()
-    for seed in range(40):
-        q = template_variant(t, seed)
-        seen.add(tuple(sorted(q.params.items())))
-        assert q.steps and all(s.title and (s.formula or s.result) for s in q.steps)
-        assert all((getattr(q, "checks", None) or {}).values())
-        for part in q.parts:
-            value = part.expected
-            if isinstance(value, (sp.Basic, sp.MatrixBase)):
-                assert not value.has(sp.nan, sp.zoo, sp.oo)
-            elif not isinstance(value, str):
-                assert np.all(np.isfinite(np.asarray(value, dtype=float)))
-            if seed < 6:
-                verdict = grade_answer(part.kind, value, typed(part), **(part.options or {}))
-                assert verdict.correct, (template_id, seed, part.label, typed(part), verdict.message)
-    assert len(seen) >= 35
 
 
 def test_sheet_matrices_are_the_rounded_data():

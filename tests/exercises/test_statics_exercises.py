@@ -119,28 +119,6 @@ def test_statics_3r_redundant_velocity(seed):
 
 
 # --------------------------------------------------------------------------- common
-def typed(part):
-    if part.kind == "choice":
-        return part.expected
-    return expected_plain(part.kind, part.expected, "", part.options)
-
-
-@pytest.mark.parametrize("template_id", TEMPLATES)
-def test_templates_load_vary_and_grade_their_own_answers(template_id):
-    t = BANK.template(template_id)
-    assert t.id == template_id
-    seen = set()
-    for seed in range(40):
-        q = template_variant(t, seed)
-        seen.add(tuple(sorted(q.params.items())))
-        assert q.steps and all(s.title and (s.formula or s.result) for s in q.steps)
-        assert all((q.checks or {}).values())
-        for part in q.parts:
-            assert np.all(np.isfinite(np.asarray(part.expected, dtype=float)))
-            if seed < 8:
-                verdict = grade_answer(part.kind, part.expected, typed(part), **(part.options or {}))
-                assert verdict.correct, (template_id, seed, part.label, typed(part), verdict.message)
-    assert len(seen) >= 35
 
 
 def test_balancing_sign_is_the_opposite_of_applying():

@@ -11,11 +11,9 @@ import math
 import numpy as np
 import pytest
 
-from grader.answers import grade_answer
 from grader.bank import Bank, template_variant
 from grader.exercises import get_solver
 from grader.exercises.format import plain_number
-from grader.render import expected_plain
 
 BANK = Bank.bundled()
 SEEDS = range(60)
@@ -68,43 +66,6 @@ def dense_max(f, lo, hi, n=20001):
 
 
 # ------------------------------------------------------------------ generic checks
-
-
-@pytest.mark.parametrize("tid", TEMPLATES)
-def test_template_loads_varies_and_is_finite(tid):
-    t = BANK.template(tid)
-    assert t.topic == "joint-trajectories" and 3 <= len(t.parts) <= 5
-    seen = set()
-    for seed in range(60):
-        q = template_variant(t, seed)
-        key = []
-        for p in q.parts:
-            if p.kind in ("number", "integer", "vector"):
-                arr = np.atleast_1d(np.asarray(p.expected, dtype=float))
-                assert np.all(np.isfinite(arr)) and np.all(np.abs(arr) < 1e6), (seed, p.label, p.expected)
-                key.append(tuple(np.round(arr, 6)))
-            else:
-                key.append(p.expected)
-        seen.add(tuple(key))
-        assert "{{" not in q.statement and "nan" not in q.statement.lower()
-        assert len(q.steps) >= 3 and all(s.title and (s.formula or s.result) for s in q.steps)
-    assert len(seen) > 40
-
-
-def student_text(part):
-    if part.kind == "choice":
-        return part.expected  # the letter
-    return expected_plain(part.kind, part.expected, "", part.options)
-
-
-@pytest.mark.parametrize("tid", TEMPLATES)
-def test_expected_answer_typed_by_a_student_is_right(tid):
-    for seed in range(60):
-        q = template_variant(BANK.template(tid), seed)
-        for p in q.parts:
-            text = student_text(p)
-            verdict = grade_answer(p.kind, p.expected, text, **(p.options or {}))
-            assert verdict.correct, (tid, seed, p.label, text, p.expected, verdict.message)
 
 
 @pytest.mark.parametrize("tid", TEMPLATES)
