@@ -11,7 +11,6 @@ time limit, when too few points are valid.
 from __future__ import annotations
 
 import hashlib
-import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from functools import lru_cache
@@ -265,10 +264,3 @@ def exact_difference_is_zero(node: Node, expected, seconds: float = 2.0) -> bool
 
 def describe_point(point: Mapping[str, float]) -> str:
     return ", ".join(f"{k} = {v:.3g}" for k, v in point.items())
-
-
-def is_finite_number(x) -> bool:
-    try:
-        return math.isfinite(float(x))
-    except (TypeError, ValueError):
-        return False

@@ -46,17 +46,6 @@ class Expression:
         """Number, vector, matrix or set (checked when the answer is parsed)."""
         return shape_of(self.node, self.text)
 
-    def latex(self) -> str:
-        """The answer as LaTeX (through sympy, built node by node)."""
-        import sympy as sp
-
-        from .tosympy import to_sympy
-
-        value = to_sympy(self.node)
-        if isinstance(value, list):
-            return r"\left\{" + ", ".join(sp.latex(v) for v in value) + r"\right\}"
-        return sp.latex(value)
-
     def evaluate(self, env: Mapping[str, object] | None = None, max_seconds: float = 0.5):
         """Numeric value(s); see :func:`grader.answers.evaluate.evaluate`."""
         return evaluate(self.node, env, max_seconds)

@@ -63,10 +63,6 @@ class SolverSpec:
     """outputs the solver can take as given (a student's earlier answer), for error
     carried forward: ``func(params, given={name: value})``"""
 
-    @property
-    def doc(self) -> str:
-        return (self.func.__doc__ or "").strip()
-
     def __call__(self, params: Mapping[str, Any], given: Mapping[str, Any] | None = None) -> Solution:
         missing = [k for k in self.inputs if k not in params]
         if missing:

@@ -488,10 +488,10 @@ def family_pose(p):
     """Direct kinematics of a robot drawn from a family (the ``robot`` parameter): the
     origin of frame 2 and the end-effector pose at a configuration, and the height of
     the end effector as a function of the joint variables."""
-    from .robot_families import dh_table, family
+    from .robot_families import dh_table, family, length_values
 
     robot = p["arm"]
-    key, values = family(robot).key, tuple(kinematics_lengths(robot))
+    key, values = family(robot).key, length_values(robot)
     table = dh_table(robot)
     types = "".join(table.joint_types)
     q = np.array([math.radians(_pick(p["config"], i, _REVOLUTE_DEG)) if t == "R" else _pick(p["config"], i, _PRISMATIC_M)
@@ -520,9 +520,3 @@ def family_pose(p):
     checks = {"z(q) at the configuration is the height of the end effector": abs(z_at - frames[-1][2, 3]) < 1e-9}
     q_text = ",\\ ".join(f"{math.degrees(x):g}^\\circ" if t == "R" else f"{x:g}\\ \\mathrm{{m}}" for x, t in zip(q, types))
     return Solution(answers, steps, values={"q_text": q_text, "n": len(A), "joint_types": types}, checks=checks)
-
-
-def kinematics_lengths(robot) -> tuple:
-    from .robot_families import length_values
-
-    return length_values(robot)

@@ -59,8 +59,8 @@ def test_hostile_inputs(kind, expected, options, tmp_path, monkeypatch):
         assert elapsed < 0.5, (text[:40], elapsed)
         assert verdict.message and isinstance(verdict.message, str), text[:40]
         assert verdict.score <= 1.0
-        if verdict.correct:  # only values that truly are the answer may pass
-            assert text.strip() in {"1", "1 ", "\ufeff1"} or verdict.reading is not None
+        if verdict.correct:  # only the plain number 1 is the answer, and only for kinds that take a number
+            assert kind in ("number", "set") and text.strip(" \t\r\n\ufeff") == "1", (kind, text[:40])
     assert not os.path.exists(CANARY)
 
 
