@@ -144,20 +144,6 @@ def _decimals(expr):
     return expr.xreplace({r: sp.Float(float(r), 6) for r in expr.atoms(sp.Rational) if not r.is_Integer})
 
 
-_COS, _SIN = sp.Function("cos"), sp.Function("sin")
-
-
-def _plain_trig(expr):
-    """sin/cos of anything but a plain sum of joints (``q1 + q2 - q4``) as undefined
-    functions of the same name, which the shorthand printer writes out in full (its
-    LaTeX printer does not handle them itself)."""
-    rep = {}
-    for t in expr.atoms(sp.sin, sp.cos):
-        if not all(isinstance(a, sp.Symbol) for a in sp.Add.make_args(t.args[0])):
-            rep[t] = (_COS if isinstance(t, sp.cos) else _SIN)(t.args[0])
-    return expr.xreplace(rep)
-
-
 def tex_sym(expr, joints=None) -> str:
     """LaTeX with the c1/s12 shorthand and decimal lengths.
 
@@ -169,7 +155,7 @@ def tex_sym(expr, joints=None) -> str:
         rows = [" & ".join(tex_sym(e, joints) for e in expr.row(i)) for i in range(expr.rows)]
         return r"\begin{bmatrix} " + r" \\ ".join(rows) + r" \end{bmatrix}"
     expr = expr if isinstance(expr, sp.Basic) else sp.Float(float(expr))
-    return shorthand_latex(_plain_trig(_decimals(expr)), joints)
+    return shorthand_latex(_decimals(expr), joints)
 
 
 def _cell(e) -> str:
