@@ -23,7 +23,7 @@ import numpy as np
 
 from .errors import AnswerError
 from .functions import CONSTANTS
-from .nodes import BinOp, Call, Degrees, ListNode, Name, Neg, Node, Num, SetNode
+from .nodes import BinOp, Call, ListNode, Name, Neg, Node, Num, SetNode, UnitSymbol
 
 __all__ = ["Undefined", "evaluate"]
 
@@ -67,8 +67,6 @@ _NUMPY = {
     "abs": np.abs, "sign": np.sign,
 }
 
-_DEG = math.pi / 180.0
-
 _REASONS = {"+": "the sum is too large", "-": "the difference is too large", "*": "the product overflows",
             "/": "it divides by zero", "^": "the power is undefined or too large"}
 
@@ -98,8 +96,8 @@ class _Evaluator:
             return self.call(node, [self.run(a) for a in node.args])
         if isinstance(node, Neg):
             return -self.run(node.operand)
-        if isinstance(node, Degrees):
-            return self.run(node.operand) * _DEG
+        if isinstance(node, UnitSymbol):
+            return node.factor
         if isinstance(node, ListNode):
             return self.stack(node)
         if isinstance(node, SetNode):

@@ -11,7 +11,7 @@ from .evaluate import Undefined, evaluate
 from .limits import DEFAULT_LIMITS, Limits
 from .nodes import Name, Node, children, to_text
 from .parser import parse_tree
-from .structure import Shape, shape_of
+from .structure import Shape, dims_of, shape_of
 
 __all__ = ["Expression", "parse"]
 
@@ -42,6 +42,12 @@ class Expression:
         return frozenset(found) - {"pi", "e"}
 
     @cached_property
+    def dims(self) -> tuple[int, ...] | None:
+        """The dimension of the units the answer names, or None for a bare answer
+        (checked when the answer is parsed); see :func:`.structure.dims_of`."""
+        return dims_of(self.node, self.text)
+
+    @cached_property
     def shape(self) -> Shape:
         """Number, vector, matrix or set (checked when the answer is parsed)."""
         return shape_of(self.node, self.text)
@@ -66,14 +72,20 @@ class Expression:
             raise AnswerError(f"Your answer has no value: {exc.reason}", exc.node.column, self.text) from None
 
 
-def parse(text: str, variables: Iterable[str] = (), limits: Limits = DEFAULT_LIMITS) -> Expression:
+def parse(text: str, variables: Iterable[str] = (), limits: Limits = DEFAULT_LIMITS, *,
+          context: str = "scalar", decimal_comma: bool = False) -> Expression:
     """Parse a student's answer, or raise :class:`AnswerError` with a message and a column.
+
+    ``context`` and ``decimal_comma``: see :func:`.parser.parse_tree`. Units are
+    evaluated in base units (``30 deg`` is 0.5236, ``46 mm`` is 0.046); ``dims`` says
+    which, for conversion to a part's unit.
 
     >>> parse("2pi/4096").reading
     '2*pi/4096'
     >>> round(parse("30 deg").value(), 6)
     0.523599
     """
-    expr = Expression(parse_tree(text, variables, limits), text)
+    expr = Expression(parse_tree(text, variables, limits, context=context, decimal_comma=decimal_comma), text)
     expr.shape  # noqa: B018 -- checks that vectors and matrices are combined sensibly
+    expr.dims  # noqa: B018 -- and that units are combined sensibly
     return expr

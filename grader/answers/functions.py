@@ -24,8 +24,4 @@ MISTAKEN_NAMES: dict[str, str] = {
     "Pi": "write pi in lower case",
     "PI": "write pi in lower case",
     "E": "write e in lower case for Euler's number, or 1e-3 style for powers of ten",
-    "rad": "angles are in radians by default; write just the number",
-    "degrees": "write 30 deg (or 30°) for an angle in degrees",
-    "mm": "write the number in the unit the question asks for, without the unit",
-    "m": "write the number in the unit the question asks for, without the unit",
 }

@@ -52,10 +52,13 @@ class Call:
 
 
 @dataclass(frozen=True, slots=True)
-class Degrees:
-    """``x deg`` (or ``x°``): the angle ``x`` in degrees, worth ``x * pi / 180``."""
+class UnitSymbol:
+    """A unit (``deg``, ``mm``, ``N``): ``30 deg`` is ``30 * deg``, worth ``factor`` base
+    units each (:mod:`.units`); its dimension is checked against the part's unit."""
 
-    operand: Node
+    symbol: str
+    factor: float
+    dims: tuple[int, ...]
     column: int
     depth: int = 1
 
@@ -78,13 +81,13 @@ class SetNode:
     depth: int = 1
 
 
-Node = Num | Name | Neg | BinOp | Call | Degrees | ListNode | SetNode
-NODE_TYPES = (Num, Name, Neg, BinOp, Call, Degrees, ListNode, SetNode)
+Node = Num | Name | UnitSymbol | Neg | BinOp | Call | ListNode | SetNode
+NODE_TYPES = (Num, Name, UnitSymbol, Neg, BinOp, Call, ListNode, SetNode)
 
 
 def children(node: Node) -> tuple[Node, ...]:
     """The direct sub-trees of a node."""
-    if isinstance(node, (Neg, Degrees)):
+    if isinstance(node, Neg):
         return (node.operand,)
     if isinstance(node, BinOp):
         return (node.left, node.right)
@@ -102,11 +105,20 @@ def _prec(node: Node) -> int:
         return _PREC[node.op]
     if isinstance(node, Neg):
         return _NEG_PREC
-    if isinstance(node, Degrees):
-        return 2
     if isinstance(node, Num) and node.value < 0:
         return _NEG_PREC
     return _ATOM
+
+
+def is_unit(node: Node) -> bool:
+    """``node`` is made of units only (``N m``, ``rad/s^2``): printed after a space."""
+    if isinstance(node, UnitSymbol):
+        return True
+    if isinstance(node, BinOp):
+        if node.op == "^":
+            return is_unit(node.left) and isinstance(node.right, (Num, Neg))
+        return node.op in "*/" and is_unit(node.left) and is_unit(node.right)
+    return False
 
 
 def _wrap(node: Node, at_least: int) -> str:
@@ -123,15 +135,17 @@ def to_text(node: Node) -> str:
     '2*pi/4096'
     >>> to_text(parse_tree("-(q1+q2)^2 sin(q1)", variables=["q1", "q2"]))
     '-(q1 + q2)^2*sin(q1)'
+    >>> to_text(parse_tree("240 rad/s²")), to_text(parse_tree("0.2 N·m"))
+    ('240 rad/s^2', '0.2 N m')
     """
     if isinstance(node, Num):
         return node.text
     if isinstance(node, Name):
         return node.name
+    if isinstance(node, UnitSymbol):
+        return node.symbol
     if isinstance(node, Neg):
         return "-" + _wrap(node.operand, _NEG_PREC)
-    if isinstance(node, Degrees):
-        return _wrap(node.operand, 2) + " deg"
     if isinstance(node, Call):
         return f"{node.func}({', '.join(to_text(a) for a in node.args)})"
     if isinstance(node, ListNode):
@@ -139,6 +153,10 @@ def to_text(node: Node) -> str:
     if isinstance(node, SetNode):
         return "{" + ", ".join(to_text(a) for a in node.items) + "}"
     p = _PREC[node.op]
+    if node.op == "*" and is_unit(node.right) and not is_unit(node.left):  # 30 deg, [1, 2] m
+        return f"{_wrap(node.left, p)} {to_text(node.right)}"
+    if node.op == "*" and is_unit(node):  # N m
+        return f"{to_text(node.left)} {_wrap(node.right, p + 1)}"
     if node.op == "^":  # right-associative
         return f"{_wrap(node.left, p + 1)}^{_wrap(node.right, p)}"
     left = _wrap(node.left, p)

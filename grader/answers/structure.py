@@ -7,9 +7,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from .errors import AnswerError
-from .nodes import Call, Degrees, ListNode, Name, Neg, Node, Num, SetNode
+from .nodes import Call, ListNode, Name, Neg, Node, Num, SetNode, UnitSymbol, children
 
-__all__ = ["Shape", "shape_of"]
+__all__ = ["Shape", "dims_of", "shape_of", "unit_names"]
 
 
 @dataclass(frozen=True)
@@ -45,9 +45,9 @@ def shape_of(node: Node, text: str | None = None) -> Shape:
     ...
     grader.answers.errors.AnswerError: Your answer multiplies two vectors or matrices; write each entry out instead (at column 8)
     """
-    if isinstance(node, (Num, Name)):
+    if isinstance(node, (Num, Name, UnitSymbol)):
         return SCALAR
-    if isinstance(node, (Neg, Degrees)):
+    if isinstance(node, Neg):
         return shape_of(node.operand, text)
     if isinstance(node, Call):
         for arg in node.args:
@@ -88,3 +88,105 @@ def shape_of(node: Node, text: str | None = None) -> Shape:
     if node.op == "/" and right == SCALAR:
         return left
     raise _err(f"Your answer uses '{node.op}' with {left.describe()} and {right.describe()}", node, text)
+
+
+_TRIG = {"sin", "cos", "tan", "cot", "sec", "csc"}
+_PASS_THROUGH = {"abs"}
+
+
+def _unit_names(node: Node) -> list[str]:
+    found: list[str] = []
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        if isinstance(n, UnitSymbol) and n.symbol not in found:
+            found.append(n.symbol)
+        stack.extend(reversed(children(n)))
+    return found
+
+
+def dims_of(node: Node, text: str | None = None) -> tuple[int, ...] | None:
+    """The dimension of an answer over :data:`grader.answers.units.BASE`, or None when
+    it carries no unit at all (a bare number is in the part's unit).
+
+    Sums need terms of one dimension; a sum of a bare number and a quantity with a
+    unit (``0.3 + 0.2 m``) is refused rather than guessed. Trigonometric functions
+    take angles (``sin(30 deg)``); other functions take plain numbers.
+
+    >>> from grader.answers.parser import parse_tree
+    >>> dims_of(parse_tree("2 m / 4 s")) is not None, dims_of(parse_tree("pi/4"))
+    (True, None)
+    >>> dims_of(parse_tree("0.3 + 0.2 m"))
+    Traceback (most recent call last):
+    ...
+    grader.answers.errors.AnswerError: Your answer gives a unit to some terms and not to others: write the unit after every term, or after the whole sum in parentheses, like (0.3 + 0.2) m (at column 5)
+    """
+    from . import units
+
+    if isinstance(node, (Num, Name)):
+        return None
+    if isinstance(node, UnitSymbol):
+        return node.dims
+    if isinstance(node, Neg):
+        return dims_of(node.operand, text)
+    if isinstance(node, Call):
+        args = [dims_of(a, text) for a in node.args]
+        if node.func in _TRIG and args[0] in (None, units.DIMENSIONLESS, units.BASE_ANGLE):
+            return None
+        if node.func in _PASS_THROUGH:
+            return args[0]
+        if node.func == "sqrt" and args[0] is not None and all(e % 2 == 0 for e in args[0]):
+            return tuple(e // 2 for e in args[0])
+        if node.func in ("atan2", "arctan2") and args[0] == args[1]:
+            return None
+        if all(a in (None, units.DIMENSIONLESS) for a in args):
+            return None
+        raise _err(f"{node.func}(...) takes a plain number{' or an angle' if node.func in _TRIG else ''}, "
+                   f"not a quantity in {', '.join(_unit_names(node))}", node, text)
+    if isinstance(node, (ListNode, SetNode)):
+        found = [dims_of(item, text) for item in node.items]
+        kinds = set(found)
+        if len(kinds) <= 1:
+            return found[0] if found else None
+        if None in kinds:
+            raise _err("Your answer gives a unit to some entries and not to others: write the unit after every "
+                       "entry, or once after the closing bracket", node, text)
+        raise _err("The entries of your answer have units of different kinds "
+                   f"({', '.join(units.describe_dims(k) for k in found if k is not None)})", node, text)
+    left, right = dims_of(node.left, text), dims_of(node.right, text)
+    if node.op in "+-":
+        if left == right:
+            return left
+        if left is None or right is None:
+            raise _err("Your answer gives a unit to some terms and not to others: write the unit after every term, "
+                       "or after the whole sum in parentheses, like (0.3 + 0.2) m", node, text)
+        raise _err(f"Your answer {'adds' if node.op == '+' else 'subtracts'} {units.describe_dims(left)} and "
+                   f"{units.describe_dims(right)}", node, text)
+    if node.op == "^":
+        if right is not None:
+            raise _err("A power cannot have a unit", node, text)
+        if left is None:
+            return None
+        k = _integer_exponent(node.right)
+        if k is None:
+            raise _err("A unit can only be raised to a whole power, like m^2 or s^-1", node, text)
+        return units.power(left, k)
+    if left is None and right is None:
+        return None
+    left = units.DIMENSIONLESS if left is None else left
+    right = units.DIMENSIONLESS if right is None else right
+    return units.combine(left, right, 1 if node.op == "*" else -1)
+
+
+def _integer_exponent(node: Node) -> int | None:
+    sign = 1
+    while isinstance(node, Neg):
+        sign, node = -sign, node.operand
+    if isinstance(node, Num) and float(node.value).is_integer() and abs(node.value) <= 12:
+        return sign * int(node.value)
+    return None
+
+
+def unit_names(node: Node) -> list[str]:
+    """The units an answer names, in order: ``['N', 'm']`` for ``0.2 N m``."""
+    return _unit_names(node)

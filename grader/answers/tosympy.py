@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-from .nodes import Call, Degrees, ListNode, Name, Neg, Node, Num, SetNode
+from .nodes import Call, ListNode, Name, Neg, Node, Num, SetNode, UnitSymbol
 
 __all__ = ["to_sympy"]
 
@@ -20,6 +20,24 @@ def _functions():
         "tanh": sp.tanh, "sqrt": sp.sqrt, "exp": sp.exp, "log": sp.log, "ln": sp.log,
         "log10": lambda x: sp.log(x, 10), "log2": lambda x: sp.log(x, 2), "abs": sp.Abs, "sign": sp.sign,
     }
+
+
+def unit_factor(node: UnitSymbol):
+    """A unit's factor as an exact sympy number: ``pi/180`` for deg, ``1/1000`` for mm.
+
+    >>> from grader.answers.parser import parse_tree
+    >>> unit_factor(parse_tree("2 deg").right), unit_factor(parse_tree("2 mm").right)
+    (pi/180, 1/1000)
+    """
+    import math
+
+    import sympy as sp
+
+    per_pi = Fraction(node.factor / math.pi).limit_denominator(10_000)
+    if per_pi and abs(float(per_pi) * math.pi - node.factor) <= 1e-15 * node.factor:
+        return sp.Rational(per_pi.numerator, per_pi.denominator) * sp.pi
+    f = Fraction(repr(node.factor))
+    return sp.Rational(f.numerator, f.denominator)
 
 
 def to_sympy(node: Node, symbols: dict | None = None):
@@ -52,8 +70,8 @@ def to_sympy(node: Node, symbols: dict | None = None):
             return symbols[n.name]
         if isinstance(n, Neg):
             return -conv(n.operand)
-        if isinstance(n, Degrees):
-            return conv(n.operand) * sp.pi / 180
+        if isinstance(n, UnitSymbol):
+            return unit_factor(n)
         if isinstance(n, Call):
             return funcs[n.func](*(conv(a) for a in n.args))
         if isinstance(n, ListNode):

@@ -12,6 +12,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from grader.answers.units import UnitError, parse_unit
+
 from .params import PARAM_FORMS, Constraint, ParamSpec
 from .yamlsafe import Located, SchemaError, load_yaml
 
@@ -205,6 +207,8 @@ class Exam:
     instructions: str = ""
     course: str = "Robotics 1"
     source: Path | None = None
+    decimal_comma: bool = False
+    """the class writes decimal commas: ``1,5`` is 1.5 everywhere, also inside brackets"""
 
 
 # -- checking helpers ------------------------------------------------------------------
@@ -351,6 +355,10 @@ def _part(doc: Located, key: str, raw: Any, kinds: set[str]) -> PartSpec:
     if points <= 0:
         raise doc.error(f"{where}.points", f"expected positive points, got {points}")
     unit = _get(doc, f"{where}.unit", raw.get("unit", ""), str, "text such as rad or mm")
+    try:
+        parse_unit(unit)
+    except UnitError as exc:
+        raise doc.error(f"{where}.unit", f"{exc}; units are written like rad, mm, N m, rad/s^2, kg m^2, 1/s, bits")
     options = {}
     for name in sorted(option_names & raw.keys()):
         try:
@@ -485,7 +493,7 @@ def parse_exam(text: str, path: str | Path | None = None) -> Exam:
     """
     doc = load_yaml(text, path)
     data = _mapping(doc, "", doc.data)
-    _keys(doc, "", data, {"id", "title", "questions"}, {"instructions", "course"})
+    _keys(doc, "", data, {"id", "title", "questions"}, {"instructions", "course", "decimal_comma"})
     eid = _get(doc, "id", data["id"], str, "an id")
     if not _ID.match(eid):
         raise doc.error("id", f"ids are lower-case letters, digits and dashes (2-64 characters), got {eid!r}")
@@ -520,4 +528,5 @@ def parse_exam(text: str, path: str | Path | None = None) -> Exam:
         questions.append(ExamQuestion(template, points, topic, difficulty))
     instructions = _get(doc, "instructions", data.get("instructions", ""), str, "text")
     course = _get(doc, "course", data.get("course", "Robotics 1"), str, "text")
-    return Exam(eid, title, tuple(questions), instructions, course, Path(path) if path else None)
+    decimal_comma = _get(doc, "decimal_comma", data.get("decimal_comma", False), bool, "true or false")
+    return Exam(eid, title, tuple(questions), instructions, course, Path(path) if path else None, decimal_comma)

@@ -65,6 +65,8 @@ class Variant:
     student: str | None = None
     instructions: str = ""
     course: str = "Robotics 1"
+    decimal_comma: bool = False
+    """the class writes decimal commas (the exam says so): answers are read that way"""
 
     @property
     def parts(self) -> tuple[Part, ...]:
@@ -144,4 +146,5 @@ def build_variant(exam: Exam, candidates: list[list[Template]], seed: int, stude
         used.add(template.id)
         stream = Stream(question_key(exam.id, seed, number, template.id))
         questions.append(build_question(template, stream, number, q.points))
-    return Variant(exam.id, exam.title, int(seed), tuple(questions), student, exam.instructions, exam.course)
+    return Variant(exam.id, exam.title, int(seed), tuple(questions), student, exam.instructions, exam.course,
+                   exam.decimal_comma)

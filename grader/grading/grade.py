@@ -76,12 +76,18 @@ class BatchResult:
     problems: list[Problem] = field(default_factory=list)
 
 
-def grade_part(part, text: str | None) -> tuple[Verdict, str | None]:
+def answer_options(part, decimal_comma: bool = False) -> dict:
+    """What the answer kind needs to know of a part: its options, its unit, and whether
+    the class writes decimal commas."""
+    return {**(part.options or {}), "unit": part.unit, "decimal_comma": decimal_comma}
+
+
+def grade_part(part, text: str | None, decimal_comma: bool = False) -> tuple[Verdict, str | None]:
     """The verdict on one answer, and the predicted mistake it matches (if it is wrong
     in a way the template foresaw, its feedback is added to the message)."""
     if text is None or not text.strip():
         return Verdict(False, 0.0, "No answer.", None, None, readable=False), None
-    options = part.options or {}
+    options = answer_options(part, decimal_comma)
     verdict = grade_answer(part.kind, part.expected, text, **options)
     if verdict.correct or not verdict.readable:
         return verdict, None
@@ -91,7 +97,8 @@ def grade_part(part, text: str | None) -> tuple[Verdict, str | None]:
     return verdict, None
 
 
-def carried_forward(question, part, earlier: Verdict | None, text: str | None) -> Verdict | None:
+def carried_forward(question, part, earlier: Verdict | None, text: str | None,
+                    decimal_comma: bool = False) -> Verdict | None:
     """The verdict on ``part`` with the student's (wrong) answer to the earlier part it
     builds on carried forward, when that makes the answer right; else None."""
     if part.carry is None or earlier is None or earlier.correct or not earlier.readable or earlier.value is None:
@@ -104,7 +111,7 @@ def carried_forward(question, part, earlier: Verdict | None, text: str | None) -
     try:
         solution = get_solver(question.template.solver)(question.params, given={source_answer: earlier.value})
         expected = solution.answers[part.answer]
-        verdict = grade_answer(part.kind, expected, text, **(part.options or {}))
+        verdict = grade_answer(part.kind, expected, text, **answer_options(part, decimal_comma))
     except (ValueError, ArithmeticError, KeyError):
         return None  # the student's earlier value leads nowhere: no carry
     if not verdict.correct:
@@ -132,9 +139,9 @@ def grade_submission(submission: Submission, variant: Variant) -> GradedSubmissi
     verdicts: dict[str, Verdict] = {}
     for question, part in ((q, p) for q in variant.questions for p in q.parts):
         text = submission.answers.get(part.key)
-        verdict, mistake = grade_part(part, text)
+        verdict, mistake = grade_part(part, text, variant.decimal_comma)
         if not verdict.correct and part.carry is not None:
-            carried = carried_forward(question, part, verdicts.get(part.carry[0]), text)
+            carried = carried_forward(question, part, verdicts.get(part.carry[0]), text, variant.decimal_comma)
             if carried is not None:
                 verdict, mistake = carried, None
         verdicts[part.key] = verdict

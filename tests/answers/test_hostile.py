@@ -59,8 +59,10 @@ def test_hostile_inputs(kind, expected, options, tmp_path, monkeypatch):
         assert elapsed < 0.5, (text[:40], elapsed)
         assert verdict.message and isinstance(verdict.message, str), text[:40]
         assert verdict.score <= 1.0
-        if verdict.correct:  # only the plain number 1 is the answer, and only for kinds that take a number
-            assert kind in ("number", "set") and text.strip(" \t\r\n\ufeff") == "1", (kind, text[:40])
+        if verdict.correct:  # only the plain number 1 (or the vector (1, 2), written as a tuple) is an answer
+            plain = text.strip(" \t\r\n\ufeff")
+            assert (kind in ("number", "set") and plain == "1") or (kind == "vector_set" and plain == "(1, 2)"), \
+                (kind, text[:40])
     assert not os.path.exists(CANARY)
 
 

@@ -26,7 +26,7 @@ class TestNumber:
 
     def test_verdict_fields(self):
         v = grade_answer("number", 0.5236, "30 deg")
-        assert (v.correct, v.score, v.reading, v.readable) == (True, 1.0, "30 deg", True)
+        assert (v.correct, v.score, v.reading, v.readable) == (True, 1.0, "30 deg = 0.523599 rad", True)
         assert v.value == pytest.approx(math.pi / 6)
 
     @pytest.mark.parametrize("text, hint", [

@@ -55,6 +55,7 @@ class TestSyntaxErrors:
         ("atan2(1)", 1, "takes 2 arguments"),
         ("sqrt(1, 2)", 1, "takes 1 argument"),
         ("deg", 1, "must follow a number"),
+        ("mm + 2", 1, "must follow a number"),
         ("pi(2)", 3, "not a function"),
     ])
     def test_message_and_column(self, text, column, words):

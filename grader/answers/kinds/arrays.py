@@ -9,14 +9,16 @@ import numpy as np
 from ..errors import AnswerError
 from ..limits import DEFAULT_LIMITS, Limits
 from ..verdict import Verdict
-from .common import DEFAULT_RTOL, listing, read, tolerance_text, unreadable
+from .common import DEFAULT_RTOL, listing, read, tolerance_text, unit_reading, unit_scale, unreadable
 
 __all__ = ["grade_matrix", "grade_rotation", "grade_vector", "numeric_array"]
 
 
-def numeric_array(text: object, limits: Limits) -> tuple[np.ndarray, str]:
-    """A student's numeric vector or matrix and its reading; :class:`AnswerError` otherwise."""
-    expr = read(text, (), limits)
+def numeric_array(text: object, limits: Limits, unit: str = "", decimal_comma: bool = False
+                  ) -> tuple[np.ndarray, str]:
+    """A student's numeric vector or matrix (in the part's ``unit``) and its reading;
+    :class:`AnswerError` otherwise. ``(1.5, -2)`` and ``1.5, -2`` are vectors too."""
+    expr = read(text, (), limits, context="array", decimal_comma=decimal_comma)
     if expr.names:
         raise AnswerError(f"Your answer should contain only numbers, but it uses {', '.join(sorted(expr.names))}")
     if expr.shape.kind not in ("vector", "matrix"):
@@ -24,11 +26,12 @@ def numeric_array(text: object, limits: Limits) -> tuple[np.ndarray, str]:
                           f"it is {expr.shape.describe()}")
     from ..evaluate import Undefined
 
+    scale = unit_scale(expr, unit)
     try:
-        value = np.asarray(expr.evaluate(None, limits.max_seconds), dtype=float)
+        value = np.asarray(expr.evaluate(None, limits.max_seconds), dtype=float) * scale
     except Undefined as exc:
         raise AnswerError(f"Your answer has no value: {exc.reason}", exc.node.column, expr.text) from None
-    return value, expr.reading
+    return value, unit_reading(expr, value, unit, scale)
 
 
 def _entry_ok(value: np.ndarray, expected: np.ndarray, rtol: float, atol: float, period: float | None) -> np.ndarray:
@@ -53,7 +56,8 @@ def _scale_to(value: np.ndarray, expected: np.ndarray) -> np.ndarray:
 
 
 def grade_vector(expected, text: object, *, rtol: float = DEFAULT_RTOL, atol: float = 1e-9,
-                 period: float | None = None, up_to_scale: bool = False, limits: Limits = DEFAULT_LIMITS) -> Verdict:
+                 period: float | None = None, up_to_scale: bool = False, unit: str = "", decimal_comma: bool = False,
+                 limits: Limits = DEFAULT_LIMITS) -> Verdict:
     """A numeric vector, entry by entry; partial credit for the share of right entries.
 
     Row and column forms are both accepted (``[1, 2, 3]``, ``[1; 2; 3]``). With
@@ -67,7 +71,7 @@ def grade_vector(expected, text: object, *, rtol: float = DEFAULT_RTOL, atol: fl
     """
     exp = np.asarray(expected, dtype=float).reshape(-1)
     try:
-        value, reading = numeric_array(text, limits)
+        value, reading = numeric_array(text, limits, unit, decimal_comma)
     except AnswerError as exc:
         return unreadable(exc)
     vec = _as_vector(value)
@@ -98,8 +102,8 @@ def grade_vector(expected, text: object, *, rtol: float = DEFAULT_RTOL, atol: fl
                    reading, vec)
 
 
-def grade_matrix(expected, text: object, *, rtol: float = DEFAULT_RTOL, atol: float = 1e-9,
-                 limits: Limits = DEFAULT_LIMITS) -> Verdict:
+def grade_matrix(expected, text: object, *, rtol: float = DEFAULT_RTOL, atol: float = 1e-9, unit: str = "",
+                 decimal_comma: bool = False, limits: Limits = DEFAULT_LIMITS) -> Verdict:
     """A numeric matrix, entry by entry; partial credit for the share of right entries.
 
     >>> grade_matrix([[1, 2], [3, 4]], "[1 2; 3 4]").correct
@@ -111,7 +115,7 @@ def grade_matrix(expected, text: object, *, rtol: float = DEFAULT_RTOL, atol: fl
     if exp.ndim == 1:
         exp = exp.reshape(-1, 1)
     try:
-        value, reading = numeric_array(text, limits)
+        value, reading = numeric_array(text, limits, unit, decimal_comma)
     except AnswerError as exc:
         return unreadable(exc)
     if value.ndim == 1:
@@ -138,8 +142,8 @@ def _nearest_rotation(R: np.ndarray) -> np.ndarray:
     return U @ D @ Vt
 
 
-def grade_rotation(expected, text: object, *, atol: float = 0.01, orthonormal_tol: float = 0.02,
-                   limits: Limits = DEFAULT_LIMITS) -> Verdict:
+def grade_rotation(expected, text: object, *, atol: float = 0.01, orthonormal_tol: float = 0.02, unit: str = "",
+                   decimal_comma: bool = False, limits: Limits = DEFAULT_LIMITS) -> Verdict:
     """A 3x3 rotation matrix: checked for orthonormality and ``det = +1`` (within
     ``orthonormal_tol``, so three-figure entries pass), then compared by the angle of
     ``R_ref^T R``, which must be at most ``atol`` radians.
@@ -151,7 +155,7 @@ def grade_rotation(expected, text: object, *, atol: float = 0.01, orthonormal_to
     """
     ref = np.asarray(expected, dtype=float)
     try:
-        value, reading = numeric_array(text, limits)
+        value, reading = numeric_array(text, limits, unit, decimal_comma)
     except AnswerError as exc:
         return unreadable(exc)
     if value.shape != (3, 3):

@@ -20,7 +20,7 @@ def _words(text: str) -> str:
     return " ".join(text.casefold().split())
 
 
-def grade_boolean(expected: bool, text: object) -> Verdict:
+def grade_boolean(expected: bool, text: object, *, unit: str = "", decimal_comma: bool = False) -> Verdict:
     """Yes or no (also true/false, y/n, 1/0).
 
     >>> grade_boolean(True, "Yes").correct, grade_boolean(False, "true").correct
@@ -39,7 +39,8 @@ def grade_boolean(expected: bool, text: object) -> Verdict:
     return Verdict(False, 0.0, f"Your answer '{reading}' is not right.", reading, value)
 
 
-def grade_choice(expected: str | int, text: object, *, choices: Sequence[str]) -> Verdict:
+def grade_choice(expected: str | int, text: object, *, choices: Sequence[str], unit: str = "",
+                 decimal_comma: bool = False) -> Verdict:
     """One of ``choices``, by its letter (``b``, ``(b)``, ``B)``) or by its words.
     ``expected`` is the letter, the index (from 0) or the words of the right choice.
 

@@ -4,9 +4,13 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
+import re
+
+from .. import units
 from ..errors import AnswerError
 from ..expression import Expression, parse
 from ..limits import DEFAULT_LIMITS, Limits
+from ..structure import unit_names
 from ..verdict import Verdict
 
 DEFAULT_RTOL = 5e-3
@@ -29,20 +33,77 @@ def unreadable(exc: AnswerError) -> Verdict:
     return Verdict(False, 0.0, str(exc), None, None, readable=False)
 
 
-def read(text: object, variables: Iterable[str] = (), limits: Limits = DEFAULT_LIMITS) -> Expression:
-    return parse(as_text(text), variables, limits)
+def read(text: object, variables: Iterable[str] = (), limits: Limits = DEFAULT_LIMITS, *,
+         context: str = "scalar", decimal_comma: bool = False) -> Expression:
+    return parse(as_text(text), variables, limits, context=context, decimal_comma=decimal_comma)
 
 
-def read_collection(text: object, variables: Iterable[str] = (), limits: Limits = DEFAULT_LIMITS) -> Expression:
-    """Read a list of values: ``{a, b}``, ``[a, b]`` or just ``a, b``."""
+_LONE_DECIMAL_COMMA = re.compile(r"^\s*[-+]?\d+,\d+\s*$")
+
+
+def read_collection(text: object, variables: Iterable[str] = (), limits: Limits = DEFAULT_LIMITS, *,
+                    decimal_comma: bool = False) -> Expression:
+    """Read a list of values: ``{a, b}``, ``[a, b]`` or just ``a, b``.
+
+    ``0,5`` alone is refused (two values, or 0.5 with a decimal comma?) unless the
+    class writes decimal commas.
+    """
     raw = as_text(text).strip()
+    if _LONE_DECIMAL_COMMA.match(raw):
+        if decimal_comma:
+            return parse(raw, variables, limits, decimal_comma=True)
+        whole, frac = raw.split(",")
+        raise AnswerError(f"'{raw}' could be the two values {whole.strip()} and {frac.strip()}, or the number "
+                          f"{whole.strip()}.{frac.strip()} (a decimal comma): write {{{whole.strip()}, "
+                          f"{frac.strip()}}} or {whole.strip()}.{frac.strip()}", 1, raw)
     if raw[:1] in "[{" or "," not in raw:
-        return parse(raw, variables, limits)
+        return parse(raw, variables, limits, context="collection", decimal_comma=decimal_comma)
     try:
-        return parse("{" + raw + "}", variables, limits)
+        return parse("{" + raw + "}", variables, limits, context="collection", decimal_comma=decimal_comma)
     except AnswerError as exc:  # point at the student's own column, not the added brace
         column = None if exc.column is None else max(1, exc.column - 1)
         raise AnswerError(exc.message, column, raw) from None
+
+
+def unit_scale(expr: Expression, unit: str) -> float:
+    """The factor that takes ``expr``'s value to the part's ``unit``: 1 for a bare
+    answer (it is in that unit), a conversion when the answer names units of the same
+    dimension, and :class:`AnswerError` (the reason, for the student) otherwise.
+
+    >>> unit_scale(read("46 mm"), "m"), unit_scale(read("0.046"), "m")
+    (1.0, 1.0)
+    >>> unit_scale(read("280 ms"), "mm")
+    Traceback (most recent call last):
+    ...
+    grader.answers.errors.AnswerError: Your answer is a time (in ms), but this part asks for a length in mm
+    """
+    dims = expr.dims
+    if dims is None:
+        return 1.0
+    try:
+        return units.conversion(dims, units.parse_unit(unit))
+    except units.UnitError as exc:
+        raise AnswerError(f"Your answer is {units.describe_dims(dims)} (in {' '.join(unit_names(expr.node))}), "
+                          f"but {exc}") from None
+
+
+def shown(value) -> str:
+    """A value for a reading: ``0.046``, ``[0.1, 0.2]``."""
+    if hasattr(value, "tolist"):
+        value = value.tolist()
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(shown(v) for v in value) + "]"
+    return f"{float(value):.6g}"
+
+
+def unit_reading(expr: Expression, value, unit: str, scale: float) -> str:
+    """How the answer was read, with the conversion when it named another unit:
+    ``46 mm = 0.046 m``."""
+    if expr.dims is None or (scale == 1.0 and " ".join(unit_names(expr.node)) == unit):
+        return expr.reading
+    if not unit and expr.dims == units.BASE_ANGLE:
+        unit = "rad"
+    return f"{expr.reading} = {shown(value)}{' ' + unit if unit else ''}"
 
 
 def percent(rtol: float) -> str:

@@ -9,11 +9,19 @@ from ..equivalence import compare, describe_point, exact_difference_is_zero, nor
 from ..errors import AnswerError
 from ..limits import DEFAULT_LIMITS, Limits
 from ..verdict import Verdict
-from .common import listing, read, unreadable
+from .common import listing, read, unit_scale, unreadable
 
 __all__ = ["grade_expression", "grade_symbolic_matrix"]
 
 _MODES = {(False, False): "equal", (True, False): "sign", (False, True): "factor", (True, True): "factor"}
+
+
+def _no_units(expr, unit: str) -> None:
+    """Formulas are compared as written: a unit in one is accepted only when it is the
+    part's own (``l1*cos(q1) m`` in a part in m), never converted inside a formula."""
+    if expr.dims is not None and unit_scale(expr, unit) != 1.0:
+        raise AnswerError("Write the formula without units (it is in "
+                          f"{unit or 'the units the question gives'})")
 
 
 def _try_exact(expr, expected) -> bool | None:
@@ -25,8 +33,8 @@ def _try_exact(expr, expected) -> bool | None:
 
 
 def grade_expression(expected, text: object, *, variables=None, rtol: float = 1e-6, atol: float = 1e-10,
-                     up_to_sign: bool = False, up_to_factor: bool = False, points: int = 12,
-                     limits: Limits = DEFAULT_LIMITS) -> Verdict:
+                     up_to_sign: bool = False, up_to_factor: bool = False, points: int = 12, unit: str = "",
+                     decimal_comma: bool = False, limits: Limits = DEFAULT_LIMITS) -> Verdict:
     """A formula in the declared ``variables`` (name -> (low, high) domain, or a list of
     names), right when it equals ``expected`` at random points of the domains.
 
@@ -43,7 +51,8 @@ def grade_expression(expected, text: object, *, variables=None, rtol: float = 1e
     """
     domains = normalise_domains(variables)
     try:
-        expr = read(text, domains, limits)
+        expr = read(text, domains, limits, decimal_comma=decimal_comma)
+        _no_units(expr, unit)
         if expr.shape.kind != "scalar":
             raise AnswerError(f"Your answer should be one expression, but it is {expr.shape.describe()}")
     except AnswerError as exc:
@@ -79,7 +88,8 @@ def grade_expression(expected, text: object, *, variables=None, rtol: float = 1e
 
 
 def grade_symbolic_matrix(expected, text: object, *, variables=None, rtol: float = 1e-6, atol: float = 1e-10,
-                          points: int = 12, limits: Limits = DEFAULT_LIMITS) -> Verdict:
+                          points: int = 12, unit: str = "", decimal_comma: bool = False,
+                          limits: Limits = DEFAULT_LIMITS) -> Verdict:
     """A matrix (or vector) of formulas, entry by entry, with partial credit.
 
     >>> import sympy as sp
@@ -96,7 +106,8 @@ def grade_symbolic_matrix(expected, text: object, *, variables=None, rtol: float
         exp = [[e] for e in exp]
     rows, cols = len(exp), len(exp[0]) if exp else 0
     try:
-        expr = read(text, domains, limits)
+        expr = read(text, domains, limits, context="array", decimal_comma=decimal_comma)
+        _no_units(expr, unit)
         shape = expr.shape
         if shape.kind == "vector":
             got = (shape.dims[0], 1) if cols == 1 else (1, shape.dims[0])

@@ -6,8 +6,9 @@ import math
 
 from ..errors import AnswerError
 from ..limits import DEFAULT_LIMITS, Limits
+from ..nodes import BinOp, Neg, Node, Num, UnitSymbol
 from ..verdict import Verdict
-from .common import DEFAULT_RTOL, read, tolerance_text, unreadable
+from .common import DEFAULT_RTOL, read, tolerance_text, unit_reading, unit_scale, unreadable
 
 __all__ = ["grade_integer", "grade_number", "is_close", "near_miss_hint"]
 
@@ -60,9 +61,11 @@ def near_miss_hint(value: float, expected: float, rtol: float, atol: float, peri
 
 
 def grade_number(expected: float, text: object, *, rtol: float = DEFAULT_RTOL, atol: float = 0.0,
-                 period: float | None = None, sigfigs: int | None = None,
-                 limits: Limits = DEFAULT_LIMITS) -> Verdict:
-    """A real number; exact forms accepted (``pi/4``, ``2*pi/4096``, ``30 deg``).
+                 period: float | None = None, sigfigs: int | None = None, unit: str = "",
+                 decimal_comma: bool = False, limits: Limits = DEFAULT_LIMITS) -> Verdict:
+    """A real number in the part's ``unit``; exact forms accepted (``pi/4``,
+    ``2*pi/4096``), and units of the same dimension converted (``30 deg`` where the
+    part asks for rad, ``46 mm`` where it asks for m).
 
     Correct when ``|x - expected| <= atol + rtol |expected|`` (modulo ``period`` if given);
     with ``sigfigs`` the answer must also be right to that many significant figures.
@@ -71,41 +74,87 @@ def grade_number(expected: float, text: object, *, rtol: float = DEFAULT_RTOL, a
     True
     >>> grade_number(0.5, "-0.5").message
     'Your answer -0.5 is not the expected value (tolerance 0.5%). Check the sign.'
+    >>> v = grade_number(30.0, "0.5236 rad", unit="deg")
+    >>> v.correct, v.reading
+    (True, '0.5236 rad = 30.0001 deg')
     """
     try:
-        expr = read(text, (), limits)
-        value = expr.value(limits.max_seconds)
+        expr = read(text, (), limits, decimal_comma=decimal_comma)
+        scale = unit_scale(expr, unit)
+        value = expr.value(limits.max_seconds) * scale
     except AnswerError as exc:
         return unreadable(exc)
+    reading = unit_reading(expr, value, unit, scale)
     expected = float(expected)
     close = is_close(value, expected, rtol, atol, period)
     if close and sigfigs is not None and not period and not agrees_to_sigfigs(value, expected, sigfigs):
         return Verdict(False, 0.0, f"Your answer {value:.6g} is near the expected value but not right to "
-                       f"{sigfigs} significant figures.", expr.reading, value)
+                       f"{sigfigs} significant figures.", reading, value)
     if close:
-        return Verdict(True, 1.0, "Correct.", expr.reading, value)
+        return Verdict(True, 1.0, "Correct.", reading, value)
     hint = near_miss_hint(value, expected, rtol, atol, period)
     return Verdict(False, 0.0, f"Your answer {value:.6g} is not the expected value "
-                   f"(tolerance {tolerance_text(rtol, atol)}).{hint}", expr.reading, value)
+                   f"(tolerance {tolerance_text(rtol, atol)}).{hint}", reading, value)
 
 
-def grade_integer(expected: int, text: object, *, limits: Limits = DEFAULT_LIMITS) -> Verdict:
-    """A whole number (bits, pulses, teeth, turns), compared exactly.
+_EXACT_BITS = 4096
+"""Largest exact integer (in bits) :func:`exact_integer` builds."""
 
-    >>> grade_integer(7, "7").correct
-    True
+
+def exact_integer(node: Node) -> int | None:
+    """The exact value of an integer answer (``2^60 + 1``, ``17 bits``), or None when it
+    is not whole-number arithmetic. Floats lose exactness above 2^53; this does not.
+
+    >>> exact_integer(read("2^60 + 1").node) - 2**60, exact_integer(read("1/2").node)
+    (1, None)
+    """
+    if isinstance(node, Num):
+        return int(node.text) if node.text.isdigit() else None
+    if isinstance(node, Neg):
+        inner = exact_integer(node.operand)
+        return None if inner is None else -inner
+    if isinstance(node, BinOp) and isinstance(node.right, UnitSymbol) and node.op == "*" \
+            and node.right.factor == 1.0:
+        return exact_integer(node.left)  # 17 bits
+    if not isinstance(node, BinOp) or node.op not in "+-*^":
+        return None
+    left, right = exact_integer(node.left), exact_integer(node.right)
+    if left is None or right is None:
+        return None
+    if node.op == "^":
+        if right < 0 or abs(left).bit_length() * right > _EXACT_BITS:
+            return None
+        return left**right
+    out = left + right if node.op == "+" else left - right if node.op == "-" else left * right
+    return out if out.bit_length() <= _EXACT_BITS else None
+
+
+def grade_integer(expected: int, text: object, *, unit: str = "", decimal_comma: bool = False,
+                  limits: Limits = DEFAULT_LIMITS) -> Verdict:
+    """A whole number (bits, pulses, teeth, turns), compared exactly, also above 2^53.
+
+    >>> grade_integer(7, "7").correct, grade_integer(17, "17 bits", unit="bits").correct
+    (True, True)
     >>> grade_integer(7, "6.32").message
     'Your answer 6.32 is not a whole number; this part asks for an integer.'
+    >>> grade_integer(2**60 + 1, "2^60").correct
+    False
     """
     try:
-        expr = read(text, (), limits)
-        value = expr.value(limits.max_seconds)
+        expr = read(text, (), limits, decimal_comma=decimal_comma)
+        scale = unit_scale(expr, unit)
+        value = expr.value(limits.max_seconds) * scale
     except AnswerError as exc:
         return unreadable(exc)
-    nearest = round(value)
-    if abs(value - nearest) > 1e-9 * max(1.0, abs(value)):
+    reading = unit_reading(expr, value, unit, scale)
+    exact = exact_integer(expr.node) if scale == 1.0 else None
+    if exact is None and abs(value) >= 2**53:
+        return unreadable(AnswerError("Your answer is too large to compare exactly unless it is written as a whole "
+                                      "number (digits, +, -, * and powers)"))
+    nearest = exact if exact is not None else round(value)
+    if exact is None and abs(value - nearest) > 1e-9 * max(1.0, abs(value)):
         return Verdict(False, 0.0, f"Your answer {value:.6g} is not a whole number; this part asks for an integer.",
-                       expr.reading, value)
+                       reading, value)
     if nearest == int(expected):
-        return Verdict(True, 1.0, "Correct.", expr.reading, nearest)
-    return Verdict(False, 0.0, f"Your answer {nearest} is not the expected value.", expr.reading, nearest)
+        return Verdict(True, 1.0, "Correct.", reading, nearest)
+    return Verdict(False, 0.0, f"Your answer {nearest} is not the expected value.", reading, nearest)

@@ -8,7 +8,7 @@ from ..errors import AnswerError
 from ..evaluate import Undefined
 from ..limits import DEFAULT_LIMITS, Limits
 from ..verdict import Verdict
-from .common import DEFAULT_RTOL, read_collection, unreadable
+from .common import DEFAULT_RTOL, read_collection, unit_reading, unit_scale, unreadable
 
 __all__ = ["grade_set", "grade_subspace", "grade_vector_set"]
 
@@ -17,18 +17,23 @@ MAX_ITEMS = 100
 """Elements a set answer may have (matching is quadratic in their number)."""
 
 
-def _items(text: object, limits: Limits, *, vectors: bool) -> tuple[list[np.ndarray], str]:
-    """The values of a collection answer: ``{a, b}``, ``[a, b]``, ``a, b`` (or one value)."""
-    expr = read_collection(text, (), limits)
+def _items(text: object, limits: Limits, *, vectors: bool, unit: str = "", decimal_comma: bool = False
+           ) -> tuple[list[np.ndarray], str]:
+    """The values of a collection answer: ``{a, b}``, ``[a, b]``, ``a, b`` (or one value),
+    in the part's ``unit``."""
+    expr = read_collection(text, (), limits, decimal_comma=decimal_comma)
     n_items = len(getattr(expr.node, "items", ()))
     if n_items > MAX_ITEMS:
         raise AnswerError(f"Your answer lists {n_items} elements; the limit is {MAX_ITEMS}")
     if expr.names:
         raise AnswerError(f"Your answer should contain only numbers, but it uses {', '.join(sorted(expr.names))}")
+    scale = unit_scale(expr, unit)
     try:
         value = expr.evaluate(None, limits.max_seconds)
     except Undefined as exc:
         raise AnswerError(f"Your answer has no value: {exc.reason}", exc.node.column, expr.text) from None
+    if scale != 1.0:
+        value = tuple(np.asarray(v) * scale for v in value) if isinstance(value, tuple) else np.asarray(value) * scale
     kind = expr.shape.kind
     if kind == "set":
         items = [np.asarray(v, dtype=float) for v in value]
@@ -44,7 +49,7 @@ def _items(text: object, limits: Limits, *, vectors: bool) -> tuple[list[np.ndar
             raise AnswerError("Each element should be a vector like [1, 2, 3]")
         if not vectors and it.ndim != 0:
             raise AnswerError("Each element should be a number; list them like {a, b}")
-    return items, expr.reading
+    return items, unit_reading(expr, [it.tolist() for it in items], unit, scale)
 
 
 def _close(a: np.ndarray, b: np.ndarray, rtol: float, atol: float, period: float | None) -> bool:
@@ -99,7 +104,7 @@ def _set_verdict(matched: int, missing: int, extra: int, total: int, reading: st
 
 
 def grade_set(expected, text: object, *, rtol: float = DEFAULT_RTOL, atol: float = 1e-9, period: float | None = None,
-              limits: Limits = DEFAULT_LIMITS) -> Verdict:
+              unit: str = "", decimal_comma: bool = False, limits: Limits = DEFAULT_LIMITS) -> Verdict:
     """A set of values in any order (``{a, b}``, ``[a, b]`` or ``a, b``), optionally
     modulo ``period`` (e.g. ``2*pi`` for angles). Repeated values count once.
 
@@ -113,7 +118,7 @@ def grade_set(expected, text: object, *, rtol: float = DEFAULT_RTOL, atol: float
     """
     want = _unique([np.asarray(float(v)) for v in expected], rtol, atol, period)
     try:
-        items, reading = _items(text, limits, vectors=False)
+        items, reading = _items(text, limits, vectors=False, unit=unit, decimal_comma=decimal_comma)
     except AnswerError as exc:
         return unreadable(exc)
     got = _unique(items, rtol, atol, period)
@@ -121,7 +126,8 @@ def grade_set(expected, text: object, *, rtol: float = DEFAULT_RTOL, atol: float
 
 
 def grade_vector_set(expected, text: object, *, rtol: float = DEFAULT_RTOL, atol: float = 1e-6,
-                     period: float | None = None, limits: Limits = DEFAULT_LIMITS) -> Verdict:
+                     period: float | None = None, unit: str = "", decimal_comma: bool = False,
+                     limits: Limits = DEFAULT_LIMITS) -> Verdict:
     """A set of vectors in any order, e.g. all inverse-kinematics solutions
     (``{[q1, q2], [q1', q2']}`` or ``[[...], [...]]``), entries optionally modulo ``period``.
 
@@ -159,7 +165,8 @@ def _basis_matrix(vectors: list[np.ndarray], n: int) -> np.ndarray:
     return M / np.linalg.norm(M, axis=0, keepdims=True)
 
 
-def grade_subspace(expected, text: object, *, rtol: float = 1e-3, limits: Limits = DEFAULT_LIMITS) -> Verdict:
+def grade_subspace(expected, text: object, *, rtol: float = 1e-3, unit: str = "", decimal_comma: bool = False,
+                   limits: Limits = DEFAULT_LIMITS) -> Verdict:
     """A subspace given by any basis: right when the student's vectors span the same
     space as ``expected`` (a list of basis vectors) and are independent.
 
@@ -177,7 +184,7 @@ def grade_subspace(expected, text: object, *, rtol: float = 1e-3, limits: Limits
         if isinstance(raw, str) and raw in ("0", "{}", "[]", "{0}"):
             items, reading = [], "{}"
         else:
-            items, reading = _items(text, limits, vectors=True)
+            items, reading = _items(text, limits, vectors=True, unit=unit, decimal_comma=decimal_comma)
     except AnswerError as exc:
         return unreadable(exc)
     items = [it for it in items if np.any(it)]  # zero vectors add nothing to a span
