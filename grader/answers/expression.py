@@ -8,6 +8,7 @@ from functools import cached_property
 
 from .errors import AnswerError
 from .evaluate import Undefined, evaluate
+from .latex import from_latex, looks_like_latex
 from .limits import DEFAULT_LIMITS, Limits
 from .nodes import Name, Node, children, to_text
 from .parser import parse_tree
@@ -84,8 +85,21 @@ def parse(text: str, variables: Iterable[str] = (), limits: Limits = DEFAULT_LIM
     '2*pi/4096'
     >>> round(parse("30 deg").value(), 6)
     0.523599
+    >>> parse(r"$1.534 \\times 10^{-3}$").value()
+    0.001534
     """
-    expr = Expression(parse_tree(text, variables, limits, context=context, decimal_comma=decimal_comma), text)
+    source = text
+    if isinstance(text, str) and looks_like_latex(text):  # pasted from a key's LaTeX source
+        if len(text) > limits.max_length:
+            raise AnswerError(f"Your answer is {len(text):,} characters long; the limit is {limits.max_length:,}")
+        source = from_latex(text)
+    try:
+        tree = parse_tree(source, variables, limits, context=context, decimal_comma=decimal_comma)
+    except AnswerError as exc:
+        if source is text:
+            raise
+        raise AnswerError(f"{exc.message} (your LaTeX was read as '{source}')", exc.column, source) from None
+    expr = Expression(tree, text)
     expr.shape  # noqa: B018 -- checks that vectors and matrices are combined sensibly
     expr.dims  # noqa: B018 -- and that units are combined sensibly
     return expr

@@ -46,7 +46,7 @@ from . import units
 from .functions import CONSTANTS, FUNCTIONS, MISTAKEN_NAMES
 from .lexer import Token, tokenize
 from .limits import DEFAULT_LIMITS, Limits
-from .nodes import NODE_TYPES, BinOp, Call, ListNode, Name, Neg, Node, Num, SetNode, UnitSymbol
+from .nodes import NODE_TYPES, BinOp, Call, ListNode, Name, Neg, Node, Num, SetNode, UnitSymbol, is_unit
 
 __all__ = ["parse_tree"]
 
@@ -236,6 +236,10 @@ class _Parser:
         if tok.kind == "op" and tok.text == "," and self.context == "array":  # 1.5, -2 : a vector
             node = self.tuple_items(node, first)
             tok = self.peek()
+        elif tok.kind == "op" and tok.text == "," and self.context == "collection":  # 0, pi : a set
+            items = self.tuple_items(node, first).items
+            node = self.make(SetNode, items, column=first.column)
+            tok = self.peek()
         if tok.kind != "end":
             if tok.text in ")]}":
                 raise self.error(f"Unexpected '{tok.text}': it closes nothing", tok)
@@ -279,13 +283,13 @@ class _Parser:
             tok = self.peek()
             if tok.kind == "op" and tok.text in ("*", "/"):
                 self.advance()
-                node = self.make(BinOp, tok.text, node, self.unary(), column=tok.column)
+                node = self.product(tok.text, node, self.unary(), tok.column)
             elif tok.kind == "name" or (tok.kind == "op" and tok.text in "(["):
                 if tok.kind == "name" and tok.text in ("e", "E") or _EXPONENT_NAME.match(tok.text):
                     self.euler_or_exponent(tok)
                 if self.matlab and tok.space_before and not self.is_unit(tok, self.tokens[self.i + 1]):
                     return node  # [a b]: the next item
-                node = self.make(BinOp, "*", node, self.unary(), column=tok.column)
+                node = self.product("*", node, self.unary(), tok.column)
             elif tok.kind == "number":
                 if tok.text == "1" and self.is_per_unit():  # 5 1/s
                     self.advance()
@@ -297,6 +301,13 @@ class _Parser:
                 )
             else:
                 return node
+
+    def product(self, op: str, left: Node, right: Node, column: int) -> Node:
+        """``left op right``; a unit after a set applies to each element (``{0, pi} rad``)."""
+        if isinstance(left, SetNode) and is_unit(right):
+            return self.make(SetNode, tuple(self.make(BinOp, op, item, right, column=column) for item in left.items),
+                             column=left.column)
+        return self.make(BinOp, op, left, right, column=column)
 
     def euler_or_exponent(self, tok: Token) -> None:
         """Refuse ``1.5 e-3`` and ``1.5 E3``: a power of ten, or Euler's number?"""

@@ -53,7 +53,7 @@ def expected_markdown(kind: str, value: Any, unit: str = "", options: dict | Non
     if kind == "set":
         return r"$\left\{" + ", ".join(_tex(v) for v in value) + r"\right\}" + f"{u}$"
     if kind == "vector_set":
-        return "$" + ",\\ ".join(latex_vector(v) for v in value) + f"{u}$"
+        return r"$\left\{" + ",\\ ".join(latex_vector(v) for v in value) + r"\right\}" + f"{u}$"
     if kind == "subspace":
         if len(value) == 0:
             return r"$\{0\}$"

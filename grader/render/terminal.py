@@ -41,6 +41,8 @@ def latex_to_text(tex: str) -> str:
     'α̇ + q̈'
     >>> latex_to_text(r"J = \begin{bmatrix} -0.5 & 0 \\ 1 & 2 \end{bmatrix}")
     'J = [-0.5 0; 1 2]'
+    >>> latex_to_text(r"\left\{0, \pi\right\}")
+    '{0, π}'
     """
     s = tex.replace(r"{}^\circ", "°").replace(r"^\circ", "°").replace(r"^{\circ}", "°")
     s = re.sub(r"\\begin\{[bpv]?matrix\}(.*?)\\end\{[bpv]?matrix\}",
@@ -56,12 +58,13 @@ def latex_to_text(tex: str) -> str:
     s = re.sub(r"\\(ddot|dot)\s*([A-Za-z])", lambda m: m.group(2) + ("̈" if m.group(1) == "ddot" else "̇"), s)
     s = re.sub(r"\\bar\s*\{?([A-Za-z])\}?", lambda m: m.group(1) + "̄", s)
     s = re.sub(r"\\left|\\right|\\big|\\Big", "", s)
+    s = s.replace(r"\{", "\x01").replace(r"\}", "\x02")  # set braces, kept through the grouping removal
     s = re.sub(r"\\([A-Za-z]+)", lambda m: _SYMBOLS.get(m.group(1), m.group(1)), s)
     s = re.sub(r"\^\{([^{}]*)\}", lambda m: _sup(m.group(1)), s)
     s = re.sub(r"\^([0-9])", lambda m: _sup(m.group(1)), s)
     s = re.sub(r"_\{([^{}]*)\}", lambda m: f"_{m.group(1)}" if m.group(1).isalnum() else f"_({m.group(1)})", s)
     s = s.replace(r"\ ", " ").replace(r"\,", " ").replace(r"\;", " ").replace(r"\!", "").replace("\\\\", "; ")
-    s = s.replace("{}", "").replace("{", "").replace("}", "")
+    s = s.replace("{}", "").replace("{", "").replace("}", "").replace("\x01", "{").replace("\x02", "}")
     return re.sub(r"\s+", " ", s).strip()
 
 

@@ -9,6 +9,7 @@ import re
 from .. import units
 from ..errors import AnswerError
 from ..expression import Expression, parse
+from ..latex import from_latex, looks_like_latex
 from ..limits import DEFAULT_LIMITS, Limits
 from ..structure import unit_names
 from ..verdict import Verdict
@@ -39,30 +40,27 @@ def read(text: object, variables: Iterable[str] = (), limits: Limits = DEFAULT_L
 
 
 _LONE_DECIMAL_COMMA = re.compile(r"^\s*[-+]?\d+,\d+\s*$")
+_SPAN = re.compile(r"^\s*span\s*(?=[{(\[])", re.IGNORECASE)
 
 
 def read_collection(text: object, variables: Iterable[str] = (), limits: Limits = DEFAULT_LIMITS, *,
                     decimal_comma: bool = False) -> Expression:
-    """Read a list of values: ``{a, b}``, ``[a, b]`` or just ``a, b``.
+    """Read a list of values: ``{a, b}``, ``[a, b]``, ``span{a, b}`` or just ``a, b``.
 
     ``0,5`` alone is refused (two values, or 0.5 with a decimal comma?) unless the
     class writes decimal commas.
     """
     raw = as_text(text).strip()
+    if looks_like_latex(raw):
+        raw = from_latex(raw)
+    raw = _SPAN.sub("", raw)
     if _LONE_DECIMAL_COMMA.match(raw):
         if decimal_comma:
             return parse(raw, variables, limits, decimal_comma=True)
-        whole, frac = raw.split(",")
-        raise AnswerError(f"'{raw}' could be the two values {whole.strip()} and {frac.strip()}, or the number "
-                          f"{whole.strip()}.{frac.strip()} (a decimal comma): write {{{whole.strip()}, "
-                          f"{frac.strip()}}} or {whole.strip()}.{frac.strip()}", 1, raw)
-    if raw[:1] in "[{" or "," not in raw:
-        return parse(raw, variables, limits, context="collection", decimal_comma=decimal_comma)
-    try:
-        return parse("{" + raw + "}", variables, limits, context="collection", decimal_comma=decimal_comma)
-    except AnswerError as exc:  # point at the student's own column, not the added brace
-        column = None if exc.column is None else max(1, exc.column - 1)
-        raise AnswerError(exc.message, column, raw) from None
+        whole, frac = (x.strip() for x in raw.split(","))
+        raise AnswerError(f"'{raw}' could be the two values {whole} and {frac}, or the number {whole}.{frac} (a "
+                          f"decimal comma): write {{{whole}, {frac}}} or {whole}.{frac}", 1, raw)
+    return parse(raw, variables, limits, context="collection", decimal_comma=decimal_comma)
 
 
 def unit_scale(expr: Expression, unit: str) -> float:

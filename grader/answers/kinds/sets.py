@@ -37,6 +37,8 @@ def _items(text: object, limits: Limits, *, vectors: bool, unit: str = "", decim
     kind = expr.shape.kind
     if kind == "set":
         items = [np.asarray(v, dtype=float) for v in value]
+    elif kind == "matrix" and vectors and expr.shape.dims[1] == 1 and expr.shape.dims[0] > 1:
+        items = [np.asarray(value, dtype=float).reshape(-1)]  # one column vector, [1; 2; 3]
     elif kind == "matrix" and vectors:
         items = list(np.asarray(value, dtype=float))  # rows
     elif kind == "vector":
@@ -44,6 +46,7 @@ def _items(text: object, limits: Limits, *, vectors: bool, unit: str = "", decim
         items = [arr] if vectors else list(arr)
     else:
         items = [np.asarray(value, dtype=float)]
+    items = [it.reshape(-1) if vectors and it.ndim == 2 and 1 in it.shape else it for it in items]  # columns
     for it in items:
         if vectors and it.ndim != 1:
             raise AnswerError("Each element should be a vector like [1, 2, 3]")
