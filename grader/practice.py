@@ -137,7 +137,7 @@ class PracticeSession:
                 continue
             if word == "help":
                 variables = (part.options or {}).get("variables", ())
-                self.say(syntax_help(part.kind, variables))
+                self.say(syntax_help(part.kind, variables, part.unit))
                 continue
             if word == "hint":
                 step = next(hints, None)

@@ -11,7 +11,7 @@ ALLOWED = {
     "answers": set(),
     "exercises": {"robotics"},
     "bank": {"exercises", "answers", "paths"},
-    "render": {"bank", "exercises", "files", "paths"},
+    "render": {"bank", "exercises", "answers", "files", "paths"},
     "grading": {"bank", "answers", "exercises", "files"},
 }
 

@@ -48,6 +48,7 @@ parts:
       link that would give the same link resolution.
     answer: bits_on_link
     kind: integer
+    unit: bits
     points: 2
     mistakes:
       - answer: bits_on_link_floor

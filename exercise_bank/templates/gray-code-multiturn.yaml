@@ -33,6 +33,7 @@ parts:
     prompt: The number of complete motor turns.
     answer: turns
     kind: integer
+    unit: turns
     points: 1
   c:
     prompt: The motor angle.

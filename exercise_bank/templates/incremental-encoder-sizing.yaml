@@ -25,6 +25,7 @@ parts:
     prompt: The smallest number of pulses per turn $N_p$ of the encoder.
     answer: pulses
     kind: integer
+    unit: pulses/turn
     points: 3
     mistakes:
       - answer: pulses_x1
@@ -45,4 +46,5 @@ parts:
     prompt: The number of counts per motor turn.
     answer: counts
     kind: integer
+    unit: counts/turn
     points: 1

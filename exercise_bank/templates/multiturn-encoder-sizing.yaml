@@ -19,6 +19,7 @@ parts:
     prompt: The smallest number of bits of the single-turn part.
     answer: single_bits
     kind: integer
+    unit: bits
     points: 2
     mistakes:
       - answer: single_bits_no_eta
@@ -28,6 +29,7 @@ parts:
     prompt: The number of motor turns the encoder must count over the link range.
     answer: turns
     kind: integer
+    unit: turns
     points: 2
     mistakes:
       - answer: turns_no_eta
@@ -37,6 +39,7 @@ parts:
     prompt: The number of bits of the turn counter.
     answer: turn_bits
     kind: integer
+    unit: bits
     points: 2
     mistakes:
       - answer: turn_bits_floor
@@ -48,4 +51,5 @@ parts:
     prompt: The total number of bits of the encoder.
     answer: total_bits
     kind: integer
+    unit: bits
     points: 1

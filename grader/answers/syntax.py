@@ -2,14 +2,14 @@
 
 from __future__ import annotations
 
-__all__ = ["syntax_help"]
+__all__ = ["conventions", "syntax_help", "unit_help"]
 
-_COMMON = "Formulas: + - * / ^, sqrt(2), sin(pi/6), atan2(y, x), 2pi, 30 deg, 1.5e-3."
+_COMMON = "Formulas: + - * / ^, sqrt(2), sin(pi/6), atan2(y, x), 2pi, 1.5e-3 (or 1.5×10⁻³), 0,5 (decimal comma)."
 
 _HELP = {
-    "number": ("a number or an exact form", ["0.001534", "2*pi/4096", "sqrt(2)/2", "30 deg"]),
-    "integer": ("a whole number", ["7", "2^12", "4096"]),
-    "vector": ("a vector in brackets", ["[1, 0, -2]", "[1 0 -2]", "[0.5; 1.2; 0]"]),
+    "number": ("a number or an exact form", ["0.001534", "2*pi/4096", "sqrt(2)/2", "1.534e-3"]),
+    "integer": ("a whole number", ["7", "2^12", "4096", "12 bits"]),
+    "vector": ("a vector in brackets", ["[1, 0, -2]", "[1 0 -2]", "[0.5; 1.2; 0]", "(1, 0, -2)"]),
     "matrix": ("a matrix row by row", ["[[1, 0], [0, 1]]", "[1 0; 0 1]"]),
     "rotation": ("a 3x3 rotation matrix row by row", ["[0 -1 0; 1 0 0; 0 0 1]"]),
     "expression": ("a formula in the part's variables (c1 = cos(q1), s12 = sin(q1 + q2))",
@@ -23,18 +23,59 @@ _HELP = {
 }
 
 
-def syntax_help(kind: str, variables=()) -> str:
-    """Two or three lines saying how to write an answer of ``kind``.
+_UNIT_EXAMPLES = {
+    "rad": "0.5236 rad or 30 deg", "deg": "30 deg, 30° or 0.5236 rad", "m": "0.046 m or 46 mm",
+    "mm": "46 mm or 0.046 m", "s": "0.28 s or 280 ms", "rad/s": "3.2 rad/s, 183 deg/s or 30.6 rpm",
+    "rpm": "2700 rpm or 282.7 rad/s", "N m": "0.2 N m, 0.2 N·m or 0.2 Nm", "rad/s^2": "240 rad/s^2",
+    "deg/s": "90 deg/s or 1.571 rad/s", "deg/s^2": "90 deg/s^2 or 1.571 rad/s^2", "1/s": "5 1/s or 5 s^-1",
+}
 
-    >>> print(syntax_help("vector"))
-    Write a vector in brackets, for example: [1, 0, -2]   [1 0 -2]   [0.5; 1.2; 0]
-    Formulas: + - * / ^, sqrt(2), sin(pi/6), atan2(y, x), 2pi, 30 deg, 1.5e-3.
+
+def unit_help(unit: str) -> str:
+    """The line about units for a part in ``unit``.
+
+    >>> unit_help("mm")
+    'A plain number is in mm; you may also write a unit of the same kind: 46 mm or 0.046 m.'
+    """
+    if not unit:
+        return "A plain number, in the units the question gives (angles in rad, or write 30 deg)."
+    example = _UNIT_EXAMPLES.get(unit, f"1.5 {unit}")
+    return f"A plain number is in {unit}; you may also write a unit of the same kind: {example}."
+
+
+def syntax_help(kind: str, variables=(), unit: str = "") -> str:
+    """Two to four lines saying how to write an answer of ``kind`` (in ``unit``).
+
+    >>> print(syntax_help("vector", unit="m"))
+    Write a vector in brackets, for example: [1, 0, -2]   [1 0 -2]   [0.5; 1.2; 0]   (1, 0, -2)
+    A plain number is in m; you may also write a unit of the same kind: 0.046 m or 46 mm.
+    Formulas: + - * / ^, sqrt(2), sin(pi/6), atan2(y, x), 2pi, 1.5e-3 (or 1.5×10⁻³), 0,5 (decimal comma).
     """
     what, examples = _HELP.get(kind, ("your answer", []))
     lines = [f"Write {what}, for example: " + "   ".join(examples)]
+    if kind in ("number", "integer", "vector", "matrix", "set", "vector_set"):
+        lines.append(unit_help(unit))
     if kind not in ("choice", "boolean"):
         lines.append(_COMMON)
     names = sorted(variables)
     if names:
         lines.append("You may use: " + ", ".join(names) + ".")
     return "\n".join(lines)
+
+
+def conventions(decimal_comma: bool = False) -> str:
+    """What a sheet and a submission file tell students about writing answers (one
+    sentence each; every form named here is read as said, and tested).
+
+    >>> print(conventions())
+    A plain number is in the unit shown in brackets; you may write another unit of the same kind (46 mm, 30°, 2700 rpm, 0.2 N m). Formulas are fine (2*pi/4096, sqrt(2)/2, 1.5e-3); a decimal comma works in a single number (0,5) but inside brackets commas separate entries ([0.5, 1.2]).
+    """
+    units = ("A plain number is in the unit shown in brackets; you may write another unit of the same kind "
+             "(46 mm, 30°, 2700 rpm, 0.2 N m).")
+    if decimal_comma:
+        commas = ("Formulas are fine (2*pi/4096, sqrt(2)/2, 1,5e-3); this class writes decimal commas (0,5), so "
+                  "separate entries with ';', spaces or a comma and a space ([0,5; 1,2] or [0,5 1,2]).")
+    else:
+        commas = ("Formulas are fine (2*pi/4096, sqrt(2)/2, 1.5e-3); a decimal comma works in a single number "
+                  "(0,5) but inside brackets commas separate entries ([0.5, 1.2]).")
+    return f"{units} {commas}"

@@ -41,6 +41,11 @@ def _d(**exps: int) -> Dims:
     return tuple(exps.get(b, 0) for b in BASE)
 
 
+def combine(a: Dims, b: Dims, sign: int = 1) -> Dims:
+    """The dimension of a product (``sign=1``) or a quotient (``sign=-1``)."""
+    return tuple(x + sign * y for x, y in zip(a, b))
+
+
 _L, _M, _T, _I, _ANG = _d(m=1), _d(kg=1), _d(s=1), _d(A=1), _d(rad=1)
 BASE_ANGLE: Dims = _ANG
 _TORQUE = _d(kg=1, m=2, s=-2)
@@ -69,9 +74,10 @@ _TABLE: dict[str, tuple[float, Dims]] = {
     "rpm": (2 * math.pi / 60, _d(rad=1, s=-1)), "rps": (2 * math.pi, _d(rad=1, s=-1)),
     # counting labels: a bare count carries no unit, but a student may name what is counted
     "bit": (1.0, _d(bit=1)), "bits": (1.0, _d(bit=1)),
-    "pulse": (1.0, _d(pulse=1)), "pulses": (1.0, _d(pulse=1)), "ppr": (1.0, _d(pulse=1)),
-    "line": (1.0, _d(pulse=1)), "lines": (1.0, _d(pulse=1)),
-    "count": (1.0, _d(count=1)), "counts": (1.0, _d(count=1)), "cpr": (1.0, _d(count=1)),
+    "pulse": (1.0, _d(pulse=1)), "pulses": (1.0, _d(pulse=1)), "line": (1.0, _d(pulse=1)), "lines": (1.0, _d(pulse=1)),
+    "ppr": (1 / (2 * math.pi), _d(pulse=1, rad=-1)), "PPR": (1 / (2 * math.pi), _d(pulse=1, rad=-1)),
+    "count": (1.0, _d(count=1)), "counts": (1.0, _d(count=1)),
+    "cpr": (1 / (2 * math.pi), _d(count=1, rad=-1)), "CPR": (1 / (2 * math.pi), _d(count=1, rad=-1)),
     "%": (0.01, DIMENSIONLESS),
 }
 
@@ -87,6 +93,7 @@ _NAMES: dict[Dims, str] = {
     _d(kg=1, m=2, s=-3, A=-1): "a voltage", _d(kg=1, m=2, s=-3): "a power",
     _d(kg=1, m=2, s=-2, A=-1): "a torque (or voltage) constant",
     **{d: f"a number of {name}" for d, name in _LABELS.items()},
+    **{combine(d, _ANG, -1): f"a number of {name} per turn" for d, name in _LABELS.items()},
 }
 
 
@@ -145,10 +152,6 @@ def base_text(dims: Dims) -> str:
     den = [b if e == -1 else f"{b}^{-e}" for b, e in zip(BASE, dims) if e < 0]
     text = " ".join(num) or "1"
     return text + ("/" + (den[0] if len(den) == 1 else "(" + " ".join(den) + ")") if den else "")
-
-
-def combine(a: Dims, b: Dims, sign: int = 1) -> Dims:
-    return tuple(x + sign * y for x, y in zip(a, b))
 
 
 def power(a: Dims, k: int) -> Dims:
@@ -231,4 +234,9 @@ def conversion(answer_dims: Dims, part: Unit) -> float:
         return 1.0 / part.factor
     if part.is_label and answer_dims == DIMENSIONLESS:
         return 1.0
+    # counts are forgiving about "per turn": 1024 pulses for pulses/turn, 1024 ppr for pulses
+    if combine(part.dims, _ANG) in _LABELS and answer_dims == combine(part.dims, _ANG):
+        return 1.0
+    if part.dims in _LABELS and answer_dims == combine(part.dims, _ANG, -1):
+        return 2 * math.pi
     raise UnitError(f"this part asks for {part.describe()} in {part.text}")

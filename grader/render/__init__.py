@@ -11,6 +11,7 @@ import jinja2
 
 from grader.bank import Variant
 
+from grader.answers.syntax import conventions
 from grader.exercises.answer_format import expected_markdown, expected_plain, points, unit_tex
 
 from .latex import escape, markdown_to_latex
@@ -31,6 +32,7 @@ def _environment() -> jinja2.Environment:
     env.filters["tex_text"] = lambda x: escape(str(x))
     env.filters["md_tex"] = markdown_to_latex
     env.filters["expected"] = lambda part: expected_markdown(part.kind, part.expected, part.unit, part.options)
+    env.filters["conventions"] = lambda variant: conventions(variant.decimal_comma)
     return env
 
 

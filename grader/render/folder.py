@@ -21,6 +21,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from grader.answers.syntax import conventions
 from grader.bank import Bank, Exam, Variant, student_seed
 from grader.bank.roster import Student
 from grader.files import write_atomic, write_bytes_atomic
@@ -56,9 +57,12 @@ def _jsonable(value: Any) -> Any:
 
 def blank_submission(variant: Variant, student: str | None) -> str:
     """A submission file with every part key and an empty answer, for the student to fill in."""
+    import textwrap
+
     lines = [
         f"# Answers to {variant.title}",
-        "# Write each answer after its key, e.g.  1.a: 2*pi/4096   (numbers or formulas; 30 deg for degrees).",
+        "# Write each answer after its key, e.g.  \"1.a\": 2*pi/4096  (quote answers that hold a ':' or '#').",
+        *("# " + line for line in textwrap.wrap(conventions(variant.decimal_comma), 86)),
         f"student: {json.dumps(student or '')}",
         f"exam: {variant.exam_id}",
         f"variant: {variant.seed}",

@@ -46,9 +46,12 @@ PINT_BASE = {"meter": "m", "kilogram": "kg", "second": "s", "ampere": "A", "radi
 # Labels pint does not have, or has with another meaning: checked by hand.
 BY_HAND = {
     "bit": (1.0, dims(bit=1)), "bits": (1.0, dims(bit=1)),
-    "pulse": (1.0, dims(pulse=1)), "pulses": (1.0, dims(pulse=1)), "ppr": (1.0, dims(pulse=1)),
+    "pulse": (1.0, dims(pulse=1)), "pulses": (1.0, dims(pulse=1)),
     "line": (1.0, dims(pulse=1)), "lines": (1.0, dims(pulse=1)),
-    "count": (1.0, dims(count=1)), "counts": (1.0, dims(count=1)), "cpr": (1.0, dims(count=1)),
+    "count": (1.0, dims(count=1)), "counts": (1.0, dims(count=1)),
+    # per revolution: one pulse per turn is 1/(2 pi) pulses per radian
+    "ppr": (1 / (2 * math.pi), dims(pulse=1, rad=-1)), "PPR": (1 / (2 * math.pi), dims(pulse=1, rad=-1)),
+    "cpr": (1 / (2 * math.pi), dims(count=1, rad=-1)), "CPR": (1 / (2 * math.pi), dims(count=1, rad=-1)),
     "%": (0.01, DIMENSIONLESS),
 }
 
