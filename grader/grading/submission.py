@@ -23,6 +23,7 @@ MAX_SUBMISSION_BYTES = 256_000
 MAX_ANSWERS = 500
 _FIELDS = {"student", "exam", "variant", "answers"}
 _SEED = re.compile(r"^\d{1,20}$")
+_YAML_NULLS = {"", "~", "null", "Null", "NULL"}
 
 
 class SubmissionError(ValueError):
@@ -75,6 +76,8 @@ def _raw_yaml(node: yaml.Node, depth: int = 0, seen: set[int] | None = None, sou
         raise SubmissionError("YAML aliases (& and *) are not allowed in submissions; write each answer out")
     seen.add(id(node))
     if isinstance(node, yaml.ScalarNode):
+        if node.style is None and node.value in _YAML_NULLS:  # student: ~ is no student, not the id "~"
+            return None
         return node.value
     if depth >= 2 and source and isinstance(node, (yaml.SequenceNode, yaml.MappingNode)):
         return " ".join(source[node.start_mark.index:node.end_mark.index].split())
@@ -160,6 +163,9 @@ def parse_submission(text: str, fmt: str, path: Path | None = None) -> Submissio
     for required in ("student", "exam", "answers"):
         if required not in data:
             raise SubmissionError(f"the field '{required}' is missing")
+    for required in ("student", "exam"):
+        if data[required] is None:
+            raise SubmissionError(f"the field '{required}' is empty; write the {required} id")
     if not isinstance(data["student"], str) or not isinstance(data["exam"], str):
         raise SubmissionError("the fields 'student' and 'exam' must each be one piece of text")
     student = _text(data["student"], "student").strip()

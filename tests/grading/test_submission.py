@@ -111,3 +111,16 @@ def test_files(tmp_path):
     (tmp_path / "dangling.json").symlink_to(tmp_path / "nowhere.json")
     with pytest.raises(SubmissionError, match="broken link"):
         load_submission(tmp_path / "dangling.json")
+
+
+@pytest.mark.parametrize("value", ["~", "null", "Null", "NULL", ""])
+def test_a_yaml_null_student_is_no_student(value):
+    with pytest.raises(SubmissionError, match="'student' is empty"):
+        parse_submission(f"student: {value}\nexam: e\nanswers: {{}}\n", "yaml")
+    sub = parse_submission(f'student: "{value or "x"}"\nexam: e\nanswers: {{}}\n', "yaml")  # quoted: text
+    assert sub.student == (value or "x")
+
+
+def test_a_yaml_null_answer_is_no_answer():
+    sub = parse_submission(BASE + '  "1.a": ~\n  "1.b": null\n  "1.c": "~"\n', "yaml")
+    assert sub.answers == {"1.a": "", "1.b": "", "1.c": "~"}
