@@ -31,7 +31,7 @@ def dims(**exps: int) -> tuple[int, ...]:
 
 
 # What pint calls a table symbol, where it is not the symbol itself. pint has no "rev";
-# and it reads "Nm" as a "number_meter" (N is Avogadro's number there), not newton metres.
+# and it reads "Nm" as its "number_meter" (1 km/kg), not newton metres.
 PINT_NAME = {
     "rev": "revolution",
     "revs": "revolution",
