@@ -5,12 +5,15 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from grader.answers import Verdict, grade_answer
 from grader.bank import Bank, Exam, Variant, student_seed
 
 from .submission import Submission, SubmissionError, load_submission
+
+if TYPE_CHECKING:
+    from .overrides import Override
 
 __all__ = ["BatchResult", "GradedSubmission", "PartResult", "Problem", "grade_batch", "grade_submission",
            "submission_files"]
@@ -31,6 +34,26 @@ class PartResult:
     unit: str = ""
     mistake: str | None = None
     """the feedback of the predicted mistake the answer matched, if any"""
+    override: Override | None = None
+    """the instructor's decision on this part, when one was applied (``earned`` is then its points)"""
+    automatic: float | None = None
+    """the points the automatic grading gave, when an override replaced them"""
+
+    @property
+    def answered(self) -> bool:
+        return self.answer is not None and bool(self.answer.strip())
+
+    @property
+    def unreadable(self) -> bool:
+        """The student wrote something that could not be read (it scores 0)."""
+        return self.answered and not self.verdict.readable
+
+    @property
+    def right(self) -> bool:
+        """Counted as right: the verdict was, or the instructor accepted the answer or gave full points."""
+        if self.override is not None:
+            return self.override.accept or self.earned >= self.points
+        return self.verdict.correct
 
 
 @dataclass(frozen=True)
@@ -43,6 +66,8 @@ class GradedSubmission:
     notes: tuple[str, ...] = ()
     claimed_variant: bool = False
     """the file gave a variant number (and, with a secret, it was the student's own)"""
+    submission: Submission | None = field(default=None, repr=False, compare=False)
+    """what was graded, answers exactly as typed (kept so that a run can be stored and regraded)"""
 
     @property
     def total(self) -> float:
@@ -151,7 +176,7 @@ def grade_submission(submission: Submission, variant: Variant) -> GradedSubmissi
         results.append(PartResult(part.key, text, verdict, part.points, earned, part.expected, part.kind, part.unit,
                                   mistake))
     return GradedSubmission(submission.student, variant.exam_id, variant.seed, tuple(results), submission.path,
-                            tuple(notes), submission.variant is not None)
+                            tuple(notes), submission.variant is not None, submission)
 
 
 def submission_files(paths: Iterable[str | Path]) -> list[Path]:

@@ -8,10 +8,12 @@ import math
 from collections import Counter
 from collections.abc import Sequence
 from dataclasses import dataclass
+from pathlib import Path
 
-from .grade import GradedSubmission
+from .grade import GradedSubmission, PartResult
 
-__all__ = ["PartSummary", "Summary", "feedback_filenames", "feedback_markdown", "summarise"]
+__all__ = ["PartSummary", "Summary", "UnreadableAnswer", "feedback_filenames", "feedback_markdown", "summarise",
+           "unreadable_answers"]
 
 
 def feedback_filenames(students: Sequence[str]) -> dict[str, str]:
@@ -46,8 +48,7 @@ def feedback_markdown(g: GradedSubmission, title: str = "") -> str:
              f"**Student:** {g.student} · **Variant:** {g.seed} · **Score:** {g.total:g} / {g.max_points:g} "
              f"({g.percent:.1f}%)", ""]
     for p in g.parts:
-        mark = "correct" if p.verdict.correct else ("partly right" if p.earned > 0 else "not right")
-        lines.append(f"## `{p.key}`: {p.earned:g} / {p.points:g} ({mark})")
+        lines.append(f"## `{p.key}`: {p.earned:g} / {p.points:g} ({_mark(p)})")
         lines.append("")
         answer = "*(no answer)*" if p.answer is None or not p.answer.strip() else f"`{p.answer.strip()}`"
         lines.append(f"- Your answer: {answer}")
@@ -55,6 +56,8 @@ def feedback_markdown(g: GradedSubmission, title: str = "") -> str:
             lines.append(f"- Read as: `{p.verdict.reading}`")
         lines.append(f"- Expected: `{_plain(p.kind, p.expected, p.unit)}`")
         lines.append(f"- {p.verdict.message}")
+        if p.override is not None:
+            lines.append(f"- {decision_text(p)}")
         lines.append("")
     if g.notes:
         lines.append("## Notes on the file")
@@ -62,6 +65,43 @@ def feedback_markdown(g: GradedSubmission, title: str = "") -> str:
         lines.extend(f"- {n}" for n in g.notes)
         lines.append("")
     return "\n".join(lines).rstrip() + "\n"
+
+
+def _mark(p: PartResult) -> str:
+    if p.override is not None:
+        return "instructor's decision"
+    return "correct" if p.verdict.correct else ("partly right" if p.earned > 0 else "not right")
+
+
+def decision_text(p: PartResult) -> str:
+    """The instructor's decision on a part, as the student reads it in the feedback."""
+    o = p.override
+    if o is None:
+        return ""
+    what = "accepted" if o.accept else f"{p.earned:g} of {p.points:g} points"
+    return f"Instructor decision: {what}" + (f" ({o.note})" if o.note else "") + "."
+
+
+@dataclass(frozen=True)
+class UnreadableAnswer:
+    """An answer that could not be read (it scores 0), for the instructor to look at."""
+
+    file: Path | None
+    student: str
+    part: str
+    answer: str
+    """the text exactly as the student typed it"""
+    reason: str
+
+    def to_dict(self) -> dict:
+        return {"file": str(self.file) if self.file else None, "student": self.student, "part": self.part,
+                "answer": self.answer, "reason": self.reason}
+
+
+def unreadable_answers(graded: Sequence[GradedSubmission]) -> list[UnreadableAnswer]:
+    """Every answer of the batch that could not be read, by student then part order."""
+    return [UnreadableAnswer(g.path, g.student, p.key, p.answer or "", p.verdict.message)
+            for g in sorted(graded, key=lambda g: g.student) for p in g.parts if p.unreadable]
 
 
 @dataclass(frozen=True)
@@ -122,8 +162,7 @@ def summarise(graded: Sequence[GradedSubmission]) -> Summary:
     for key, results in by_key.items():
         mean, sd = _mean_sd([r.earned for r in results])
         parts.append(PartSummary(key, results[0].points, round(mean, 4), round(sd, 4),
-                                 sum(r.verdict.correct for r in results),
-                                 sum(bool(r.answer and r.answer.strip()) for r in results), len(results)))
+                                 sum(r.right for r in results), sum(r.answered for r in results), len(results)))
     m, sd = _mean_sd([g.percent for g in graded])
     top = tuple((k, f, n) for (k, f), n in sorted(mistakes.items(), key=lambda kv: (-kv[1], kv[0])))
     return Summary(len(graded), round(m, 2), round(sd, 2), tuple(parts), top)

@@ -97,7 +97,7 @@ def shown(value) -> str:
 def unit_reading(expr: Expression, value, unit: str, scale: float) -> str:
     """How the answer was read, with the conversion when it named another unit:
     ``46 mm = 0.046 m``."""
-    if expr.dims is None or (scale == 1.0 and unit and expr.reading.endswith(" " + unit)):
+    if expr.dims is None or (unit and expr.reading.endswith(" " + unit)):  # already in the part's unit
         return expr.reading
     if not unit and expr.dims == units.BASE_ANGLE:
         unit = "rad"

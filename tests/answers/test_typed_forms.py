@@ -1,0 +1,176 @@
+"""How students type answers: each habit read as a careful human reads it, and each
+form with two plausible readings refused with a reason (one class per habit)."""
+
+import math
+
+import pytest
+
+from grader.answers import AnswerError, grade_answer, parse
+from grader.answers.nodes import to_text
+
+
+def value(text, **kw):
+    return parse(text, **kw).value()
+
+
+class TestTypography:
+    @pytest.mark.parametrize("text, expected", [
+        ("7.67e\u221204", 7.67e-4), ("\u22120.5", -0.5), ("\u20132", -2.0), ("\u20143", -3.0),
+        ("1.2\u00d710\u207b\u2075", 1.2e-5), ("1.2 \u00d7 10\u207b\u2075", 1.2e-5), ("1.2\u00b710^-5", 1.2e-5),
+        ("1.2 x 10^-5", 1.2e-5), ("1.2x10^-5", 1.2e-5), ("1.2 X 10^-5", 1.2e-5), ("1.2 x 10\u207b\u2075", 1.2e-5),
+        ("1.2 \u00d7 10\u22125", 1.2e-5), ("1.2\u00d710-5", 1.2e-5),  # as a PDF pastes 10^-5
+        ("\uff11\uff0e\uff15", 1.5), ("0.5\u00a0", 0.5), ("\u20090.5", 0.5), ("1.5E-3", 1.5e-3),
+        ("\u03c0/2", math.pi / 2), ("2\u03c0", 2 * math.pi), ("\u221a2", math.sqrt(2)), ("\u221a(2)/2", math.sqrt(2) / 2),
+        ("2\u00b3", 8.0), ("10\u207b\u00b3", 1e-3), ("2e-3", 2e-3), ("2*e", 2 * math.e), ("e^2", math.e**2),
+    ])
+    def test_read_as_meant(self, text, expected):
+        assert value(text) == pytest.approx(expected, rel=1e-12)
+
+    @pytest.mark.parametrize("text, words", [
+        ("1.5 e-3", "power of ten or Euler"), ("1.5e -3", "power of ten or Euler"), ("1.5 E3", "power of ten"),
+        ("2 e - 3", "power of ten or Euler"), ("1.2*10-3", "power of ten or a subtraction"),
+        ("1.2 * 10-3", "power of ten or a subtraction"),
+    ])
+    def test_two_readings_refused(self, text, words):
+        with pytest.raises(AnswerError, match=words):
+            parse(text)
+
+    def test_x_is_a_variable_then_refused(self):
+        with pytest.raises(AnswerError, match="variable"):
+            parse("1.2 x 10^-5", ["x"])
+        assert to_text(parse("2 x", ["x"]).node) == "2*x"
+
+
+class TestDecimalCommas:
+    @pytest.mark.parametrize("text, expected", [
+        ("0,0015", 0.0015), ("1,5e-3", 1.5e-3), ("-2,5", -2.5), ("(0,5)", 0.5), ("0,500", 0.5), ("12,34", 12.34),
+        ("1,5 mm", 1.5e-3), ("2*0,5", 1.0), ("1,5\u00d710\u207b\u00b3", 1.5e-3),
+    ])
+    def test_single_numbers(self, text, expected):
+        assert value(text) == pytest.approx(expected)
+
+    @pytest.mark.parametrize("text, words", [
+        ("1,500", "thousands separator"), ("12,345", "thousands separator"), ("1.500,25", "both a point and a comma"),
+        ("1, 5", "one value"),
+    ])
+    def test_ambiguous_numbers_refused(self, text, words):
+        with pytest.raises(AnswerError, match=words):
+            parse(text)
+
+    def test_inside_brackets_commas_separate(self):
+        assert grade_answer("vector", [1, 5], "[1,5]").correct
+        assert grade_answer("vector", [1, 5], "(1,5)").correct
+        assert grade_answer("number", math.atan2(1, 5), "atan2(1,5)").correct
+        v = grade_answer("vector", [1.5, 2.5], "[1,5, 2,5]")
+        assert not v.readable and "decimal" in v.message
+
+    def test_a_class_that_writes_decimal_commas(self):
+        for text in ("[1,5; 2,5]", "[1,5 2,5]", "[1,5, 2,5]"):
+            assert grade_answer("vector", [1.5, 2.5], text, decimal_comma=True).correct, text
+        assert grade_answer("number", 1.5, "1,500", decimal_comma=True).correct
+        assert grade_answer("number", math.atan2(0.5, 1), "atan2(0,5, 1)", decimal_comma=True).correct
+
+    def test_a_lone_pair_in_a_set_part_is_refused(self):
+        v = grade_answer("set", [0.0, 5.0], "0,5")
+        assert not v.readable and "{0, 5}" in v.message
+        assert grade_answer("set", [0.0, 5.0], "{0,5}").correct
+        assert grade_answer("set", [0.5], "0,5", decimal_comma=True).correct
+
+
+class TestVectors:
+    @pytest.mark.parametrize("text", ["(1.5, -2)", "1.5, -2", "[1.5, -2]", "[1.5 -2]", "[1.5; -2]", "(1,5, -2)"[0:0] + "(1.5, \u22122)"])
+    def test_vector_forms(self, text):
+        assert grade_answer("vector", [1.5, -2.0], text).correct, text
+
+    def test_matlab_sign_inside_commas_is_refused(self):
+        v = grade_answer("vector", [1, -2, 3], "[1 -2, 3]")
+        assert not v.readable and "new entry or subtract" in v.message
+        assert grade_answer("vector", [-1, 3], "[1 - 2, 3]").correct
+        assert grade_answer("vector", [1, -2, 3], "[1 -2 3]").correct
+
+    def test_a_tuple_is_not_a_number(self):
+        v = grade_answer("number", 1.0, "(1, 2)")
+        assert not v.readable and "vector" in v.message
+
+
+class TestUnits:
+    @pytest.mark.parametrize("expected, text, unit", [
+        (30.0, "30 deg", "deg"), (30.0, "30\u00b0", "deg"), (30.0, "0.5236 rad", "deg"), (30.0, "pi/6 rad", "deg"),
+        (math.pi / 6, "30 deg", "rad"), (math.pi / 6, "0.5236", "rad"), (0.046, "46 mm", "m"), (46.0, "0.046 m", "mm"),
+        (0.28, "280 ms", "s"), (282.74, "2700 rpm", "rad/s"), (2700.0, "282.74 rad/s", "rpm"), (0.2, "0.2 N m", "N m"),
+        (0.2, "0.2 N\u00b7m", "N m"), (0.2, "0.2 Nm", "N m"), (0.2, "200 mNm", "N m"), (240.0, "240 rad/s^2", "rad/s^2"),
+        (240.0, "240 rad/s\u00b2", "rad/s^2"), (5.0, "5 1/s", "1/s"), (5.0, "5 s^-1", "1/s"), (5.0, "5 s\u207b\u00b9", "1/s"),
+        (5.0, "5 Hz", "1/s"), (0.01, "0.01 kg m^2", "kg m^2"), (0.01, "0.01 kg\u00b7m\u00b2", "kg m^2"),
+        (90.0, "1.5708 rad/s", "deg/s"), (2 * math.pi, "1 rev/s", "rad/s"), (0.5, "0,5 m", "m"),
+        (0.5, "50 %", ""), (math.pi / 6, "30 deg", ""), (1.2e-5, "1.2\u00d710\u207b\u2075 m", "m"),
+        (2.5, "2.5 V", "V"), (0.3, "300 mA", "A"), (12.0, "12 N", "N"),
+    ])
+    def test_converted(self, expected, text, unit):
+        v = grade_answer("number", expected, text, unit=unit)
+        assert v.correct, (text, unit, v.message)
+
+    @pytest.mark.parametrize("text, unit, words", [
+        ("46 mm", "s", "a length (in mm), but this part asks for a time in s"),
+        ("5 Hz", "rad/s", "asks for an angular velocity"), ("0.5 rad", "bits", "asks for a number of bits"),
+        ("0.2 N", "N m", "a force"), ("3 m", "", "plain number"), ("0.3 + 0.2 m", "m", "some terms and not to others"),
+        ("[0.1 m, 0.2]", "m", "some entries and not to others"), ("sin(2 m)", "", "takes a plain number or an angle"),
+        ("m^0.5", "m", "whole power"),
+    ])
+    def test_wrong_kind_of_unit_is_refused_with_the_reason(self, text, unit, words):
+        kind = "vector" if text.startswith("[") else "number"
+        v = grade_answer(kind, [0.1, 0.2] if kind == "vector" else 1.0, text, unit=unit)
+        assert not v.readable and not v.correct and words in v.message, v.message
+
+    def test_bare_numbers_are_in_the_parts_unit(self):
+        assert grade_answer("number", 30.0, "30", unit="deg").correct
+        v = grade_answer("number", 30.0, "0.5236", unit="deg")  # bare radians in a degree part
+        assert not v.correct and "radians where degrees" in v.message
+        v = grade_answer("number", math.pi / 6, "30", unit="rad")
+        assert not v.correct and "degrees where radians" in v.message
+
+    def test_vectors_sets_and_integers(self):
+        assert grade_answer("vector", [0.1, 0.2], "[100, 200] mm", unit="m").correct
+        assert grade_answer("vector", [0.1, 0.2], "[100 mm, 200 mm]", unit="m").correct
+        assert grade_answer("vector", [0.1, 0.2], "[100 mm 200 mm]", unit="m").correct
+        assert grade_answer("set", [0.0, 180.0], "{0, pi} rad", unit="deg").correct
+        assert grade_answer("integer", 17, "17 bits", unit="bits").correct
+        assert grade_answer("integer", 1024, "1024 ppr", unit="pulses/turn").correct
+        assert not grade_answer("integer", 17, "17 pulses", unit="bits").readable
+
+    def test_the_reading_shows_the_conversion(self):
+        assert grade_answer("number", 0.046, "46 mm", unit="m").reading == "46 mm = 0.046 m"
+        assert grade_answer("number", 30.0, "30 deg", unit="deg").reading == "30 deg"
+        assert grade_answer("number", 1.0, "1", unit="m").reading == "1"
+
+    def test_a_variable_named_like_a_unit_is_the_variable(self):
+        assert grade_answer("expression", None or __import__("sympy").Symbol("m") * 2, "2 m",
+                            variables=["m"]).correct
+
+
+class TestExactIntegers:
+    def test_above_2_53(self):
+        assert grade_answer("integer", 2**60 + 1, "1152921504606846977").correct
+        assert not grade_answer("integer", 2**60 + 1, "1152921504606846976").correct
+        assert grade_answer("integer", 2**60 + 1, "2^60 + 1").correct
+        assert not grade_answer("integer", 2**60 + 1, "2^60/1 + 1").readable
+
+
+class TestLatexPaste:
+    @pytest.mark.parametrize("text, expected", [
+        (r"$1.534 \times 10^{-3}\ \mathrm{rad}$", 1.534e-3), (r"\frac{\sqrt{2}}{2}", math.sqrt(2) / 2),
+        (r"30^\circ", math.pi / 6), (r"$$2\pi$$", 2 * math.pi), (r"0.2\,\mathrm{N\,m}", 0.2),
+    ])
+    def test_numbers(self, text, expected):
+        assert value(text) == pytest.approx(expected)
+
+    def test_matrices_and_formulas(self):
+        import sympy as sp
+
+        q1 = sp.Symbol("q1")
+        assert grade_answer("matrix", [[1, 0], [0, 2]], r"\begin{bmatrix} 1 & 0 \\ 0 & 2 \end{bmatrix}").correct
+        assert grade_answer("expression", -sp.sin(q1), r"- \sin{\left(q_{1} \right)}", variables=["q1"]).correct
+
+    @pytest.mark.parametrize("text, words", [(r"\int x", r"\\int"), ("$1", "'$'"), (r"1 \pm 2", r"\\pm")])
+    def test_refused(self, text, words):
+        v = grade_answer("number", 1.0, text)
+        assert not v.readable and (words.strip("\\") in v.message), v.message
