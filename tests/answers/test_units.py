@@ -37,6 +37,8 @@ PINT_NAME = {
     "revs": "revolution",
     "Nm": "N*m",
     "mNm": "mN*m",
+    "cpr": "count/revolution",
+    "CPR": "count/revolution",
 }
 
 # pint's base units -> our BASE (pint keeps radian, bit and count as units of their own)
@@ -49,9 +51,9 @@ BY_HAND = {
     "pulse": (1.0, dims(pulse=1)), "pulses": (1.0, dims(pulse=1)),
     "line": (1.0, dims(pulse=1)), "lines": (1.0, dims(pulse=1)),
     "count": (1.0, dims(count=1)), "counts": (1.0, dims(count=1)),
-    # per revolution: one pulse per turn is 1/(2 pi) pulses per radian
+    # per revolution: one pulse per turn is 1/(2 pi) pulses per radian (cpr, counts per
+    # revolution, is checked against pint's count/revolution)
     "ppr": (1 / (2 * math.pi), dims(pulse=1, rad=-1)), "PPR": (1 / (2 * math.pi), dims(pulse=1, rad=-1)),
-    "cpr": (1 / (2 * math.pi), dims(count=1, rad=-1)), "CPR": (1 / (2 * math.pi), dims(count=1, rad=-1)),
     "%": (0.01, DIMENSIONLESS),
 }
 
