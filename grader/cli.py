@@ -275,6 +275,11 @@ def _generate(exam_ref, out, n_variants, roster, secret_file, date, force, forma
 
 # -- grade ---------------------------------------------------------------------------
 
+OverridesOpt = Annotated[Optional[Path], typer.Option(
+    "--overrides", help="Instructor decisions (YAML: a list of student, part, points or accept: true, note) "
+                        "applied to the grades; see the README.", show_default=False)]
+
+
 @app.command()
 def grade(
     exam: Annotated[str, typer.Argument(help="Exam id in the bank, or the path of an exam .yaml file.")],
@@ -289,17 +294,22 @@ def grade(
     manifest: Annotated[Optional[Path], typer.Option(
         help="The exam's manifest.json: students not on it are reported, not graded "
              "(default: the manifest.json beside --secret-file, if there is one).")] = None,
+    overrides: OverridesOpt = None,
     bank: BankOpt = None,
     json_: JsonOpt = False,
 ) -> None:
     """Grade submission files into a CSV gradebook, feedback files and a summary;
-    problems are listed by file.
+    problems are listed by file, and unreadable answers in a table of their own.
 
-    Exit code 1 when any file could not be graded or had problems.
+    The run is stored beside the gradebook (<name>.run.json) for rob1 regrade.
+    Exit code 1 when any file could not be graded or had problems (unreadable
+    answers, an override matching no student or part); 2 for usage errors,
+    a malformed overrides file among them.
 
     Example: rob1 grade sample-midterm midterm/submissions --secret-file midterm/exam.secret
+    --overrides midterm/overrides.yaml
     """
-    _run(_grade, exam, paths, secret_file, out, feedback, jobs, manifest, bank, json_)
+    _run(_grade, exam, paths, secret_file, out, feedback, jobs, manifest, overrides, bank, json_)
 
 
 def _writable_file(path: Path, option: str) -> None:
@@ -319,28 +329,17 @@ def _writable_folder(path: Path, option: str) -> None:
     _writable_file(path / "x", option)
 
 
-FEEDBACK_MARK = ".rob1-feedback"
+def _manifest_of(manifest: Path | None, secret_file: Path | None) -> Path | None:
+    """The manifest to check students against: given, or the one beside the secret."""
+    if manifest is None and secret_file is not None and (secret_file.parent / "manifest.json").is_file():
+        return secret_file.parent / "manifest.json"
+    return manifest
 
 
-def _clear_old_feedback(folder: Path, keep: set[str]) -> None:
-    """Remove feedback files a previous grading run left (only in a folder rob1 made
-    for feedback, marked by a hidden file), so the folder matches this gradebook."""
-    mark = folder / FEEDBACK_MARK
-    if folder.is_dir() and mark.is_file():
-        for old in folder.glob("*.md"):
-            if old.name not in keep:
-                old.unlink()
-    folder.mkdir(parents=True, exist_ok=True)
-    if not any(p for p in folder.iterdir() if p.name != FEEDBACK_MARK) or mark.is_file():
-        mark.write_text("feedback files written by rob1 grade; files here not from the last run are removed\n")
-
-
-def _roster_of(manifest: Path | None, secret_file: Path | None) -> set[str] | None:
-    """The students of a generated exam, from its manifest (given, or beside the secret)."""
+def _roster_of(manifest: Path | None) -> set[str] | None:
+    """The students of a generated exam, from its manifest."""
     import json
 
-    if manifest is None and secret_file is not None and (secret_file.parent / "manifest.json").is_file():
-        manifest = secret_file.parent / "manifest.json"
     if manifest is None:
         return None
     try:
@@ -351,14 +350,37 @@ def _roster_of(manifest: Path | None, secret_file: Path | None) -> set[str] | No
     return students or None  # anonymous variants: no roster to check against
 
 
-def _grade(exam_ref, paths, secret_file, out, feedback, jobs, manifest, bank_path, json_):
+def _read_overrides(path: Path | None) -> list:
+    """The instructor's decisions (none without a file); a malformed file is a usage error."""
+    from grader.grading import OverridesError, load_overrides
+
+    if path is None:
+        return []
+    try:
+        return load_overrides(path)
+    except OverridesError as exc:
+        raise UsageError(f"overrides: {exc}") from None
+
+
+def _decide(graded, decisions):
+    """The decisions applied to the graded submissions; more points than a part is
+    worth is a usage error (nothing is written)."""
+    from grader.grading import OverridesError, apply_overrides
+
+    try:
+        return apply_overrides(graded, decisions)
+    except OverridesError as exc:
+        raise UsageError(f"overrides: {exc}") from None
+
+
+def _grade(exam_ref, paths, secret_file, out, feedback, jobs, manifest, overrides_path, bank_path, json_):
     import os
 
     from grader.bank import load_secret
-    from grader.grading import (feedback_filenames, feedback_markdown, grade_batch, gradebook_csv, part_columns,
-                                submission_files, summarise, write_atomic)
-    from grader.output import Progress, emit_json, table, warn
+    from grader.grading import grade_batch, record_run, run_path, submission_files, summarise, write_outputs
+    from grader.output import Progress
 
+    decisions = _read_overrides(overrides_path)  # first: a malformed file fails at once
     bank = _bank(bank_path)
     exam = bank.exam(exam_ref)
     missing = [str(p) for p in paths if not p.exists()]
@@ -374,49 +396,248 @@ def _grade(exam_ref, paths, secret_file, out, feedback, jobs, manifest, bank_pat
             raise UsageError(str(exc)) from None
     feedback = feedback or out.with_name(out.stem + "-feedback")
     _writable_file(out, "--out")
+    _writable_file(run_path(out), "--out")
     _writable_folder(feedback, "--feedback")
-    roster = _roster_of(manifest, secret_file)
+    manifest = _manifest_of(manifest, secret_file)
+    roster = _roster_of(manifest)
     files = submission_files(paths)
     jobs = jobs or os.cpu_count() or 1
     result = grade_batch(bank, exam, files, secret, jobs=jobs, progress=Progress("grading", len(files)),
                          roster=roster)
-    write_atomic(out, gradebook_csv(result.graded, part_columns(result.graded, bank.variant(exam, 0))))
-    names = feedback_filenames([g.student for g in result.graded])
-    _clear_old_feedback(feedback, set(names.values()))
-    for g in result.graded:
-        write_atomic(feedback / names[g.student], feedback_markdown(g, exam.title))
-    summary = summarise(result.graded)
+    decided = _decide(result.graded, decisions)
+    problems = result.problems + decided.unmatched
+    run = record_run(decided.graded, exam=exam, exam_ref=exam_ref, bank=bank, gradebook=out, feedback=feedback,
+                     secret_file=secret_file, manifest=manifest, overrides=overrides_path)
+    run_file = run_path(out)
+    write_outputs(decided.graded, title=exam.title, reference=bank.variant(exam, 0), gradebook=out,
+                  feedback=feedback, run=run, run_file=run_file)
+    summary = summarise(decided.graded)
     if json_:
-        emit_json({
-            "exam": exam.id, "gradebook": str(out), "feedback": str(feedback), "files": len(files),
-            "graded": [{
-                "student": g.student, "variant": g.seed, "file": str(g.path), "total": g.total,
-                "max": g.max_points, "percent": g.percent,
-                "parts": [{"key": p.key, "answer": p.answer, "points": p.points, "earned": p.earned,
-                           "mistake": p.mistake, **p.verdict.to_dict()} for p in g.parts],
-            } for g in result.graded],
-            "problems": [{"file": str(p.path), "student": p.student, "message": p.message} for p in result.problems],
-            "summary": summary.to_dict(),
-        })
+        _emit_grade_json(exam, out, feedback, run_file, files, decided, problems, overrides_path, summary)
     else:
-        table(["student", "variant", "total", "max", "percent"],
-              [(g.student, g.seed, g.total, g.max_points, f"{g.percent:.1f}") for g in result.graded],
-              title=f"{exam.id}: {len(result.graded)} graded of {len(files)} files -> {out}, {feedback}/")
-        if result.graded:
-            print()
-            table(["part", "points", "mean", "spread", "right", "answered", "students"],
-                  [(p.key, p.points, f"{p.mean:.2f}", f"{p.spread:.2f}", p.right, p.answered, p.count)
-                   for p in summary.parts],
-                  title=f"summary: mean {summary.mean_percent:.1f}%, spread {summary.spread_percent:.1f}%")
-            wrong = summary.most_wrong()
-            if wrong:
-                print("most often wrong: " + ", ".join(f"{p.key} ({p.wrong})" for p in wrong))
-            for key, fb, n in summary.mistakes[:5]:
-                print(f"predicted mistake in {key}, made by {n}: {fb}")
-        for p in result.problems:
-            warn(f"problem: {p}")
-    if result.problems:
+        _print_grade(exam, out, feedback, files, decided, problems, overrides_path, summary)
+    if problems:
         raise typer.Exit(1)
+
+
+def _part_json(p) -> dict:
+    decision = None if p.override is None else {**p.override.to_dict(), "automatic": p.automatic}
+    return {"key": p.key, "answer": p.answer, "points": p.points, "earned": p.earned, "mistake": p.mistake,
+            **p.verdict.to_dict(), "override": decision}
+
+
+def _overrides_json(decided, overrides_path) -> dict:
+    return {"file": str(overrides_path) if overrides_path else None,
+            "applied": [a.to_dict() for a in decided.applied],
+            "unmatched": [{"file": str(p.path), "student": p.student, "message": p.message} for p in decided.unmatched]}
+
+
+def _emit_grade_json(exam, out, feedback, run_file, files, decided, problems, overrides_path, summary) -> None:
+    from grader.grading import unreadable_answers
+    from grader.output import emit_json
+
+    emit_json({
+        "exam": exam.id, "gradebook": str(out), "feedback": str(feedback), "run": str(run_file), "files": len(files),
+        "graded": [{
+            "student": g.student, "variant": g.seed, "file": str(g.path), "total": g.total,
+            "max": g.max_points, "percent": g.percent, "parts": [_part_json(p) for p in g.parts],
+        } for g in decided.graded],
+        "problems": [{"file": str(p.path), "student": p.student, "message": p.message} for p in problems],
+        "unreadable": [u.to_dict() for u in unreadable_answers(decided.graded)],
+        "overrides": _overrides_json(decided, overrides_path),
+        "summary": summary.to_dict(),
+    })
+
+
+def _print_grade(exam, out, feedback, files, decided, problems, overrides_path, summary) -> None:
+    from grader.output import table, warn
+
+    graded = decided.graded
+    table(["student", "variant", "total", "max", "percent"],
+          [(g.student, g.seed, g.total, g.max_points, f"{g.percent:.1f}") for g in graded],
+          title=f"{exam.id}: {len(graded)} graded of {len(files)} files -> {out}, {feedback}/")
+    if graded:
+        print()
+        table(["part", "points", "mean", "spread", "right", "answered", "students"],
+              [(p.key, p.points, f"{p.mean:.2f}", f"{p.spread:.2f}", p.right, p.answered, p.count)
+               for p in summary.parts],
+              title=f"summary: mean {summary.mean_percent:.1f}%, spread {summary.spread_percent:.1f}%")
+        wrong = summary.most_wrong()
+        if wrong:
+            print("most often wrong: " + ", ".join(f"{p.key} ({p.wrong})" for p in wrong))
+        for key, fb, n in summary.mistakes[:5]:
+            print(f"predicted mistake in {key}, made by {n}: {fb}")
+    _print_unreadable(graded)
+    _print_applied(decided, overrides_path)
+    for p in problems:
+        warn(f"problem: {p}")
+
+
+def _shown(text: str, limit: int = 60) -> str:
+    """Text a student typed, fit for one table cell: whitespace runs as one space,
+    non-printable characters as '?', cut at ``limit``, and (on a terminal) rich markup
+    escaped so that '[b]' is shown, not applied. The JSON output keeps the exact text."""
+    from grader.output import is_terminal
+
+    flat = "".join(c if c.isprintable() else "?" for c in " ".join(text.split()))
+    if len(flat) > limit:
+        flat = flat[:limit - 1] + "…"
+    if is_terminal():
+        from rich.markup import escape
+
+        flat = escape(flat)
+    return flat
+
+
+def _print_unreadable(graded) -> None:
+    """The answers that could not be read, for the instructor to look at (each scored 0)."""
+    from grader.grading import unreadable_answers
+    from grader.output import table
+
+    rows = unreadable_answers(graded)
+    if not rows:
+        return
+    print()
+    table(["file", "student", "part", "answer", "reason"],
+          [(_shown(str(u.file or "-"), 80), _shown(u.student), u.part, _shown(u.answer), _shown(u.reason, 120))
+           for u in rows],
+          title=f"{len(rows)} unreadable answer(s), scored 0: read them, and decide with --overrides if need be")
+
+
+def _decision_text(o) -> str:
+    what = "accepted" if o.accept else f"{o.points:g} points"
+    return what + (f" ({o.note})" if o.note else "")
+
+
+def _print_applied(decided, overrides_path) -> None:
+    """The instructor's decisions that were applied."""
+    from grader.output import table
+
+    if not decided.applied:
+        return
+    print()
+    table(["student", "part", "automatic", "now", "decision", "line"],
+          [(_shown(a.override.student), a.override.part, f"{a.automatic:g}", f"{a.earned:g}",
+            _shown(_decision_text(a.override)),
+            a.override.line) for a in decided.applied],
+          title=f"{len(decided.applied)} instructor decision(s) applied from {overrides_path}")
+
+
+# -- regrade -------------------------------------------------------------------------
+
+@app.command()
+def regrade(
+    run_file: Annotated[Path, typer.Argument(help="The run file rob1 grade stored beside the gradebook "
+                                                  "(<gradebook name>.run.json).")],
+    overrides: Annotated[Optional[Path], typer.Option(
+        "--overrides", help="Instructor decisions (YAML) to apply (default: the run's overrides file, read again).",
+        show_default=False)] = None,
+    out: Annotated[Optional[Path], typer.Option(
+        "--out", "-o", help="Gradebook CSV to write, with its feedback folder and run file beside it "
+                            "(default: overwrite the run's own).", show_default=False)] = None,
+    bank: Annotated[Optional[Path], typer.Option(
+        "--bank", envvar="ROB1_BANK", help="Exercise bank folder (default: the bank the run was graded with).",
+        show_default=False)] = None,
+    json_: JsonOpt = False,
+) -> None:
+    """Grade a stored run again (after a tolerance change in the bank, a new instructor
+    decision, or a fix) and show which scores changed, and why: override or regraded.
+
+    Each student's variant is rebuilt from the current bank with the stored seed, and
+    the stored answers are graded again; the gradebook, feedback and run file are
+    rewritten (atomically, file by file). Exit code 0 when it ran, whether or not
+    scores changed (problems, such as unreadable answers, are listed but do not
+    change it); 1 when a stored submission could not be graded again (then nothing
+    is written); 2 for usage errors, a malformed overrides file among them.
+
+    Example: rob1 regrade midterm/gradebook.run.json --overrides midterm/overrides.yaml
+    """
+    _run(_regrade, run_file, overrides, out, bank, json_)
+
+
+def _regrade(run_file, overrides_path, out, bank_path, json_):
+    from grader.grading import RunFileError, load_run, record_run, regrade, run_path, score_changes, write_outputs
+    from grader.output import warn
+
+    try:
+        run = load_run(run_file)
+    except RunFileError as exc:
+        raise UsageError(str(exc)) from None
+    if overrides_path is None and run.overrides is not None:
+        overrides_path = Path(run.overrides)
+    decisions = _read_overrides(overrides_path)
+    bank = _bank(bank_path or Path(run.bank))
+    exam = bank.exam(run.exam_ref)
+    if out is not None:
+        gradebook, feedback, new_run_file = out, out.with_name(out.stem + "-feedback"), run_path(out)
+    else:
+        gradebook, feedback, new_run_file = Path(run.gradebook), Path(run.feedback), run_file
+    _writable_file(gradebook, "--out")
+    _writable_file(new_run_file, "--out")
+    _writable_folder(feedback, "--out")
+    try:
+        result = regrade(run, bank, exam)
+    except RunFileError as exc:
+        raise UsageError(str(exc)) from None
+    if result.failures:
+        for p in result.failures:
+            warn(f"problem: {p}")
+        warn(f"nothing written: {len(result.failures)} stored submission(s) could not be graded again")
+        raise typer.Exit(1)
+    decided = _decide(result.graded, decisions)
+    problems = result.notes + decided.unmatched
+    new_run = record_run(decided.graded, exam=exam, exam_ref=run.exam_ref, bank=bank, gradebook=gradebook,
+                         feedback=feedback, secret_file=run.secret_file, manifest=run.manifest,
+                         overrides=overrides_path)
+    changes, totals = score_changes(run, decided.graded)
+    write_outputs(decided.graded, title=exam.title, reference=bank.variant(exam, 0), gradebook=gradebook,
+                  feedback=feedback, run=new_run, run_file=new_run_file)
+    if json_:
+        _emit_regrade_json(exam, bank, gradebook, feedback, new_run_file, decided, changes, totals, problems,
+                           overrides_path)
+    else:
+        _print_regrade(bank, gradebook, decided, changes, totals, problems, overrides_path)
+
+
+def _emit_regrade_json(exam, bank, gradebook, feedback, run_file, decided, changes, totals, problems,
+                       overrides_path) -> None:
+    from grader.grading import unreadable_answers
+    from grader.output import emit_json
+
+    emit_json({
+        "exam": exam.id, "bank": str(bank.root), "gradebook": str(gradebook), "feedback": str(feedback),
+        "run": str(run_file), "students": len(decided.graded),
+        "changes": [c.to_dict() for c in changes], "totals": [t.to_dict() for t in totals],
+        "problems": [{"file": str(p.path), "student": p.student, "message": p.message} for p in problems],
+        "unreadable": [u.to_dict() for u in unreadable_answers(decided.graded)],
+        "overrides": _overrides_json(decided, overrides_path),
+    })
+
+
+def _points_text(x: float | None) -> str:
+    return "-" if x is None else f"{x:g}"
+
+
+def _print_regrade(bank, gradebook, decided, changes, totals, problems, overrides_path) -> None:
+    from grader.output import table, warn
+
+    n = len(decided.graded)
+    if not changes and not totals:
+        print(f"no scores changed: {n} submission(s) graded again against {bank.root} -> {gradebook}")
+    else:
+        table(["student", "part", "old", "new", "why"],
+              [(_shown(c.student), c.part, _points_text(c.old), _points_text(c.new), c.why) for c in changes],
+              title=f"{len(changes)} part score(s) changed, {n} submission(s) graded again against {bank.root} "
+                    f"-> {gradebook}")
+        print()
+        table(["student", "old total", "new total", "max"],
+              [(_shown(t.student), f"{t.old:g}", f"{t.new:g}",
+                f"{t.new_max:g}" if t.new_max == t.old_max else f"{t.old_max:g} -> {t.new_max:g}") for t in totals],
+              title=f"{len(totals)} total(s) changed")
+    _print_unreadable(decided.graded)
+    _print_applied(decided, overrides_path)
+    for p in problems:
+        warn(f"problem: {p}")
 
 
 # -- quiz ----------------------------------------------------------------------------
