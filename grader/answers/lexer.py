@@ -4,7 +4,8 @@ Typography pasted from PDFs and word processors is read as what it plainly means
 (a careful human reader's reading), before anything else:
 
 - every minus sign and dash (``−``, ``–``, ``—``, ``‐``, ``﹣``) is ``-``; ``×``, ``·``,
-  ``⋅``, ``∙`` and ``∗`` are ``*``; ``÷`` and ``⁄`` are ``/``;
+  ``⋅``, ``∙`` and ``∗`` are ``*``, and so is a point between letters (``N.m``); ``÷`` and
+  ``⁄`` are ``/``;
 - fullwidth forms (``１．５``) are their ASCII letters; non-breaking, thin and other
   spaces are spaces;
 - superscripts are powers: ``10⁻⁵`` is ``10^-5``, ``m²`` is ``m^2``;
@@ -37,6 +38,7 @@ _SAME_WIDTH = {
 }
 _SAME_WIDTH.update({chr(c): chr(c - 0xFEE0) for c in range(0xFF01, 0xFF5F)})  # fullwidth ASCII
 _TABLE = str.maketrans(_SAME_WIDTH)
+_DOT_PRODUCT = re.compile(r"(?<=[A-Za-z])\.(?=[A-Za-z])")  # N.m, kg.m^2: a product of units
 
 # Characters read as a name (a token of their own).
 _NAMES = {
@@ -82,7 +84,7 @@ def normalise(text: str) -> str:
     >>> normalise("7.67e\u221204"), normalise("\uff11\uff0e\uff15")
     ('7.67e-04', '1.5')
     """
-    return text.translate(_TABLE)
+    return _DOT_PRODUCT.sub("*", text.translate(_TABLE))
 
 
 def tokenize(text: str, limits: Limits = DEFAULT_LIMITS) -> list[Token]:

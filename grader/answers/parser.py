@@ -112,6 +112,12 @@ class _Parser:
                     i += 2
                     continue
                 level_commas[-1].append(("tight" if tight else "spaced" if nxt.space_before else "plain", tok))
+            elif (tok.kind == "op" and tok.text == "-" and prev is not None and nxt.kind == "name"
+                  and not tok.space_before and not nxt.space_before and self.is_unit(prev, tok)
+                  and self.is_unit(nxt, tokens[i + 2] if i + 2 < len(tokens) else nxt)):
+                out.append(Token("op", "*", tok.column))  # N-m: a hyphenated unit is a product
+                i += 1
+                continue
             elif tok.kind == "name" and tok.text in ("x", "X", "x10", "X10") and prev is not None \
                     and prev.kind == "number":
                 rewritten = self.times_ten(tokens, i, tok)

@@ -98,7 +98,8 @@ class TestUnits:
         (30.0, "30 deg", "deg"), (30.0, "30\u00b0", "deg"), (30.0, "0.5236 rad", "deg"), (30.0, "pi/6 rad", "deg"),
         (math.pi / 6, "30 deg", "rad"), (math.pi / 6, "0.5236", "rad"), (0.046, "46 mm", "m"), (46.0, "0.046 m", "mm"),
         (0.28, "280 ms", "s"), (282.74, "2700 rpm", "rad/s"), (2700.0, "282.74 rad/s", "rpm"), (0.2, "0.2 N m", "N m"),
-        (0.2, "0.2 N\u00b7m", "N m"), (0.2, "0.2 Nm", "N m"), (0.2, "200 mNm", "N m"), (240.0, "240 rad/s^2", "rad/s^2"),
+        (0.2, "0.2 N\u00b7m", "N m"), (0.2, "0.2 Nm", "N m"), (0.2, "0.2 N-m", "N m"), (0.2, "0.2 N.m", "N m"),
+        (0.01, "0.01 kg.m^2", "kg m^2"), (0.2, "200 mNm", "N m"), (240.0, "240 rad/s^2", "rad/s^2"),
         (240.0, "240 rad/s\u00b2", "rad/s^2"), (5.0, "5 1/s", "1/s"), (5.0, "5 s^-1", "1/s"), (5.0, "5 s\u207b\u00b9", "1/s"),
         (5.0, "5 Hz", "1/s"), (0.01, "0.01 kg m^2", "kg m^2"), (0.01, "0.01 kg\u00b7m\u00b2", "kg m^2"),
         (90.0, "1.5708 rad/s", "deg/s"), (2 * math.pi, "1 rev/s", "rad/s"), (0.5, "0,5 m", "m"),
@@ -174,3 +175,48 @@ class TestLatexPaste:
     def test_refused(self, text, words):
         v = grade_answer("number", 1.0, text)
         assert not v.readable and (words.strip("\\") in v.message), v.message
+
+
+# -- a property: any number, typed in any habit, in any unit of the part's dimension ----
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+SUPERSCRIPT = str.maketrans("0123456789-", "\u2070\u00b9\u00b2\u00b3\u2074\u2075\u2076\u2077\u2078\u2079\u207b")
+# per part unit: other units of the same dimension and their size in the part's unit (written out by hand)
+SAME_KIND = {
+    "m": [("m", 1.0), ("mm", 1e-3), ("cm", 1e-2)], "s": [("s", 1.0), ("ms", 1e-3), ("min", 60.0)],
+    "deg": [("deg", 1.0), ("\u00b0", 1.0), ("rad", 180 / math.pi)], "rad": [("rad", 1.0), ("deg", math.pi / 180)],
+    "rad/s": [("rad/s", 1.0), ("deg/s", math.pi / 180), ("rpm", 2 * math.pi / 60)],
+    "N m": [("N m", 1.0), ("N\u00b7m", 1.0), ("Nm", 1.0), ("mNm", 1e-3)],
+}
+
+
+def mantissa_exponent(x: float) -> tuple[str, int]:
+    m, _, e = f"{x:.6e}".partition("e")
+    return m, int(e)
+
+
+HABITS = {
+    "plain": lambda x: repr(x),
+    "e": lambda x: f"{x:.6e}",
+    "E": lambda x: f"{x:.6E}",
+    "decimal comma": lambda x: f"{x:.6e}".replace(".", ","),
+    "unicode minus": lambda x: f"{x:.6e}".replace("-", "\u2212"),
+    "times ten superscript": lambda x: "{}\u00d710{}".format(*(lambda m, e: (m, str(e).translate(SUPERSCRIPT)))(
+        *mantissa_exponent(x))),
+    "x 10^": lambda x: "{} x 10^{}".format(*mantissa_exponent(x)),
+    "pasted from a PDF": lambda x: "{} \u00d7 10{}".format(*(lambda m, e: (m, f"{e:+d}".replace("-", "\u2212")))(
+        *mantissa_exponent(x))) if mantissa_exponent(x)[1] < 0 else repr(x),
+}
+
+
+@settings(max_examples=600, deadline=None)
+@given(st.floats(1e-6, 1e6), st.booleans(), st.sampled_from(sorted(HABITS)), st.sampled_from(sorted(SAME_KIND)),
+       st.data())
+def test_any_number_in_any_habit_and_unit(x, negative, habit, part_unit, data):
+    other, size = data.draw(st.sampled_from(SAME_KIND[part_unit]))
+    expected = -x if negative else x
+    written = HABITS[habit](expected / size)
+    text = f"{written} {other}"
+    v = grade_answer("number", expected, text, unit=part_unit, rtol=1e-5)
+    assert v.correct, (text, part_unit, v.message)

@@ -78,11 +78,15 @@ def unit_scale(expr: Expression, unit: str) -> float:
     dims = expr.dims
     if dims is None:
         return 1.0
+    part = units.parse_unit(unit)
     try:
-        return units.conversion(dims, units.parse_unit(unit))
+        return units.conversion(dims, part)
     except units.UnitError as exc:
+        hint = ""
+        if units.combine(dims, units.BASE_ANGLE) == part.dims and not part.is_label:
+            hint = " (Hz and 1/s count cycles, not angles: write rev/s, rpm or rad/s)"
         raise AnswerError(f"Your answer is {units.describe_dims(dims)} (in {' '.join(unit_names(expr.node))}), "
-                          f"but {exc}") from None
+                          f"but {exc}{hint}") from None
 
 
 def shown(value) -> str:
