@@ -25,7 +25,7 @@ from .errors import AnswerError
 from .functions import CONSTANTS
 from .nodes import BinOp, Call, ListNode, Name, Neg, Node, Num, SetNode, UnitSymbol
 
-__all__ = ["Undefined", "evaluate"]
+__all__ = ["Undefined", "evaluate", "scalar_value"]
 
 
 class Undefined(ArithmeticError):
@@ -200,3 +200,17 @@ def evaluate(node: Node, env: Mapping[str, object] | None = None, max_seconds: f
         if strict and not isinstance(out, tuple) and not np.all(np.isfinite(out)):
             raise Undefined(node, "the value is too large")
         return out
+
+
+def scalar_value(node: Node, max_seconds: float = 0.5) -> float:
+    """The value of a tree that holds no vector, matrix, set or variable, with Python
+    floats alone (no numpy state to set up: the fast path of number answers).
+
+    >>> from grader.answers.parser import parse_tree
+    >>> scalar_value(parse_tree("2*pi/4096"))
+    0.0015339807878856412
+    """
+    out = float(_Evaluator({}, time.perf_counter() + max_seconds, True).run(node))
+    if not math.isfinite(out):
+        raise Undefined(node, "the value is too large")
+    return out

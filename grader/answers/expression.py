@@ -7,11 +7,11 @@ from dataclasses import dataclass
 from functools import cached_property
 
 from .errors import AnswerError
-from .evaluate import Undefined, evaluate
+from .evaluate import Undefined, evaluate, scalar_value
 from .latex import from_latex, looks_like_latex
 from .limits import DEFAULT_LIMITS, Limits
 from .nodes import Name, Node, children, to_text
-from .parser import parse_tree
+from .parser import parse_with_units
 from .structure import Shape, dims_of, shape_of
 
 __all__ = ["Expression", "parse"]
@@ -24,6 +24,8 @@ class Expression:
     node: Node
     text: str
     """exactly what the student typed"""
+    has_units: bool = True
+    """the answer names a unit (False: its dimension is None without a walk of the tree)"""
 
     @cached_property
     def reading(self) -> str:
@@ -46,7 +48,7 @@ class Expression:
     def dims(self) -> tuple[int, ...] | None:
         """The dimension of the units the answer names, or None for a bare answer
         (checked when the answer is parsed); see :func:`.structure.dims_of`."""
-        return dims_of(self.node, self.text)
+        return dims_of(self.node, self.text) if self.has_units else None
 
     @cached_property
     def shape(self) -> Shape:
@@ -68,7 +70,7 @@ class Expression:
         if self.shape.kind != "scalar":
             raise AnswerError(f"Your answer should be a number, but it is {self.shape.describe()}")
         try:
-            return float(self.evaluate(None, max_seconds))
+            return scalar_value(self.node, max_seconds)
         except Undefined as exc:
             raise AnswerError(f"Your answer has no value: {exc.reason}", exc.node.column, self.text) from None
 
@@ -94,12 +96,12 @@ def parse(text: str, variables: Iterable[str] = (), limits: Limits = DEFAULT_LIM
             raise AnswerError(f"Your answer is {len(text):,} characters long; the limit is {limits.max_length:,}")
         source = from_latex(text)
     try:
-        tree = parse_tree(source, variables, limits, context=context, decimal_comma=decimal_comma)
+        tree, has_units = parse_with_units(source, variables, limits, context=context, decimal_comma=decimal_comma)
     except AnswerError as exc:
         if source is text:
             raise
         raise AnswerError(f"{exc.message} (your LaTeX was read as '{source}')", exc.column, source) from None
-    expr = Expression(tree, text)
+    expr = Expression(tree, text, has_units)
     expr.shape  # noqa: B018 -- checks that vectors and matrices are combined sensibly
     expr.dims  # noqa: B018 -- and that units are combined sensibly
     return expr

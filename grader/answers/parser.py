@@ -78,6 +78,7 @@ class _Parser:
         self.in_commas = False  # inside [...] (or a tuple) where commas separate items
         self.context = context
         self.term_start = -1  # index of the token a term starts at
+        self.has_units = False  # a unit was read (else the answer's dimension is None)
 
     # -- token rewriting: readings that need a look at the neighbours ------------
     def rewrite(self, tokens: list[Token], context: str) -> list[Token]:
@@ -493,6 +494,7 @@ class _Parser:
         return names
 
     def unit(self, tok: Token) -> Node:
+        self.has_units = True
         unit = units.lookup(tok.text)
         if unit is not None:
             return self.make(UnitSymbol, unit.text, unit.factor, unit.dims, column=tok.column)
@@ -590,6 +592,14 @@ def parse_tree(text: str, variables: Iterable[str] = (), limits: Limits = DEFAUL
     clash = names & FUNCTIONS.keys()
     if clash:
         raise ValueError(f"Expected variable names that are not function names, got {sorted(clash)}")
+    return parse_with_units(text, names, limits, context=context, decimal_comma=decimal_comma)[0]
+
+
+def parse_with_units(text: str, variables: Iterable[str] = (), limits: Limits = DEFAULT_LIMITS, *,
+                     context: str = "scalar", decimal_comma: bool = False) -> tuple[Node, bool]:
+    """:func:`parse_tree`, and whether the answer names any unit (when it does not,
+    its dimension need not be worked out)."""
     if context not in _CONTEXTS:
         raise ValueError(f"Expected a context among {_CONTEXTS}, got {context!r}")
-    return _Parser(text, names, limits, context, decimal_comma).parse()
+    parser = _Parser(text, frozenset(variables), limits, context, decimal_comma)
+    return parser.parse(), parser.has_units

@@ -7,9 +7,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from .errors import AnswerError
-from .nodes import Call, ListNode, Name, Neg, Node, Num, SetNode, UnitSymbol, children
+from .nodes import BinOp, Call, ListNode, Name, Neg, Node, Num, SetNode, UnitSymbol, children, is_unit
 
-__all__ = ["Shape", "dims_of", "shape_of", "unit_names"]
+__all__ = ["Shape", "dims_of", "shape_of", "unit_text"]
 
 
 @dataclass(frozen=True)
@@ -187,6 +187,39 @@ def _integer_exponent(node: Node) -> int | None:
     return None
 
 
-def unit_names(node: Node) -> list[str]:
-    """The units an answer names, in order: ``['N', 'm']`` for ``0.2 N m``."""
-    return _unit_names(node)
+def unit_text(node: Node) -> str:
+    """The units an answer names, as written in canonical form: ``rad/s^2`` for
+    ``3 rad/s^2``, ``mm, s`` for ``2 mm + 3 s``.
+
+    >>> from grader.answers.parser import parse_tree
+    >>> unit_text(parse_tree("3 rad/s^2")), unit_text(parse_tree("3 kg m^2")), unit_text(parse_tree("2 1/s"))
+    ('rad/s^2', 'kg m^2', '1/s')
+    """
+    from .nodes import to_text
+
+    found: list[str] = []
+
+    def peel(n: Node) -> tuple[Node | None, str]:
+        """``n`` as (what the units apply to, the units after it)."""
+        if is_unit(n):
+            return None, to_text(n)
+        if isinstance(n, BinOp) and n.op in "*/" and is_unit(n.right):
+            value, units_before = peel(n.left)
+            right = to_text(n.right)
+            if n.op == "/" and isinstance(n.right, BinOp) and n.right.op != "^":
+                right = f"({right})"
+            if units_before:
+                return value, f"{units_before} {right}" if n.op == "*" else f"{units_before}/{right}"
+            return value, right if n.op == "*" else f"1/{right}"
+        return n, ""
+
+    def walk(n: Node) -> None:
+        value, text = peel(n)
+        if text and text not in found:
+            found.append(text)
+        if value is not None:
+            for c in children(value):
+                walk(c)
+
+    walk(node)
+    return ", ".join(found)

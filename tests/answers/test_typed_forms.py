@@ -220,3 +220,29 @@ def test_any_number_in_any_habit_and_unit(x, negative, habit, part_unit, data):
     text = f"{written} {other}"
     v = grade_answer("number", expected, text, unit=part_unit, rtol=1e-5)
     assert v.correct, (text, part_unit, v.message)
+
+
+def test_the_fast_path_reads_as_the_parser_does():
+    """Plain numbers skip the parser (speed); they must be read exactly as it reads them."""
+    from grader.answers.kinds.common import quick_number, read, unit_reading, unit_scale
+
+    texts = ["0.001534", "-2.5e-3", "+0.5", "46 mm", "30\u00b0", "30 deg", "2700 rpm", "1E5", " 7 ", "17 bits",
+             ".5", "5.", "280 ms", "0.5236 rad", "3 s", "12 N", "1e-300", "0.2 N m", "240 rad/s^2", "3 kg m^2",
+             "2 m/s", "5 s^-1", "2 Hz", "1 rev/s", "3 sin", "2 pi", "2 e", "1.5 e-3", "4 m s", "3 N m/s^2"]
+    fast = 0
+    for unit in ["", "m", "mm", "deg", "rad", "s", "rad/s", "bits", "N", "N m", "rad/s^2", "kg m^2", "m/s", "1/s"]:
+        for text in texts:
+            quick = quick_number(text, unit)
+            try:
+                expr = read(text)
+                scale = unit_scale(expr, unit)
+            except AnswerError:
+                assert quick is None, (text, unit)
+                continue
+            value = expr.value() * scale
+            if quick is None:  # read by the parser instead
+                continue
+            fast += 1
+            assert quick[0] == pytest.approx(value, rel=1e-15) and quick[1] == unit_reading(expr, value, unit, scale), \
+                (text, unit, quick, value)
+    assert fast >= 60

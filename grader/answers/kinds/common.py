@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
+import math
 import re
 
 from .. import units
@@ -11,7 +12,7 @@ from ..errors import AnswerError
 from ..expression import Expression, parse
 from ..latex import from_latex, looks_like_latex
 from ..limits import DEFAULT_LIMITS, Limits
-from ..structure import unit_names
+from ..structure import unit_text
 from ..verdict import Verdict
 
 DEFAULT_RTOL = 5e-3
@@ -63,6 +64,57 @@ def read_collection(text: object, variables: Iterable[str] = (), limits: Limits 
     return parse(raw, variables, limits, context="collection", decimal_comma=decimal_comma)
 
 
+_PLAIN_NUMBER = re.compile(r"\s*([-+]?)((?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)(?:\s*(\S+|[A-Za-z][A-Za-z ^/0-9]*))?\s*")
+# units as the parser prints them back (N m, rad/s^2, kg m^2): products, then one divisor
+_CANONICAL_UNIT = re.compile(r"[A-Za-z]+(?:\^\d)?(?: [A-Za-z]+(?:\^\d)?)*(?:/[A-Za-z]+(?:\^\d)?)?")
+_SYMBOL_TEXT = {"\u00b0": "deg"}
+
+
+def quick_number(text: object, unit: str, max_digits: int = DEFAULT_LIMITS.max_literal_digits
+                 ) -> tuple[float, str, str] | None:
+    """The fast path of the commonest answers, a plain number with at most one unit
+    symbol (``0.001534``, ``-2.5e-3``, ``46 mm``, ``30°``): (value in the part's unit,
+    reading, the literal's digits), exactly as the full parser would give them; None
+    for anything else (which the parser then reads).
+
+    >>> quick_number("46 mm", "m"), quick_number("2*pi", "")
+    ((0.046, '46 mm = 0.046 m', '46'), None)
+    """
+    if not isinstance(text, str) or len(text) > 60:
+        return None
+    m = _PLAIN_NUMBER.fullmatch(text)
+    if m is None:
+        return None
+    sign, digits, symbol = m.groups()
+    if len(digits) > max_digits:
+        return None  # the parser says why
+    number = float(digits) * (-1.0 if sign == "-" else 1.0)
+    if not math.isfinite(number):
+        return None  # the parser says why
+    literal = f"-{digits}" if sign == "-" else digits
+    if symbol is None:
+        return number, literal, literal
+    found = units.lookup(_SYMBOL_TEXT.get(symbol, symbol))
+    if found is None and _CANONICAL_UNIT.fullmatch(symbol) and "sec" not in symbol.split():
+        try:
+            found = units.parse_unit(symbol)
+        except units.UnitError:
+            return None
+    if found is None or found.text == "sec":
+        return None
+    try:
+        scale = units.conversion(found.dims, units.parse_unit(unit))
+    except units.UnitError:
+        return None  # the parser says why
+    value = number * found.factor * scale
+    reading = f"{literal} {found.text}"
+    if not (unit and reading.endswith(" " + unit)):
+        if not unit and found.dims == units.BASE_ANGLE:
+            unit = "rad"
+        reading += f" = {shown(value)}{' ' + unit if unit else ''}"
+    return value, reading, literal
+
+
 def unit_scale(expr: Expression, unit: str) -> float:
     """The factor that takes ``expr``'s value to the part's ``unit``: 1 for a bare
     answer (it is in that unit), a conversion when the answer names units of the same
@@ -85,7 +137,7 @@ def unit_scale(expr: Expression, unit: str) -> float:
         hint = ""
         if units.combine(dims, units.BASE_ANGLE) == part.dims and not part.is_label:
             hint = " (Hz and 1/s count cycles, not angles: write rev/s, rpm or rad/s)"
-        raise AnswerError(f"Your answer is {units.describe_dims(dims)} (in {' '.join(unit_names(expr.node))}), "
+        raise AnswerError(f"Your answer is {units.describe_dims(dims)} (in {unit_text(expr.node)}), "
                           f"but {exc}{hint}") from None
 
 

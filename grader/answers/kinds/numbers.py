@@ -8,7 +8,7 @@ from ..errors import AnswerError
 from ..limits import DEFAULT_LIMITS, Limits
 from ..nodes import BinOp, Neg, Node, Num, UnitSymbol
 from ..verdict import Verdict
-from .common import DEFAULT_RTOL, read, tolerance_text, unit_reading, unit_scale, unreadable
+from .common import DEFAULT_RTOL, quick_number, read, tolerance_text, unit_reading, unit_scale, unreadable
 
 __all__ = ["grade_integer", "grade_number", "is_close", "near_miss_hint"]
 
@@ -78,13 +78,17 @@ def grade_number(expected: float, text: object, *, rtol: float = DEFAULT_RTOL, a
     >>> v.correct, v.reading
     (True, '0.5236 rad = 30.0001 deg')
     """
-    try:
-        expr = read(text, (), limits, decimal_comma=decimal_comma)
-        scale = unit_scale(expr, unit)
-        value = expr.value(limits.max_seconds) * scale
-    except AnswerError as exc:
-        return unreadable(exc)
-    reading = unit_reading(expr, value, unit, scale)
+    quick = quick_number(text, unit, limits.max_literal_digits)
+    if quick is not None:
+        value, reading, _ = quick
+    else:
+        try:
+            expr = read(text, (), limits, decimal_comma=decimal_comma)
+            scale = unit_scale(expr, unit)
+            value = expr.value(limits.max_seconds) * scale
+        except AnswerError as exc:
+            return unreadable(exc)
+        reading = unit_reading(expr, value, unit, scale)
     expected = float(expected)
     close = is_close(value, expected, rtol, atol, period)
     if close and sigfigs is not None and not period and not agrees_to_sigfigs(value, expected, sigfigs):
