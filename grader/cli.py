@@ -475,17 +475,11 @@ def _print_grade(exam, out, feedback, files, decided, problems, overrides_path, 
 
 def _shown(text: str, limit: int = 60) -> str:
     """Text a student typed, fit for one table cell: whitespace runs as one space,
-    non-printable characters as '?', cut at ``limit``, and (on a terminal) rich markup
-    escaped so that '[b]' is shown, not applied. The JSON output keeps the exact text."""
-    from grader.output import is_terminal
-
+    non-printable characters as '?', cut at ``limit`` (tables never read markup in
+    cells). The JSON output keeps the exact text."""
     flat = "".join(c if c.isprintable() else "?" for c in " ".join(text.split()))
     if len(flat) > limit:
         flat = flat[:limit - 1] + "…"
-    if is_terminal():
-        from rich.markup import escape
-
-        flat = escape(flat)
     return flat
 
 
@@ -649,6 +643,9 @@ def quiz(
     difficulty: Annotated[Optional[int], typer.Option(help="Only this difficulty: 1, 2 or 3.", min=1, max=3)] = None,
     count: Annotated[int, typer.Option(help="Number of questions.", min=1, max=100)] = 1,
     seed: Annotated[Optional[int], typer.Option(help="Seed of the session (default: random, printed).")] = None,
+    decimal_comma: Annotated[bool, typer.Option(
+        "--decimal-comma", help="Read 1,5 as 1.5 everywhere, also inside brackets (then separate entries "
+        "with ';', spaces or ', ').")] = False,
     bank: BankOpt = None,
     json_: JsonOpt = False,
 ) -> None:
@@ -661,10 +658,10 @@ def quiz(
 
     Example: rob1 quiz --topic encoders --count 3
     """
-    _run(_quiz, topic, template, difficulty, count, seed, bank, json_)
+    _run(_quiz, topic, template, difficulty, count, seed, decimal_comma, bank, json_)
 
 
-def _quiz(topic, template, difficulty, count, seed, bank_path, json_):
+def _quiz(topic, template, difficulty, count, seed, decimal_comma, bank_path, json_):
     import secrets
     import sys
 
@@ -707,7 +704,7 @@ def _quiz(topic, template, difficulty, count, seed, bank_path, json_):
 
     panel = _rich_panel() if interactive and not json_ and sys.stdout.isatty() else None
     say(f"Practice session, seed {seed} (repeat it with --seed {seed}).")
-    session = PracticeSession(questions, ask, say, panel)
+    session = PracticeSession(questions, ask, say, panel, decimal_comma=decimal_comma)
     outcomes = session.run()
     totals = session.by_topic()
     if json_:

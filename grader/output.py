@@ -23,24 +23,33 @@ def _default(value: Any) -> Any:
     return str(value)
 
 
+def _plain_cell(value: Any) -> str:
+    """A cell of tab-separated output: tabs and line breaks written as \\t and \\n."""
+    return str(value).replace("\\", "\\\\").replace("\t", "\\t").replace("\n", "\\n").replace("\r", "\\r")
+
+
 def table(headers: Sequence[str], rows: Sequence[Sequence[Any]], title: str | None = None) -> None:
-    """A table: boxed with rich on a terminal, tab-separated with a header row otherwise."""
+    """A table: boxed with rich on a terminal, tab-separated with a header row otherwise.
+
+    Cells are shown as text, never as rich markup: a student's ``[b]`` stays ``[b]``.
+    """
     if is_terminal():
         from rich.console import Console
         from rich.table import Table
+        from rich.text import Text
 
         t = Table(title=title, show_lines=False)
         for h in headers:
             t.add_column(h)
         for r in rows:
-            t.add_row(*(str(c) for c in r))
+            t.add_row(*(Text(str(c)) for c in r))
         Console().print(t)
         return
     if title:
         print(f"# {title}")
     print("\t".join(headers))
     for r in rows:
-        print("\t".join(str(c) for c in r))
+        print("\t".join(_plain_cell(c) for c in r))
 
 
 def error(message: str) -> None:

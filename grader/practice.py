@@ -84,9 +84,11 @@ def _pointer(text: str, variables) -> str:
 
 class PracticeSession:
     def __init__(self, questions: Sequence[Question], ask: Callable[[str], str | None], say: Callable[[str], None],
-                 show: Callable[[str, str], None] | None = None):
+                 show: Callable[[str, str], None] | None = None, *, decimal_comma: bool = False):
         """``show(title, text)`` displays a statement (a terminal may draw a panel);
-        by default it is said like everything else."""
+        by default it is said like everything else. ``decimal_comma``: the student
+        writes decimal commas, also inside brackets."""
+        self.decimal_comma = decimal_comma
         self.questions = list(questions)
         self.ask, self.say = ask, say
         self.show = show or (lambda title, text: (say(title), say(""), say(text)))
@@ -150,7 +152,7 @@ class PracticeSession:
             if word == "solution":
                 self.solution(q)
                 return "revealed", 0.0
-            verdict, _ = grade_part(part, text)
+            verdict, _ = grade_part(part, text, self.decimal_comma)
             if not verdict.readable:
                 self.say(f"Could not read that: {verdict.message}")
                 pointer = _pointer(text, (part.options or {}).get("variables", ()))

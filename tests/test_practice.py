@@ -78,3 +78,30 @@ def test_show_command():
     assert result.exit_code == 0 and result.stdout.startswith("\\documentclass")
     data = json.loads(runner.invoke(app, ["show", "sample-midterm", "--json"]).stdout)
     assert len(data["questions"]) == 6 and "expected" not in data["questions"][0]["parts"][0]
+
+
+def test_answers_with_units_and_decimal_commas_are_read_and_echoed():
+    questions = choose_questions(BANK, template="absolute-encoder-reduction", seed=1)
+    a, b, c, _ = questions[0].parts  # rad, deg, mm, bits
+    answers = [f"{a.expected * 1000:.6g} mrad", f"{b.expected:.6g}°".replace(".", ","), f"{c.expected:.5g} s",
+               f"{c.expected / 1000:.6g} m", f"{questions[0].parts[3].expected} bits"]
+    s, _, text = session(answers, template="absolute-encoder-reduction", seed=1)
+    assert [p.status for p in s.outcomes[0].parts] == ["graded"] * 4
+    assert s.outcomes[0].earned == s.outcomes[0].points
+    assert "Read as: " in text and " mrad = " in text  # the conversion is shown
+    assert "but this part asks for a length in mm" in text  # the answer in s was asked again
+
+
+def test_help_names_the_units_of_the_part():
+    s, _, text = session(["help", "quit"], template="absolute-encoder-reduction", seed=1)
+    assert "A plain number is in rad" in text
+
+
+def test_a_class_that_writes_decimal_commas():
+    questions = choose_questions(BANK, template="statics-2r-torques", seed=1)
+    vector = next(p for p in questions[0].parts if p.kind == "vector")
+    typed = "[" + "; ".join(f"{x:.6g}".replace(".", ",") for x in vector.expected) + "]"
+    lines = iter(["skip"] * [p.label for p in questions[0].parts].index(vector.label) + [typed, "quit"])
+    said = []
+    PracticeSession(questions, lambda prompt: next(lines, None), said.append, decimal_comma=True).run()
+    assert "Correct." in "\n".join(said), "\n".join(said)
