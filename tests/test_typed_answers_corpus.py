@@ -42,19 +42,9 @@ KINDS = {"number", "integer", "vector", "matrix", "set", "expression"}
 # RIGHT forms the answer engine does not read right yet: kept out of the asserted corpus
 # (they are still written and graded) until the engine is fixed; then remove the entry.
 # Each entry: the habit, a regular expression the typed text matches, and what rob1 says.
-# All of them are refusals (rob1 says why and gives 0 points); none is read as another value.
+# Empty: the five found when the corpus was built (sec², RPM, thin-space digit groups,
+# ^T and ' transposes) are read now.
 KNOWN_MISREADINGS: list[dict[str, str]] = [
-    {"habit": "unit_typographic", "text": r"/sec²$",  # 240 rad/sec², 0.75166 m/sec² (rad/sec^2 is read)
-     "rob1": "Put the argument of sec in parentheses, as in sec(x)"},
-    {"habit": "unit_typographic", "text": r" RPM$",  # 5400 RPM (rpm is read)
-     "rob1": "Unknown name 'RPM'; this answer is a number (you may use pi, e and functions like sqrt(...))"},
-    {"habit": "thin_space_thousands", "text": r"\d[\u2009\u202f]\d{3}",  # 3 600 rpm, 18 737 (SI digit groups)
-     "rob1": "Put an operator before the number '600' (for example '*')"},
-    {"habit": "transpose_mark", "text": r"\]\^T$",  # [0.52985, 0.21363, 0.43262]^T for a column vector
-     "rob1": "Unknown name 'T'; this answer is a number (you may use pi, e and functions like sqrt(...))"},
-    {"habit": "transpose_mark", "text": r"\]'$",  # [0.55888 -0.058844 0.26587]' (MATLAB transpose)
-     "rob1": "Your answer contains the character \"'\" (apostrophe, U+0027), which is not allowed; answers are "
-             "numbers or formulas, not quoted text"},
 ]
 
 

@@ -9,6 +9,10 @@ Typography pasted from PDFs and word processors is read as what it plainly means
 - fullwidth forms (``１．５``) are their ASCII letters; non-breaking, thin and other
   spaces are spaces;
 - superscripts are powers: ``10⁻⁵`` is ``10^-5``, ``m²`` is ``m^2``;
+- a thin or non-breaking space between groups of three digits groups them, as SI
+  typography does: ``2 029.5`` (with U+2009 or U+202F) is 2029.5; an ordinary space
+  does not (``2 029`` is refused with the advice to remove it);
+- an apostrophe right after ``]`` or ``)`` is MATLAB's transpose (``[1 2 3]'``);
 - ``π`` is ``pi``, ``√`` is ``sqrt``, ``°`` (and ``º``, ``˚``) is ``deg``, a few Greek
   letters are their names (``θ`` is ``theta``).
 
@@ -39,6 +43,8 @@ _SAME_WIDTH = {
 _SAME_WIDTH.update({chr(c): chr(c - 0xFEE0) for c in range(0xFF01, 0xFF5F)})  # fullwidth ASCII
 _TABLE = str.maketrans(_SAME_WIDTH)
 _DOT_PRODUCT = re.compile(r"(?<=[A-Za-z])\.(?=[A-Za-z])")  # N.m, kg.m^2: a product of units
+# a thin or non-breaking space between groups of three digits, as SI and French typography group them
+_GROUPING = re.compile(r"(?<=\d)[\u2009\u202f\u00a0](?=\d{3}(?!\d))")
 
 # Characters read as a name (a token of their own).
 _NAMES = {
@@ -52,9 +58,9 @@ _SUPERSCRIPTS = {"\u2070": "0", "\u00b9": "1", "\u00b2": "2", "\u00b3": "3", "\u
 
 _TOKEN = re.compile(
     r"""
-    (?P<number>(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)
+    (?P<number>(?:\d+(?:\x1f\d{3})*\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)
   | (?P<name>[A-Za-z_\u00b5\u03bc][A-Za-z0-9_]*|%)
-  | (?P<op>\*\*|[-+*/^(),\[\]{};])
+  | (?P<op>\*\*|[-+*/^(),\[\]{};]|(?<=[\])])')
   | (?P<space>[ \t\r\n]+)
     """,
     re.VERBOSE,
@@ -84,7 +90,7 @@ def normalise(text: str) -> str:
     >>> normalise("7.67e\u221204"), normalise("\uff11\uff0e\uff15")
     ('7.67e-04', '1.5')
     """
-    return _DOT_PRODUCT.sub("*", text.translate(_TABLE))
+    return _DOT_PRODUCT.sub("*", _GROUPING.sub("\x1f", text).translate(_TABLE))
 
 
 def tokenize(text: str, limits: Limits = DEFAULT_LIMITS) -> list[Token]:
@@ -144,7 +150,7 @@ def tokenize(text: str, limits: Limits = DEFAULT_LIMITS) -> list[Token]:
             space = True
             newline = newline or "\n" in m.group()
         else:
-            value = m.group()
+            value = m.group().replace("\x1f", "")  # 2 029.5 (a thin space between digit groups) is 2029.5
             if kind == "number" and len(value) > limits.max_literal_digits:
                 raise AnswerError(
                     f"The number starting '{value[:12]}...' has {len(value)} characters; "

@@ -59,6 +59,14 @@ _CONTEXTS = ("scalar", "array", "collection")
 _EXPONENT_NAME = re.compile(r"^[eE]\d+$")
 
 
+def _is_call(rest: list[Token]) -> bool:
+    """The tokens after a function name open its call: ``(``, or ``^2 (`` as in sin^2(x)."""
+    if rest and rest[0].kind == "op" and rest[0].text == "(":
+        return True
+    return (len(rest) >= 3 and rest[0].kind == "op" and rest[0].text in ("^", "**") and rest[1].kind == "number"
+            and rest[2].kind == "op" and rest[2].text == "(")
+
+
 def _digits(tok: Token) -> bool:
     return tok.kind == "number" and tok.text.isdigit()
 
@@ -114,8 +122,8 @@ class _Parser:
                     continue
                 level_commas[-1].append(("tight" if tight else "spaced" if nxt.space_before else "plain", tok))
             elif (tok.kind == "op" and tok.text == "-" and prev is not None and nxt.kind == "name"
-                  and not tok.space_before and not nxt.space_before and self.is_unit(prev, tok)
-                  and self.is_unit(nxt, tokens[i + 2] if i + 2 < len(tokens) else nxt)):
+                  and not tok.space_before and not nxt.space_before and self.is_unit(prev, tokens[i:i + 3])
+                  and self.is_unit(nxt, tokens[i + 2:i + 5])):
                 out.append(Token("op", "*", tok.column))  # N-m: a hyphenated unit is a product
                 i += 1
                 continue
@@ -294,7 +302,7 @@ class _Parser:
             elif tok.kind == "name" or (tok.kind == "op" and tok.text in "(["):
                 if tok.kind == "name" and tok.text in ("e", "E") or _EXPONENT_NAME.match(tok.text):
                     self.euler_or_exponent(tok)
-                if self.matlab and tok.space_before and not self.is_unit(tok, self.tokens[self.i + 1]):
+                if self.matlab and tok.space_before and not self.is_unit(tok, self.tokens[self.i + 1:self.i + 4]):
                     return node  # [a b]: the next item
                 node = self.product("*", node, self.unary(), tok.column)
             elif tok.kind == "number":
@@ -303,6 +311,10 @@ class _Parser:
                     continue
                 if self.matlab and tok.space_before:
                     return node
+                before = self.tokens[self.i - 1]
+                if before.kind == "number" and tok.space_before and len(tok.text) == 3 and tok.text.isdigit():
+                    raise self.error(f"'{before.text} {tok.text}': if this is one number, write it without the "
+                                     f"space ({before.text}{tok.text}); otherwise put an operator between them", tok)
                 raise self.error(
                     f"Put an operator before the number '{tok.text}' (for example '*')", tok
                 )
@@ -315,6 +327,36 @@ class _Parser:
             return self.make(SetNode, tuple(self.make(BinOp, op, item, right, column=column) for item in left.items),
                              column=left.column)
         return self.make(BinOp, op, left, right, column=column)
+
+    def transposes(self, base: Node) -> bool:
+        """A transpose follows: ``'`` or ``^T`` (when T is not a variable) after brackets."""
+        tok = self.peek()
+        if tok.kind == "op" and tok.text == "'":
+            return True
+        if tok.kind == "op" and tok.text in ("^", "**") and isinstance(base, ListNode):
+            after = self.tokens[self.i + 1]
+            if after.kind == "name" and after.text == "T" and "T" not in self.variables:
+                self.advance()  # the ^; the T is taken by the caller
+                return True
+        return False
+
+    def transpose(self, node: Node, tok: Token) -> Node:
+        """``[a b; c d]'`` and ``[a, b]^T``: rows become columns (a vector's
+        orientation does not matter to grading, a matrix's does)."""
+        if not isinstance(node, ListNode):
+            raise self.error("Only a vector or matrix in brackets can be transposed", tok)
+        items = node.items
+        if items and all(isinstance(r, ListNode) for r in items):
+            width = len(items[0].items)
+            if any(len(r.items) != width for r in items):
+                return node  # shape_of names the rows of different lengths
+            columns = [tuple(r.items[j] for r in items) for j in range(width)]
+            if width == 1:
+                return self.make(ListNode, columns[0], column=node.column)
+            return self.make(ListNode, tuple(self.make(ListNode, c, column=node.column) for c in columns),
+                             column=node.column)
+        return self.make(ListNode, tuple(self.make(ListNode, (x,), column=node.column) for x in items),
+                         column=node.column)
 
     def euler_or_exponent(self, tok: Token) -> None:
         """Refuse ``1.5 e-3`` and ``1.5 E3``: a power of ten, or Euler's number?"""
@@ -330,12 +372,13 @@ class _Parser:
             f"'{before.text} {tok.text}...' could be a power of ten or Euler's number e: write "
             f"{before.text}e-3 style with no spaces for a power of ten, or {before.text}*e for e", tok)
 
-    def is_unit(self, tok: Token, nxt: Token) -> bool:
+    def is_unit(self, tok: Token, rest: list[Token]) -> bool:
         """``tok`` names a unit here (not a variable, constant, function or shorthand);
-        ``nxt`` is the token after it (``sec(x)`` is the secant, ``3 sec`` a time)."""
+        ``rest`` are the tokens after it (``sec(x)`` and ``sec^2(x)`` are the secant,
+        ``3 sec`` and ``rad/sec²`` a time)."""
         if tok.kind != "name" or tok.text in self.variables or tok.text in CONSTANTS:
             return False
-        if tok.text in FUNCTIONS and not (tok.text == "sec" and not (nxt.kind == "op" and nxt.text in "(^**")):
+        if tok.text in FUNCTIONS and not (tok.text == "sec" and not _is_call(rest)):
             return False
         if self.shorthand_names(tok.text) is not None:
             return False
@@ -349,7 +392,7 @@ class _Parser:
         if self.i + 3 >= len(self.tokens):
             return False
         nxt, after = self.tokens[self.i + 1], self.tokens[self.i + 2]
-        return nxt.kind == "op" and nxt.text == "/" and self.is_unit(after, self.tokens[self.i + 3])
+        return nxt.kind == "op" and nxt.text == "/" and self.is_unit(after, self.tokens[self.i + 3:self.i + 6])
 
     def unary(self) -> Node:
         tok = self.peek()
@@ -363,6 +406,8 @@ class _Parser:
 
     def power(self) -> Node:
         base = self.primary()
+        while self.transposes(base):
+            base = self.transpose(base, self.advance())
         tok = self.peek()
         if tok.kind == "op" and tok.text in ("^", "**"):
             self.advance()
@@ -507,7 +552,7 @@ class _Parser:
     def name(self, tok: Token) -> Node:
         name = tok.text
         nxt = self.peek()
-        if self.is_unit(tok, nxt):
+        if self.is_unit(tok, self.tokens[self.i:self.i + 3]):
             if self.i - 1 == self.term_start and not (nxt.kind == "op" and nxt.text in "/^*"):
                 raise self.error(f"'{name}' is a unit: it must follow a number, as in 30 {name}", tok)
             return self.unit(tok)

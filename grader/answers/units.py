@@ -61,7 +61,7 @@ _TABLE: dict[str, tuple[float, Dims]] = {
     "m": (1.0, _L), "cm": (1e-2, _L), "mm": (1e-3, _L), "um": (1e-6, _L), "\u00b5m": (1e-6, _L),
     "\u03bcm": (1e-6, _L), "km": (1e3, _L),
     # times
-    "s": (1.0, _T), "sec": (1.0, _T), "ms": (1e-3, _T), "us": (1e-6, _T), "\u00b5s": (1e-6, _T),
+    "s": (1.0, _T), "sec": (1.0, _T), "secs": (1.0, _T), "ms": (1e-3, _T), "us": (1e-6, _T), "\u00b5s": (1e-6, _T),
     "\u03bcs": (1e-6, _T), "min": (60.0, _T),
     # mass, current, and what is derived from them
     "kg": (1.0, _M), "g": (1e-3, _M),
@@ -71,7 +71,7 @@ _TABLE: dict[str, tuple[float, Dims]] = {
     "V": (1.0, _d(kg=1, m=2, s=-3, A=-1)), "mV": (1e-3, _d(kg=1, m=2, s=-3, A=-1)),
     "W": (1.0, _d(kg=1, m=2, s=-3)), "J": (1.0, _d(kg=1, m=2, s=-2)),
     "Hz": (1.0, _d(s=-1)), "kHz": (1e3, _d(s=-1)),
-    "rpm": (2 * math.pi / 60, _d(rad=1, s=-1)), "rps": (2 * math.pi, _d(rad=1, s=-1)),
+    "rpm": (2 * math.pi / 60, _d(rad=1, s=-1)), "RPM": (2 * math.pi / 60, _d(rad=1, s=-1)), "rps": (2 * math.pi, _d(rad=1, s=-1)),
     # counting labels: a bare count carries no unit, but a student may name what is counted
     "bit": (1.0, _d(bit=1)), "bits": (1.0, _d(bit=1)),
     "pulse": (1.0, _d(pulse=1)), "pulses": (1.0, _d(pulse=1)), "line": (1.0, _d(pulse=1)), "lines": (1.0, _d(pulse=1)),

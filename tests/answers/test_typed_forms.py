@@ -41,6 +41,30 @@ class TestTypography:
         assert to_text(parse("2 x", ["x"]).node) == "2*x"
 
 
+class TestGroupingAndTranspose:
+    @pytest.mark.parametrize("text, expected", [
+        ("18\u202f737", 18737), ("6\u2009759", 6759), ("1\u00a0234\u00a0567", 1234567), ("2\u202f029.25", 2029.25),
+    ])
+    def test_thin_spaces_group_digits(self, text, expected):
+        assert value(text) == expected
+
+    def test_an_ordinary_space_does_not(self):
+        with pytest.raises(AnswerError, match="without the space"):
+            parse("2 029")
+
+    def test_transposes(self):
+        assert grade_answer("vector", [1, 2, 3], "[1, 2, 3]^T").correct
+        assert grade_answer("vector", [1, 2, 3], "[1 2 3]'").correct
+        assert grade_answer("matrix", [[1, 3], [2, 4]], "[1 2; 3 4]'").correct
+        assert grade_answer("matrix", [[1], [2]], "[1, 2]^T").correct
+        assert not grade_answer("number", 2.0, "2'").readable
+
+    def test_sec_is_a_unit_unless_called(self):
+        assert grade_answer("number", 240.0, "240 rad/sec\u00b2", unit="rad/s^2").correct
+        assert grade_answer("number", 1 / math.cos(1) ** 2, "sec^2(1)").correct
+        assert grade_answer("number", 5400.0, "5400 RPM", unit="rpm").correct
+
+
 class TestDecimalCommas:
     @pytest.mark.parametrize("text, expected", [
         ("0,0015", 0.0015), ("1,5e-3", 1.5e-3), ("-2,5", -2.5), ("(0,5)", 0.5), ("0,500", 0.5), ("12,34", 12.34),

@@ -36,6 +36,8 @@ PINT_NAME = {
     "rev": "revolution",
     "revs": "revolution",
     "Nm": "N*m",
+    "RPM": "rpm",
+    "secs": "s",
     "mNm": "mN*m",
     "cpr": "count/revolution",
     "CPR": "count/revolution",
