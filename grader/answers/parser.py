@@ -376,16 +376,18 @@ class _Parser:
         """``tok`` names a unit here (not a variable, constant, function or shorthand);
         ``rest`` are the tokens after it (``sec(x)`` and ``sec^2(x)`` are the secant,
         ``3 sec`` and ``rad/sec²`` a time)."""
-        if tok.kind != "name" or tok.text in self.variables or tok.text in CONSTANTS:
+        if tok.kind != "name":
             return False
-        if tok.text in FUNCTIONS and not (tok.text == "sec" and not _is_call(rest)):
+        text = tok.text
+        if not units.is_unit_symbol(text):  # the common case, a variable or a function: one look-up
+            m = _UNIT_POWER.match(text)
+            if not (m and units.is_unit_symbol(m.group(1))):
+                return False
+        if text in self.variables or text in CONSTANTS:
             return False
-        if self.shorthand_names(tok.text) is not None:
+        if text in FUNCTIONS and not (text == "sec" and not _is_call(rest)):
             return False
-        if units.is_unit_symbol(tok.text):
-            return True
-        m = _UNIT_POWER.match(tok.text)
-        return bool(m and units.is_unit_symbol(m.group(1)))
+        return self.shorthand_names(text) is None
 
     def is_per_unit(self) -> bool:
         """``1/s`` after a value: ``5 1/s``."""
