@@ -90,6 +90,8 @@ def normalise(text: str) -> str:
     >>> normalise("7.67e\u221204"), normalise("\uff11\uff0e\uff15")
     ('7.67e-04', '1.5')
     """
+    if text.isascii():
+        return _DOT_PRODUCT.sub("*", text) if "." in text else text
     return _DOT_PRODUCT.sub("*", _GROUPING.sub("\x1f", text).translate(_TABLE))
 
 
@@ -113,14 +115,15 @@ def tokenize(text: str, limits: Limits = DEFAULT_LIMITS) -> list[Token]:
     tokens: list[Token] = []
     pos, n = 0, len(plain)
     space = newline = False
+    special = not plain.isascii()  # names and superscripts are not ASCII: skip their checks otherwise
     while pos < n:
         ch = plain[pos]
-        if ch in _NAMES:
+        if special and ch in _NAMES:
             tokens.append(Token("name", _NAMES[ch], pos + 1, space, newline))
             space = newline = False
             pos += 1
             continue
-        if ch in _SUPERSCRIPTS:  # a run of superscripts is one power: ⁻¹² is ^(-12)
+        if special and ch in _SUPERSCRIPTS:  # a run of superscripts is one power: ⁻¹² is ^(-12)
             end = pos
             while end < n and plain[end] in _SUPERSCRIPTS:
                 end += 1

@@ -213,9 +213,13 @@ class _Parser:
                 f"Your answer is too long: more than {self.limits.max_nodes} numbers, names "
                 "and operations", column, self.text,
             )
-        children = [f for f in fields if isinstance(f, NODE_TYPES)]
-        children += [a for f in fields if isinstance(f, tuple) for a in f if isinstance(a, NODE_TYPES)]
-        depth = 1 + max((c.depth for c in children), default=0)
+        deepest = 0
+        for f in fields:
+            if isinstance(f, NODE_TYPES):
+                deepest = max(deepest, f.depth)
+            elif type(f) is tuple and f and isinstance(f[0], NODE_TYPES):  # items and arguments
+                deepest = max(deepest, *(a.depth for a in f))
+        depth = 1 + deepest
         if depth > _MAX_TREE_DEPTH:
             raise AnswerError(
                 f"Your answer chains more than {_MAX_TREE_DEPTH} operations; simplify it",
