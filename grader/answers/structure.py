@@ -48,7 +48,10 @@ def shape_of(node: Node, text: str | None = None) -> Shape:
     if isinstance(node, (Num, Name, UnitSymbol)):
         return SCALAR
     if isinstance(node, Neg):
-        return shape_of(node.operand, text)
+        inner = shape_of(node.operand, text)
+        if inner.kind == "set":
+            raise _err("A set {...} cannot be negated; put the signs inside the braces", node, text)
+        return inner
     if isinstance(node, Call):
         for arg in node.args:
             if shape_of(arg, text) != SCALAR:

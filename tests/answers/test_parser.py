@@ -57,6 +57,7 @@ class TestSyntaxErrors:
         ("deg", 1, "must follow a number"),
         ("mm + 2", 1, "must follow a number"),
         ("pi(2)", 3, "not a function"),
+        ("-{1, 2}", 1, "cannot be negated"),  # found by hypothesis: it reached the evaluator
     ])
     def test_message_and_column(self, text, column, words):
         with pytest.raises(AnswerError) as info:
