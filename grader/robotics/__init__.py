@@ -30,6 +30,7 @@ module                      topic (section of the notes)
 :mod:`.control`             kinematic control laws, error dynamics, gains (11)
 :mod:`.simulation`          closed-loop RK4 simulation of the control laws (11)
 :mod:`.time_scaling`        uniform time scaling (12)
+:mod:`.checks`              input checks shared by the modules above
 ==========================  ===========================================================
 
 Conventions (``docs/design.md``): SI units, angles in radians; a reduction ratio

@@ -30,7 +30,7 @@ from typing import Any
 
 import numpy as np
 
-from ._inputs import _as_vector, _length, _real
+from .checks import check_length, check_real, check_vector
 from .ik_numeric import IKConvergenceError, IKIterate, IKResult, SingularJacobianError, gradient_method, newton_raphson
 from .pseudoinverse import dls, pinv, weighted_pinv
 from .trig_equations import InfiniteSolutionsError, NoSolutionError, wrap_angle
@@ -124,8 +124,8 @@ def ik_planar_2r(x: float, y: float, l1: float, l2: float, *, tol: float = 1e-12
     >>> len(ik_planar_2r(2.0, 0.0, 1.0, 1.0))  # stretched: one solution
     1
     """
-    x, y = _real("x", x), _real("y", y)
-    l1, l2 = _length("l1", l1), _length("l2", l2)
+    x, y = check_real("x", x), check_real("y", y)
+    l1, l2 = check_length("l1", l1), check_length("l2", l2)
     return tuple(np.array(s) for s in _planar_2r(x, y, l1, l2, tol))
 
 
@@ -155,8 +155,8 @@ def ik_planar_3r(x: float, y: float, phi: float, l1: float, l2: float, l3: float
     >>> [np.round(q, 6).tolist() for q in sols]
     [[0.0, 0.0, 1.570796]]
     """
-    x, y, phi = _real("x", x), _real("y", y), _real("phi", phi)
-    l1, l2, l3 = _length("l1", l1), _length("l2", l2), _length("l3", l3, allow_zero=True)
+    x, y, phi = check_real("x", x), check_real("y", y), check_real("phi", phi)
+    l1, l2, l3 = check_length("l1", l1), check_length("l2", l2), check_length("l3", l3, allow_zero=True)
     wx, wy = x - l3 * math.cos(phi), y - l3 * math.sin(phi)
     try:
         pairs = _planar_2r(wx, wy, l1, l2, tol)
@@ -217,8 +217,8 @@ def ik_anthropomorphic(p: Any, d1: float = 0.0, a2: float | None = None,
     """
     if a2 is None or a3 is None:
         raise ValueError(f"Expected link lengths a2 and a3, got a2={a2!r}, a3={a3!r}")
-    p = _as_vector("p", p, 3)
-    d1, a2, a3 = _real("d1", d1), _length("a2", a2), _length("a3", a3)
+    p = check_vector("p", p, 3)
+    d1, a2, a3 = check_real("d1", d1), check_length("a2", a2), check_length("a3", a3)
     px, py, z = float(p[0]), float(p[1]), float(p[2]) - d1
     r = math.hypot(px, py)
     if r <= tol * (a2 + a3):

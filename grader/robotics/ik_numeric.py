@@ -22,7 +22,7 @@ from typing import Any
 
 import numpy as np
 
-from ._inputs import _as_vector, _real
+from .checks import check_real, check_vector
 from .pseudoinverse import pinv
 
 __all__ = ["IKConvergenceError", "IKIterate", "IKResult", "SingularJacobianError", "gradient_method", "newton_raphson"]
@@ -108,8 +108,8 @@ def _iterate(method: str, f: Callable, jac: Callable, r_d: Any, q0: Any, step_ru
         raise ValueError(f"Expected a whole max_iter >= 0, got {max_iter!r}")
     if not (tol >= 0 and step_tol >= 0):
         raise ValueError(f"Expected tolerances >= 0, got tol={tol!r}, step_tol={step_tol!r}")
-    r_d = _as_vector("r_d", r_d)
-    q = _as_vector("q0", q0).copy()
+    r_d = check_vector("r_d", r_d)
+    q = check_vector("q0", q0).copy()
     m, n = r_d.size, q.size
     history: list[IKIterate] = []
     last_step = None
@@ -246,7 +246,7 @@ def gradient_method(f: Callable, J: Callable, r_d: Any, q0: Any, alpha: float, *
     >>> gradient_method(f, J, [0.5, 0.0], [0.0, 0.0], alpha=0.5).status  # e in N(J^T)
     'stalled'
     """
-    a = _real("alpha", alpha)
+    a = check_real("alpha", alpha)
     if a <= 0:
         raise ValueError(f"Expected a positive step size alpha, got {alpha!r}")
     if not stall_tol >= 0:

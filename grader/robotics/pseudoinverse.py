@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 import sympy
 
-from ._inputs import _as_matrix, _as_sym_matrix, _is_symbolic, _real
+from .checks import check_matrix, check_real, check_sym_matrix, is_symbolic
 
 __all__ = ["dls", "pinv", "weighted_pinv"]
 
@@ -37,8 +37,8 @@ def pinv(J: Any, *, rtol: float | None = None, simplify: bool = False) -> Any:
     [1/2],
     [1/2]])
     """
-    if _is_symbolic(J):
-        a = _as_sym_matrix("J", J)
+    if is_symbolic(J):
+        a = check_sym_matrix("J", J)
         m, n = a.shape
         rank = a.rank()
         if rank == m:
@@ -48,7 +48,7 @@ def pinv(J: Any, *, rtol: float | None = None, simplify: bool = False) -> Any:
         else:
             out = a.pinv()
         return out.applyfunc(sympy.simplify) if simplify else out
-    a = _as_matrix("J", J)
+    a = check_matrix("J", J)
     m, n = a.shape
     if a.size == 0:
         return np.zeros((n, m))
@@ -76,14 +76,14 @@ def dls(J: Any, v: Any, damping: float) -> Any:
     >>> np.round(dls([[1.0, 1.0]], [2.0], 2.0), 6).tolist()   # 2 / (2 + 2) each
     [0.5, 0.5]
     """
-    if _is_symbolic(J) or _is_symbolic(damping) or _is_symbolic(v):
-        a = _as_sym_matrix("J", J)
-        vv = _as_sym_matrix("v", v)
+    if is_symbolic(J) or is_symbolic(damping) or is_symbolic(v):
+        a = check_sym_matrix("J", J)
+        vv = check_sym_matrix("v", v)
         if vv.rows != a.rows:
             raise ValueError(f"Expected v with {a.rows} rows (rows of J), got shape {vv.shape}")
         return a.T * (a * a.T + damping * sympy.eye(a.rows)).inv() * vv
-    a = _as_matrix("J", J)
-    lam = _real("damping", damping)
+    a = check_matrix("J", J)
+    lam = check_real("damping", damping)
     if lam < 0:
         raise ValueError(f"Expected damping lambda >= 0, got {damping!r}")
     vv = np.asarray(v, dtype=float)
@@ -110,8 +110,8 @@ def weighted_pinv(J: Any, W: Any) -> np.ndarray:
     >>> np.round(weighted_pinv([[1.0, 1.0]], np.diag([1.0, 3.0])), 6).tolist()
     [[0.75], [0.25]]
     """
-    a = _as_matrix("J", J)
-    w = _as_matrix("W", W)
+    a = check_matrix("J", J)
+    w = check_matrix("W", W)
     m, n = a.shape
     if w.shape != (n, n) or not np.allclose(w, w.T) or np.any(np.linalg.eigvalsh(w) <= 0):
         raise ValueError(f"Expected a symmetric positive definite W of shape ({n}, {n}), "

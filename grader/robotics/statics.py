@@ -25,7 +25,7 @@ from typing import Any
 import numpy as np
 import sympy
 
-from ._inputs import _as_matrix, _as_sym_matrix, _as_vector, _is_symbolic
+from .checks import check_matrix, check_sym_matrix, check_vector, is_symbolic
 
 __all__ = [
     "Ellipsoid",
@@ -39,14 +39,14 @@ __all__ = [
 
 
 def _transpose_times(J: Any, F: Any, sign: int) -> Any:
-    if _is_symbolic(J) or _is_symbolic(F):
-        a = _as_sym_matrix("J", J)
-        f = _as_sym_matrix("F", F)
+    if is_symbolic(J) or is_symbolic(F):
+        a = check_sym_matrix("J", J)
+        f = check_sym_matrix("F", F)
         if f.shape != (a.rows, 1):
             raise ValueError(f"Expected F with {a.rows} entries (rows of J), got shape {f.shape}")
         return sign * a.T * f
-    a = _as_matrix("J", J)
-    f = _as_vector("F", F, a.shape[0])
+    a = check_matrix("J", J)
+    f = check_vector("F", F, a.shape[0])
     return sign * (a.T @ f)
 
 
@@ -93,7 +93,7 @@ class Ellipsoid:
     def level(self, x: Any, atol: float = 1e-9) -> float:
         """``sum_i (u_i^T x / l_i)^2``: 1 on the surface, < 1 inside. An infinite length
         contributes 0; a zero length contributes 0 if ``|u_i^T x| <= atol`` else ``inf``."""
-        c = self.axes.T @ _as_vector("x", x, self.axes.shape[0])
+        c = self.axes.T @ check_vector("x", x, self.axes.shape[0])
         total = 0.0
         for ci, li in zip(c, self.lengths):
             if math.isinf(li):
@@ -113,7 +113,7 @@ class Ellipsoid:
 
 
 def _svd(J: Any, rtol: float | None) -> tuple[np.ndarray, np.ndarray]:
-    a = _as_matrix("J", J)
+    a = check_matrix("J", J)
     m, n = a.shape
     u, s, _ = np.linalg.svd(a, full_matrices=True)
     sig = np.zeros(m)
@@ -172,14 +172,14 @@ def manipulability(J: Any, *, simplify: bool = False) -> Any:
     >>> manipulability(J, simplify=True)
     Abs(sin(q2))
     """
-    if _is_symbolic(J):
-        a = _as_sym_matrix("J", J)
+    if is_symbolic(J):
+        a = check_sym_matrix("J", J)
         m, n = a.shape
         if m > n:
             raise ValueError(f"Expected J with m <= n rows, got {m} x {n}: det(J J^T) = 0 always")
         w = sympy.Abs(a.det()) if m == n else sympy.sqrt((a * a.T).det())
         return sympy.simplify(w) if simplify else w
-    a = _as_matrix("J", J)
+    a = check_matrix("J", J)
     m, n = a.shape
     if m > n:
         raise ValueError(f"Expected J with m <= n rows, got {m} x {n}: det(J J^T) = 0 always; "
@@ -196,8 +196,8 @@ def null_space_forces(J: Any, *, rtol: float | None = None) -> Any:
     >>> np.round(null_space_forces([[1.0, 1.0], [0.0, 0.0]]), 6).tolist()
     [[0.0], [1.0]]
     """
-    if _is_symbolic(J):
-        a = _as_sym_matrix("J", J)
+    if is_symbolic(J):
+        a = check_sym_matrix("J", J)
         basis = a.T.nullspace()
         return sympy.Matrix.hstack(*basis) if basis else sympy.zeros(a.rows, 0)
     u, sig = _svd(J, rtol)

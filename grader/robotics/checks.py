@@ -1,0 +1,123 @@
+"""Input checks shared by the modules of :mod:`grader.robotics`: numbers, lengths,
+vectors and matrices, numeric or symbolic.
+
+Each ``check_*`` coerces its input (a float, a numpy array, a sympy object) and raises
+``ValueError("Expected ..., got ...")`` naming the argument when it cannot.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+import sympy
+
+__all__ = [
+    "check_length",
+    "check_matrix",
+    "check_real",
+    "check_sym_matrix",
+    "check_vector",
+    "is_symbolic",
+]
+
+
+def check_real(name: str, value: Any) -> float:
+    """A finite real number as a float (booleans refused).
+
+    >>> check_real("x", 2)
+    2.0
+    >>> check_real("x", float("nan"))
+    Traceback (most recent call last):
+    ...
+    ValueError: Expected a finite real number for x, got nan
+    """
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"Expected a real number for {name}, got {value!r}") from None
+    if isinstance(value, bool) or not math.isfinite(x):
+        raise ValueError(f"Expected a finite real number for {name}, got {value!r}")
+    return x
+
+
+def check_length(name: str, value: Any, allow_zero: bool = False) -> float:
+    """A positive (or, with ``allow_zero``, non-negative) link length [m] as a float.
+
+    >>> check_length("l1", 0)
+    Traceback (most recent call last):
+    ...
+    ValueError: Expected a positive link length l1, got 0
+    """
+    x = check_real(name, value)
+    if x < 0 or (x == 0 and not allow_zero):
+        raise ValueError(f"Expected a {'non-negative' if allow_zero else 'positive'} link "
+                         f"length {name}, got {value!r}")
+    return x
+
+
+def is_symbolic(x: Any) -> bool:
+    """True if ``x`` is a sympy object or holds one (a list or object array of them).
+
+    >>> is_symbolic([1.0, sympy.Symbol("q")]), is_symbolic(np.eye(2))
+    (True, False)
+    """
+    if isinstance(x, sympy.MatrixBase | sympy.Basic):
+        return True
+    if isinstance(x, np.ndarray) and x.dtype != object:
+        return False
+    try:
+        arr = np.asarray(x, dtype=object)
+    except ValueError:
+        return False
+    return any(isinstance(e, sympy.Basic) for e in arr.flat)
+
+
+def check_matrix(name: str, value: Any) -> np.ndarray:
+    """A finite 2-D float array.
+
+    >>> check_matrix("J", [[1, 0], [0, 1]]).dtype
+    dtype('float64')
+    """
+    try:
+        a = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"Expected a numeric matrix for {name}, got {value!r}") from None
+    if a.ndim != 2 or not np.all(np.isfinite(a)):
+        raise ValueError(f"Expected a finite 2-D matrix for {name}, got shape {a.shape}: {value!r}")
+    return a
+
+
+def check_vector(name: str, value: Any, size: int | None = None) -> np.ndarray:
+    """A finite 1-D float array (a row or column matrix is flattened), of ``size`` entries if given.
+
+    >>> check_vector("p", [[1.0], [2.0]])
+    array([1., 2.])
+    >>> check_vector("p", [1.0, 2.0], 3)
+    Traceback (most recent call last):
+    ...
+    ValueError: Expected a finite vector of length 3 for p, got shape (2,): [1.0, 2.0]
+    """
+    try:
+        v = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"Expected a numeric vector for {name}, got {value!r}") from None
+    if v.ndim == 2 and 1 in v.shape:
+        v = v.reshape(-1)
+    if v.ndim != 1 or (size is not None and v.size != size) or not np.all(np.isfinite(v)):
+        want = f"a finite vector of length {size}" if size is not None else "a finite 1-D vector"
+        raise ValueError(f"Expected {want} for {name}, got shape {v.shape}: {value!r}")
+    return v
+
+
+def check_sym_matrix(name: str, value: Any) -> sympy.Matrix:
+    """A non-empty (mutable) sympy ``Matrix``.
+
+    >>> check_sym_matrix("J", [[1, sympy.Symbol("q")]])
+    Matrix([[1, q]])
+    """
+    m = value if isinstance(value, sympy.MatrixBase) else sympy.Matrix(value)
+    if m.rows == 0 and m.cols == 0:
+        raise ValueError(f"Expected a non-empty matrix for {name}, got {value!r}")
+    return sympy.Matrix(m)
