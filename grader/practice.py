@@ -11,13 +11,12 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
+from grader.answers import expected_plain
 from grader.answers.syntax import syntax_help
 from grader.bank import Bank, Question, template_variant
 from grader.bank.rng import Stream
-from grader.exercises.answer_format import expected_plain
-from grader.render.terminal import latex_to_text, markdown_to_text
-
 from grader.grading.grade import grade_part
+from grader.render.terminal import latex_to_text, markdown_to_text
 
 __all__ = ["PartOutcome", "PracticeSession", "QuestionOutcome", "choose_questions"]
 

@@ -9,11 +9,14 @@ parsed into a small tree (:mod:`.nodes`) and evaluated numerically (:mod:`.evalu
 0.7071067811865476
 >>> grade_answer("number", 0.5236, "30 deg").correct
 True
+>>> expected_plain("vector", [0.5, -1.0], "m")
+'[0.5, -1] m'
 """
 
 from .errors import AnswerError
 from .expression import Expression, parse
-from .kinds import DEFAULT_RTOL, KINDS, grade_answer, is_close
+from .kinds import (DEFAULT_RTOL, KINDS, Kind, Option, expected_markdown, expected_plain, get_kind, grade_answer,
+                    is_close)
 from .limits import DEFAULT_LIMITS, Limits
 from .verdict import Verdict
 
@@ -23,8 +26,13 @@ __all__ = [
     "DEFAULT_RTOL",
     "Expression",
     "KINDS",
+    "Kind",
     "Limits",
+    "Option",
     "Verdict",
+    "expected_markdown",
+    "expected_plain",
+    "get_kind",
     "grade_answer",
     "is_close",
     "parse",

@@ -1,27 +1,14 @@
-"""How to write an answer of each kind: the help a practice session shows."""
+"""How to write answers: the help a practice session shows for a part (from its
+kind's record in :data:`~grader.answers.KINDS`), and the conventions sheets and
+submission files state."""
 
 from __future__ import annotations
+
+from .kinds import KINDS
 
 __all__ = ["conventions", "syntax_help", "unit_help"]
 
 _COMMON = "Formulas: + - * / ^, sqrt(2), sin(pi/6), atan2(y, x), 2pi, 1.5e-3 (or 1.5×10⁻³), 0,5 (decimal comma)."
-
-_HELP = {
-    "number": ("a number or an exact form", ["0.001534", "2*pi/4096", "sqrt(2)/2", "1.534e-3"]),
-    "integer": ("a whole number", ["7", "2^12", "4096", "12 bits"]),
-    "vector": ("a vector in brackets", ["[1, 0, -2]", "[1 0 -2]", "[0.5; 1.2; 0]", "(1, 0, -2)"]),
-    "matrix": ("a matrix row by row", ["[[1, 0], [0, 1]]", "[1 0; 0 1]"]),
-    "rotation": ("a 3x3 rotation matrix row by row", ["[0 -1 0; 1 0 0; 0 0 1]"]),
-    "expression": ("a formula in the part's variables (c1 = cos(q1), s12 = sin(q1 + q2))",
-                   ["-l1 s1 - l2 s12", "cos(q1 + q2)", "l1*l2*sin(q2)"]),
-    "symbolic_matrix": ("a matrix of formulas, row by row", ["[-s1 -s12; c1 c12]", "[[-l1 s1, 0], [l1 c1, 1]]"]),
-    "set": ("the values in braces, in any order", ["{0, pi}", "{pi/2, -pi/2}", "0, pi"]),
-    "vector_set": ("the vectors in braces, in any order", ["{[0.5, 1.2], [1.7, -1.2]}"]),
-    "subspace": ("basis vectors in braces ({} for the zero space)", ["{[1, 0, 0], [0, 1, 1]}", "[1, 1, 0]", "{}"]),
-    "choice": ("the letter of your choice", ["b", "(b)"]),
-    "boolean": ("yes or no", ["yes", "no"]),
-}
-
 
 _UNIT_EXAMPLES = {
     "rad": "0.5236 rad or 30 deg", "deg": "30 deg, 30° or 0.5236 rad", "m": "0.046 m or 46 mm",
@@ -51,11 +38,12 @@ def syntax_help(kind: str, variables=(), unit: str = "") -> str:
     A plain number is in m; you may also write a unit of the same kind: 0.046 m or 46 mm.
     Formulas: + - * / ^, sqrt(2), sin(pi/6), atan2(y, x), 2pi, 1.5e-3 (or 1.5×10⁻³), 0,5 (decimal comma).
     """
-    what, examples = _HELP.get(kind, ("your answer", []))
+    k = KINDS.get(kind)
+    what, examples = (k.help, k.examples) if k else ("your answer", ())
     lines = [f"Write {what}, for example: " + "   ".join(examples)]
-    if kind in ("number", "integer", "vector", "matrix", "set", "vector_set"):
+    if k is not None and k.units:
         lines.append(unit_help(unit))
-    if kind not in ("choice", "boolean"):
+    if k is None or k.formulas:
         lines.append(_COMMON)
     names = sorted(variables)
     if names:

@@ -12,6 +12,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from grader.answers import KINDS
+from grader.answers.kinds.options import constant
 from grader.answers.units import UnitError, parse_unit
 
 from .params import PARAM_FORMS, Constraint, ParamSpec
@@ -39,93 +41,8 @@ _ID = re.compile(r"^[a-z0-9][a-z0-9-]{1,63}$")
 _PART_KEY = re.compile(r"^[a-z][a-z0-9]{0,7}$")
 _PARAM_NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]{0,31}$")
 
-def _constant(value: Any) -> float:
-    """A number, or a constant written in answer syntax (``2*pi``, ``pi/2``)."""
-    if isinstance(value, bool):
-        raise ValueError(f"expected a number, got {value!r}")
-    if isinstance(value, (int, float)):
-        return float(value)
-    if isinstance(value, str):
-        from grader.answers import AnswerError, parse
-
-        try:
-            return parse(value).value()
-        except AnswerError as exc:
-            raise ValueError(f"expected a number or a constant like 2*pi, got {value!r} ({exc})") from None
-    raise ValueError(f"expected a number, got {type(value).__name__} {value!r}")
-
-
-def _tolerance(value: Any) -> float:
-    x = _constant(value)
-    if x < 0:
-        raise ValueError(f"expected a tolerance >= 0, got {value!r}")
-    return x
-
-
-def _period(value: Any) -> float:
-    x = _constant(value)
-    if x <= 0:
-        raise ValueError(f"expected a positive period such as 2*pi, got {value!r}")
-    return x
-
-
-def _flag(value: Any) -> bool:
-    if not isinstance(value, bool):
-        raise ValueError(f"expected true or false, got {value!r}")
-    return value
-
-
-def _sigfigs(value: Any) -> int:
-    if isinstance(value, bool) or not isinstance(value, int) or not 1 <= value <= 10:
-        raise ValueError(f"expected a whole number of significant figures (1 to 10), got {value!r}")
-    return value
-
-
-def _variables(value: Any) -> dict[str, tuple[float, float]]:
-    if isinstance(value, list):
-        value = {name: None for name in value}
-    if not isinstance(value, dict) or not value:
-        raise ValueError("expected the variables and their domains, like {q1: [-pi, pi], q2: [-pi, pi]}")
-    out = {}
-    for name, dom in value.items():
-        if not _PARAM_NAME.match(str(name)):
-            raise ValueError(f"variable names are letters, digits and _, got {name!r}")
-        if dom is None:
-            out[str(name)] = (-3.0, 3.0)
-            continue
-        if not (isinstance(dom, list) and len(dom) == 2):
-            raise ValueError(f"the domain of {name} must be [low, high], got {dom!r}")
-        lo, hi = _constant(dom[0]), _constant(dom[1])
-        if not lo < hi:
-            raise ValueError(f"the domain of {name} must have low < high, got {dom!r}")
-        out[str(name)] = (lo, hi)
-    return out
-
-
-def _choices(value: Any) -> tuple[str, ...]:
-    if not (isinstance(value, list) and len(value) >= 2 and all(isinstance(c, str) and c.strip() for c in value)):
-        raise ValueError("expected a list of at least two choices (text)")
-    return tuple(value)
-
-
-_NUMERIC = {"rtol": _tolerance, "atol": _tolerance}
-
-# Options each answer kind accepts in a part, each with its checker (raises ValueError).
-KIND_OPTIONS: dict[str, dict[str, Any]] = {
-    "number": {**_NUMERIC, "period": _period, "sigfigs": _sigfigs},
-    "integer": {},
-    "vector": {**_NUMERIC, "period": _period, "up_to_scale": _flag},
-    "matrix": dict(_NUMERIC),
-    "rotation": {"atol": _tolerance, "orthonormal_tol": _tolerance},
-    "expression": {**_NUMERIC, "variables": _variables, "up_to_sign": _flag, "up_to_factor": _flag},
-    "symbolic_matrix": {**_NUMERIC, "variables": _variables},
-    "set": {**_NUMERIC, "period": _period},
-    "vector_set": {**_NUMERIC, "period": _period},
-    "subspace": {"rtol": _tolerance},
-    "choice": {"choices": _choices},
-    "boolean": {},
-}
-REQUIRED_OPTIONS = {"expression": {"variables"}, "symbolic_matrix": {"variables"}, "choice": {"choices"}}
+# The options each answer kind takes, with their checks, are in the kind's record
+# (grader.answers.KINDS).
 
 
 @dataclass(frozen=True)
@@ -345,8 +262,9 @@ def _part(doc: Located, key: str, raw: Any, kinds: set[str]) -> PartSpec:
         close = difflib.get_close_matches(str(kind), sorted(kinds), n=1)
         hint = f"did you mean '{close[0]}'? " if close else ""
         raise doc.error(f"{where}.kind", f"unknown answer kind {kind!r}; {hint}use one of {', '.join(sorted(kinds))}")
-    option_names = set(KIND_OPTIONS.get(kind, {}))
-    required = REQUIRED_OPTIONS.get(kind, set())
+    answer_kind = KINDS[kind]
+    option_names = set(answer_kind.option_names)
+    required = set(answer_kind.required_options)
     _keys(doc, where, raw, {"prompt", "answer", "kind", "points"} | required,
           {"unit", "mistakes", "carry_forward", "range"} | option_names)
     prompt = _get(doc, f"{where}.prompt", raw["prompt"], str, "text")
@@ -362,7 +280,7 @@ def _part(doc: Located, key: str, raw: Any, kinds: set[str]) -> PartSpec:
     options = {}
     for name in sorted(option_names & raw.keys()):
         try:
-            options[name] = KIND_OPTIONS[kind][name](raw[name])
+            options[name] = answer_kind.option(name).read(raw[name])
         except ValueError as exc:
             raise doc.error(f"{where}.{name}", str(exc)) from None
     mistakes = []
@@ -385,10 +303,10 @@ def _part(doc: Located, key: str, raw: Any, kinds: set[str]) -> PartSpec:
     if "range" in raw:
         rw = f"{where}.range"
         r = raw["range"]
-        if kind not in ("number", "integer", "vector", "matrix", "set"):
+        if not answer_kind.ranged:
             raise doc.error(rw, f"a range applies to numeric answers, not to {kind}")
         try:
-            bounds = (_constant(r[0]), _constant(r[1])) if isinstance(r, list) and len(r) == 2 else None
+            bounds = (constant(r[0]), constant(r[1])) if isinstance(r, list) and len(r) == 2 else None
         except ValueError as exc:
             raise doc.error(rw, str(exc)) from None
         if bounds is None or not bounds[0] <= bounds[1]:
@@ -404,7 +322,7 @@ def parse_template(text: str, path: str | Path | None = None, kinds: set[str] | 
     """
     from grader.exercises import get_solver  # the solver registry, imported lazily
 
-    kinds = kinds if kinds is not None else set(KIND_OPTIONS)
+    kinds = kinds if kinds is not None else set(KINDS)
     doc = load_yaml(text, path)
     data = _mapping(doc, "", doc.data)
     _keys(doc, "", data, {"id", "title", "topic", "section", "difficulty", "solver", "statement", "parts"},

@@ -10,6 +10,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from grader.answers import expected_plain
+
 from .grade import GradedSubmission, PartResult
 
 __all__ = ["PartSummary", "Summary", "UnreadableAnswer", "feedback_filenames", "feedback_markdown", "summarise",
@@ -35,12 +37,6 @@ def feedback_filenames(students: Sequence[str]) -> dict[str, str]:
     return out
 
 
-def _plain(kind: str, value, unit: str) -> str:
-    from grader.exercises.answer_format import expected_plain
-
-    return expected_plain(kind, value, unit)
-
-
 def feedback_markdown(g: GradedSubmission, title: str = "") -> str:
     """A student's feedback: for each part, their answer as written and as understood,
     the verdict, the expected answer and the message."""
@@ -54,7 +50,7 @@ def feedback_markdown(g: GradedSubmission, title: str = "") -> str:
         lines.append(f"- Your answer: {answer}")
         if p.verdict.reading and p.verdict.reading != (p.answer or "").strip():
             lines.append(f"- Read as: `{p.verdict.reading}`")
-        lines.append(f"- Expected: `{_plain(p.kind, p.expected, p.unit)}`")
+        lines.append(f"- Expected: `{expected_plain(p.kind, p.expected, p.unit)}`")
         lines.append(f"- {p.verdict.message}")
         if p.override is not None:
             lines.append(f"- {decision_text(p)}")

@@ -9,10 +9,10 @@ from functools import lru_cache
 
 import jinja2
 
-from grader.bank import Variant
-
+from grader.answers import expected_markdown, expected_plain
 from grader.answers.syntax import conventions
-from grader.exercises.answer_format import expected_markdown, expected_plain, points, unit_tex
+from grader.bank import Variant
+from grader.formatting import points, unit_tex
 
 from .latex import escape, markdown_to_latex
 

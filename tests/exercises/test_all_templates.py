@@ -15,7 +15,7 @@ import pytest
 
 from grader.answers import grade_answer
 from grader.bank import Bank, template_variant
-from grader.exercises.answer_format import expected_plain
+from grader.answers import expected_plain
 from grader.validation import finite_answer
 
 BANK = Bank.bundled()

@@ -10,7 +10,7 @@ import sympy as sp
 
 from grader.answers import grade_answer
 from grader.bank import Bank, template_variant
-from grader.exercises.answer_format import expected_plain
+from grader.answers import expected_plain
 from grader.exercises.robot_families import FAMILIES, dh_table
 
 BANK = Bank.bundled()

@@ -13,7 +13,7 @@ import pytest
 
 from grader.answers import grade_answer
 from grader.bank import Bank, template_variant
-from grader.exercises.answer_format import expected_markdown, expected_plain
+from grader.answers import expected_markdown, expected_plain
 from grader.grading.grade import answer_options
 from grader.render.terminal import latex_to_text
 

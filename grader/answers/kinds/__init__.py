@@ -1,38 +1,46 @@
-"""Answer kinds: how a student's text is compared with the expected answer.
+"""Answer kinds: how a student's text is compared with the expected answer, and how
+the expected answer prints.
 
-One function per kind, ``grade_<kind>(expected, text, **options) -> Verdict``, and
-:func:`grade_answer` to call one by name. The kinds know nothing of robotics.
-Messages are for the student and never reveal the expected answer.
+Each kind is one :class:`Kind` record, defined beside its grade function
+(``grade_<kind>(expected, text, **options) -> Verdict``): its options (checked when a
+template is loaded), the help a student gets, and its display in plain text and in
+Markdown with LaTeX math. :data:`KINDS` holds them by name; :func:`grade_answer`,
+:func:`expected_plain` and :func:`expected_markdown` call one by name. The kinds know
+nothing of robotics. Messages are for the student and never reveal the expected answer.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from typing import Any
 
 from ..verdict import Verdict
-from .arrays import grade_matrix, grade_rotation, grade_vector
-from .choices import grade_boolean, grade_choice
+from .arrays import MATRIX, ROTATION, VECTOR
+from .base import Kind, Option
+from .choices import BOOLEAN, CHOICE
 from .common import DEFAULT_RTOL
-from .expressions import grade_expression, grade_symbolic_matrix
-from .numbers import grade_integer, grade_number, is_close
-from .sets import grade_set, grade_subspace, grade_vector_set
+from .expressions import EXPRESSION, SYMBOLIC_MATRIX
+from .numbers import INTEGER, NUMBER, is_close
+from .sets import SET, SUBSPACE, VECTOR_SET
 
-__all__ = ["DEFAULT_RTOL", "KINDS", "grade_answer", "is_close"]
+__all__ = ["DEFAULT_RTOL", "KINDS", "Kind", "Option", "expected_markdown", "expected_plain", "get_kind",
+           "grade_answer", "is_close"]
 
-KINDS: dict[str, Callable[..., Verdict]] = {
-    "number": grade_number,
-    "integer": grade_integer,
-    "vector": grade_vector,
-    "matrix": grade_matrix,
-    "rotation": grade_rotation,
-    "expression": grade_expression,
-    "symbolic_matrix": grade_symbolic_matrix,
-    "set": grade_set,
-    "vector_set": grade_vector_set,
-    "subspace": grade_subspace,
-    "choice": grade_choice,
-    "boolean": grade_boolean,
-}
+KINDS: dict[str, Kind] = {k.name: k for k in (
+    NUMBER, INTEGER, VECTOR, MATRIX, ROTATION, EXPRESSION, SYMBOLIC_MATRIX, SET, VECTOR_SET, SUBSPACE, CHOICE,
+    BOOLEAN)}
+"""Every answer kind, by name."""
+
+
+def get_kind(name: str) -> Kind:
+    """The answer kind named ``name``, or a ValueError naming the kinds there are.
+
+    >>> get_kind("vector").option_names
+    ('rtol', 'atol', 'period', 'up_to_scale')
+    """
+    try:
+        return KINDS[name]
+    except (KeyError, TypeError):
+        raise ValueError(f"Expected an answer kind among {sorted(KINDS)}, got {name!r}") from None
 
 
 def grade_answer(kind: str, expected, text: object, **options) -> Verdict:
@@ -43,8 +51,27 @@ def grade_answer(kind: str, expected, text: object, **options) -> Verdict:
     >>> grade_answer("vector", [1, 2, 3], "[1; 2; 3]").correct
     True
     """
-    try:
-        grade = KINDS[kind]
-    except KeyError:
-        raise ValueError(f"Expected an answer kind among {sorted(KINDS)}, got {kind!r}") from None
-    return grade(expected, text, **options)
+    return get_kind(kind).grade(expected, text, **options)
+
+
+def expected_plain(kind: str, value: Any, unit: str = "", options: dict | None = None) -> str:
+    """The expected answer as plain text, for terminals, feedback and CSV files, in the
+    syntax a student would type.
+
+    >>> expected_plain("number", 0.0015339807878856412, "rad")
+    '0.001534 rad'
+    >>> expected_plain("matrix", [[1.0, 0.5], [0.0, 2.0]])
+    '[1 0.5; 0 2]'
+    """
+    return get_kind(kind).show_plain(value, unit, options)
+
+
+def expected_markdown(kind: str, value: Any, unit: str = "", options: dict | None = None) -> str:
+    """The expected answer as Markdown with LaTeX math, for answer keys.
+
+    >>> expected_markdown("number", 0.0015339807878856412, "rad")
+    '$1.534 \\\\times 10^{-3}\\\\ \\\\mathrm{rad}$'
+    >>> expected_markdown("vector", [1.0, -0.5])
+    '$\\\\begin{bmatrix} 1 \\\\\\\\ -0.5 \\\\end{bmatrix}$'
+    """
+    return get_kind(kind).show_markdown(value, unit, options)

@@ -6,12 +6,17 @@ import math
 
 import numpy as np
 
+from grader.formatting import latex_matrix, latex_vector
+
 from ..errors import AnswerError
 from ..limits import DEFAULT_LIMITS, Limits
 from ..verdict import Verdict
+from .base import Kind
 from .common import DEFAULT_RTOL, listing, read, tolerance_text, unit_reading, unit_scale, unreadable
+from .display import plain_entry, plain_rows, plain_vector, tex_math
+from .options import ATOL, ORTHONORMAL_TOL, PERIOD, RTOL, UP_TO_SCALE
 
-__all__ = ["grade_matrix", "grade_rotation", "grade_vector", "numeric_array"]
+__all__ = ["MATRIX", "ROTATION", "VECTOR", "grade_matrix", "grade_rotation", "grade_vector", "numeric_array"]
 
 
 def numeric_array(text: object, limits: Limits, unit: str = "", decimal_comma: bool = False
@@ -177,3 +182,40 @@ def grade_rotation(expected, text: object, *, atol: float = 0.01, orthonormal_to
         return Verdict(False, 0.0, "Your matrix is the transpose (the inverse) of the expected rotation.", reading, value)
     return Verdict(False, 0.0, f"Your rotation differs from the expected one by {math.degrees(angle):.3g} degrees.",
                    reading, value)
+
+
+# -- the kinds ---------------------------------------------------------------------------
+
+def _plain_vector(value, options) -> str:
+    return plain_vector(value)
+
+
+def _markdown_vector(value, unit, options) -> str:
+    return tex_math(latex_vector(value), unit)
+
+
+def _plain_matrix(value, options) -> str:
+    return "[" + "; ".join(" ".join(plain_entry(x) for x in r) for r in plain_rows(value)) + "]"
+
+
+def _markdown_matrix(value, unit, options) -> str:
+    return tex_math(latex_matrix(value), unit)
+
+
+VECTOR = Kind(
+    "vector", grade_vector, _plain_vector, _markdown_vector,
+    help="a vector in brackets", examples=("[1, 0, -2]", "[1 0 -2]", "[0.5; 1.2; 0]", "(1, 0, -2)"),
+    options=(RTOL, ATOL, PERIOD, UP_TO_SCALE), units=True, ranged=True)
+"""A numeric vector: every entry as for numbers, partial credit per entry."""
+
+MATRIX = Kind(
+    "matrix", grade_matrix, _plain_matrix, _markdown_matrix,
+    help="a matrix row by row", examples=("[[1, 0], [0, 1]]", "[1 0; 0 1]"),
+    options=(RTOL, ATOL), units=True, ranged=True)
+"""A numeric matrix: every entry, partial credit per entry, transposes named."""
+
+ROTATION = Kind(
+    "rotation", grade_rotation, _plain_matrix, _markdown_matrix,
+    help="a 3x3 rotation matrix row by row", examples=("[0 -1 0; 1 0 0; 0 0 1]",),
+    options=(ATOL, ORTHONORMAL_TOL))
+"""A rotation matrix, compared by the angle of ``R_ref^T R``."""

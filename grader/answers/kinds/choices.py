@@ -8,9 +8,11 @@ from collections.abc import Sequence
 
 from ..errors import AnswerError
 from ..verdict import Verdict
+from .base import Kind
 from .common import as_text, unreadable
+from .options import CHOICES
 
-__all__ = ["grade_boolean", "grade_choice"]
+__all__ = ["BOOLEAN", "CHOICE", "grade_boolean", "grade_choice"]
 
 _TRUE = {"yes", "y", "true", "t", "1", "si", "sì", "ja", "oui"}
 _FALSE = {"no", "n", "false", "f", "0", "nein", "non"}
@@ -75,3 +77,33 @@ def grade_choice(expected: str | int, text: object, *, choices: Sequence[str], u
     if got == want:
         return Verdict(True, 1.0, "Correct.", reading, letters[got])
     return Verdict(False, 0.0, f"Your choice {letters[got]}) is not right.", reading, letters[got])
+
+
+# -- the kinds ---------------------------------------------------------------------------
+
+def _show_boolean(value, *_) -> str:
+    return "yes" if value else "no"
+
+
+def _plain_choice(value, options) -> str:
+    return _markdown_choice(value, "", options)
+
+
+def _markdown_choice(value, unit, options) -> str:
+    letters = string.ascii_lowercase
+    choices = options.get("choices", ())
+    index = letters.index(value) if isinstance(value, str) and len(value) == 1 else value
+    label = choices[index] if isinstance(index, int) and index < len(choices) else ""
+    letter = letters[index] if isinstance(index, int) else str(value)
+    return f"{letter}) {label}".strip()
+
+
+CHOICE = Kind(
+    "choice", grade_choice, _plain_choice, _markdown_choice,
+    help="the letter of your choice", examples=("b", "(b)"), options=(CHOICES,), formulas=False)
+"""One of the part's ``choices``, by letter or by its words."""
+
+BOOLEAN = Kind(
+    "boolean", grade_boolean, _show_boolean, _show_boolean,
+    help="yes or no", examples=("yes", "no"), formulas=False)
+"""Yes or no."""

@@ -5,13 +5,18 @@ from __future__ import annotations
 
 import numpy as np
 
+from grader.formatting import latex_matrix
+
 from ..equivalence import compare, describe_point, exact_difference_is_zero, normalise_domains
 from ..errors import AnswerError
 from ..limits import DEFAULT_LIMITS, Limits
 from ..verdict import Verdict
+from .base import Kind
 from .common import listing, read, unit_scale, unreadable
+from .display import plain_entry, plain_rows, tex_entry, tex_math
+from .options import ATOL, RTOL, UP_TO_FACTOR, UP_TO_SIGN, VARIABLES
 
-__all__ = ["grade_expression", "grade_symbolic_matrix"]
+__all__ = ["EXPRESSION", "SYMBOLIC_MATRIX", "grade_expression", "grade_symbolic_matrix"]
 
 _MODES = {(False, False): "equal", (True, False): "sign", (False, True): "factor", (True, True): "factor"}
 
@@ -138,3 +143,36 @@ def grade_symbolic_matrix(expected, text: object, *, variables=None, rtol: float
     what = "Entry" if len(wrong) == 1 else "Entries"
     tail = "is not equivalent to the expected entry" if len(wrong) == 1 else "are not equivalent to the expected entries"
     return Verdict(False, float(ok.mean()), f"{what} {listing(shown)} {tail}.", expr.reading)
+
+
+# -- the kinds ---------------------------------------------------------------------------
+
+def _plain_expression(value, options) -> str:
+    return plain_entry(value)
+
+
+def _markdown_expression(value, unit, options) -> str:
+    return tex_math(tex_entry(value), unit)
+
+
+def _plain_symbolic_matrix(value, options) -> str:
+    # commas: inside brackets a space would separate entries
+    return "[" + ", ".join("[" + ", ".join(plain_entry(x) for x in r) + "]" for r in plain_rows(value)) + "]"
+
+
+def _markdown_symbolic_matrix(value, unit, options) -> str:
+    return tex_math(latex_matrix(value), unit)
+
+
+EXPRESSION = Kind(
+    "expression", grade_expression, _plain_expression, _markdown_expression,
+    help="a formula in the part's variables (c1 = cos(q1), s12 = sin(q1 + q2))",
+    examples=("-l1 s1 - l2 s12", "cos(q1 + q2)", "l1*l2*sin(q2)"),
+    options=(VARIABLES, RTOL, ATOL, UP_TO_SIGN, UP_TO_FACTOR))
+"""A formula in declared variables, equal at random points of their domains."""
+
+SYMBOLIC_MATRIX = Kind(
+    "symbolic_matrix", grade_symbolic_matrix, _plain_symbolic_matrix, _markdown_symbolic_matrix,
+    help="a matrix of formulas, row by row", examples=("[-s1 -s12; c1 c12]", "[[-l1 s1, 0], [l1 c1, 1]]"),
+    options=(VARIABLES, RTOL, ATOL))
+"""A matrix of formulas: every entry as for expressions, partial credit."""

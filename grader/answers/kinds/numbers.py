@@ -4,13 +4,18 @@ from __future__ import annotations
 
 import math
 
+from grader.formatting import latex_number, plain_number, unit_tex
+
 from ..errors import AnswerError
 from ..limits import DEFAULT_LIMITS, Limits
 from ..nodes import BinOp, Neg, Node, Num, UnitSymbol
 from ..verdict import Verdict
+from .base import Kind
 from .common import DEFAULT_RTOL, quick_number, read, tolerance_text, unit_reading, unit_scale, unreadable
+from .display import tex_math
+from .options import ATOL, PERIOD, RTOL, SIGFIGS
 
-__all__ = ["grade_integer", "grade_number", "is_close", "near_miss_hint"]
+__all__ = ["INTEGER", "NUMBER", "grade_integer", "grade_number", "is_close", "near_miss_hint"]
 
 
 def is_close(value: float, expected: float, rtol: float = DEFAULT_RTOL, atol: float = 0.0,
@@ -162,3 +167,33 @@ def grade_integer(expected: int, text: object, *, unit: str = "", decimal_comma:
     if nearest == int(expected):
         return Verdict(True, 1.0, "Correct.", reading, nearest)
     return Verdict(False, 0.0, f"Your answer {nearest} is not the expected value.", reading, nearest)
+
+
+# -- the kinds ---------------------------------------------------------------------------
+
+def _plain_number(value, options) -> str:
+    return plain_number(float(value), 4)
+
+
+def _markdown_number(value, unit, options) -> str:
+    return tex_math(latex_number(float(value), 4), unit)
+
+
+def _plain_integer(value, options) -> str:
+    return str(int(value))
+
+
+def _markdown_integer(value, unit, options) -> str:
+    return f"${int(value)}{unit_tex(unit)}$"
+
+
+NUMBER = Kind(
+    "number", grade_number, _plain_number, _markdown_number,
+    help="a number or an exact form", examples=("0.001534", "2*pi/4096", "sqrt(2)/2", "1.534e-3"),
+    options=(RTOL, ATOL, PERIOD, SIGFIGS), units=True, ranged=True)
+"""A real number: ``|x - e| <= atol + rtol |e|``, modulo ``period``."""
+
+INTEGER = Kind(
+    "integer", grade_integer, _plain_integer, _markdown_integer,
+    help="a whole number", examples=("7", "2^12", "4096", "12 bits"), units=True, ranged=True)
+"""A whole number, equal exactly (also above 2^53)."""

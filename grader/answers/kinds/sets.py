@@ -4,13 +4,18 @@ from __future__ import annotations
 
 import numpy as np
 
+from grader.formatting import latex_vector
+
 from ..errors import AnswerError
 from ..evaluate import Undefined
 from ..limits import DEFAULT_LIMITS, Limits
 from ..verdict import Verdict
+from .base import Kind
 from .common import DEFAULT_RTOL, read_collection, unit_reading, unit_scale, unreadable
+from .display import as_list, plain_entry, plain_vector, tex_entry, tex_math
+from .options import ATOL, PERIOD, RTOL
 
-__all__ = ["grade_set", "grade_subspace", "grade_vector_set"]
+__all__ = ["SET", "SUBSPACE", "VECTOR_SET", "grade_set", "grade_subspace", "grade_vector_set"]
 
 
 MAX_ITEMS = 100
@@ -207,3 +212,46 @@ def grade_subspace(expected, text: object, *, rtol: float = 1e-3, unit: str = ""
         return Verdict(False, 0.5, f"Your vectors span the right space but are not independent: a basis has {r_s} "
                        f"vector{'s' if r_s != 1 else ''}.", reading)
     return Verdict(True, 1.0, "Correct.", reading)
+
+
+# -- the kinds ---------------------------------------------------------------------------
+
+def _plain_set(value, options) -> str:
+    return "{" + ", ".join(plain_entry(v) for v in as_list(value)) + "}"
+
+
+def _markdown_set(value, unit, options) -> str:
+    return tex_math(r"\left\{" + ", ".join(tex_entry(v) for v in value) + r"\right\}", unit)
+
+
+def _plain_vectors(value, options) -> str:
+    return "{" + ", ".join(plain_vector(v) for v in as_list(value)) + "}"
+
+
+def _markdown_vector_set(value, unit, options) -> str:
+    return tex_math(r"\left\{" + ",\\ ".join(latex_vector(v) for v in value) + r"\right\}", unit)
+
+
+def _markdown_subspace(value, unit, options) -> str:
+    if len(value) == 0:
+        return r"$\{0\}$"
+    return r"$\mathrm{span}\left\{" + ", ".join(latex_vector(v) for v in value) + r"\right\}$"
+
+
+SET = Kind(
+    "set", grade_set, _plain_set, _markdown_set,
+    help="the values in braces, in any order", examples=("{0, pi}", "{pi/2, -pi/2}", "0, pi"),
+    options=(RTOL, ATOL, PERIOD), units=True, ranged=True)
+"""A set of numbers: the same values in any order, repeats ignored, partial credit."""
+
+VECTOR_SET = Kind(
+    "vector_set", grade_vector_set, _plain_vectors, _markdown_vector_set,
+    help="the vectors in braces, in any order", examples=("{[0.5, 1.2], [1.7, -1.2]}",),
+    options=(RTOL, ATOL, PERIOD), units=True)
+"""A set of vectors (e.g. the solutions of an inverse kinematics problem)."""
+
+SUBSPACE = Kind(
+    "subspace", grade_subspace, _plain_vectors, _markdown_subspace,
+    help="basis vectors in braces ({} for the zero space)", examples=("{[1, 0, 0], [0, 1, 1]}", "[1, 1, 0]", "{}"),
+    options=(RTOL,))
+"""A subspace by any basis: the same span, independent vectors (dependent: half credit)."""
