@@ -30,7 +30,7 @@ from functools import cached_property
 
 import numpy as np
 
-from ._peaks import _GOLDEN, _check_time, _check_timing, peak_value, timing_knots
+from .peaks import GOLDEN, check_time, check_timing, peak_value, timing_knots
 from .orientation import AxisAngleOrientation, EulerOrientation
 from .paths import CircularArc, Helix, Line, Path
 from .trajectories import cubic, quintic, trapezoidal
@@ -68,11 +68,11 @@ class CartesianTrajectory:
         if not isinstance(path, Path):
             raise ValueError(f"Expected a path from grader.robotics.paths, got {path!r}")
         self.path, self.timing = path, timing
-        self.T = _check_timing(timing)
+        self.T = check_timing(timing)
         self.knots = sorted(set(timing_knots(timing)) | {float(k) for k in knots if 0 < float(k) < self.T})
 
     def _s(self, t):
-        t = _check_time(t, self.T)
+        t = check_time(t, self.T)
         return (np.asarray(self.timing.position(t), dtype=float), np.asarray(self.timing.velocity(t), dtype=float),
                 np.asarray(self.timing.acceleration(t), dtype=float))
 
@@ -209,16 +209,16 @@ def _trap_time(L, v, a) -> float:
 
 
 def _golden_min(fun, lo, hi, iters=100):
-    x1, x2 = hi - _GOLDEN * (hi - lo), lo + _GOLDEN * (hi - lo)
+    x1, x2 = hi - GOLDEN * (hi - lo), lo + GOLDEN * (hi - lo)
     f1, f2 = fun(x1), fun(x2)
     for _ in range(iters):
         if f1 <= f2:
             hi, x2, f2 = x2, x1, f1
-            x1 = hi - _GOLDEN * (hi - lo)
+            x1 = hi - GOLDEN * (hi - lo)
             f1 = fun(x1)
         else:
             lo, x1, f1 = x1, x2, f2
-            x2 = lo + _GOLDEN * (hi - lo)
+            x2 = lo + GOLDEN * (hi - lo)
             f2 = fun(x2)
     return (x1, f1) if f1 <= f2 else (x2, f2)
 

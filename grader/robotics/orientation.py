@@ -4,7 +4,7 @@
 axis of ``R_A^T R_B``; ``omega = theta sigma_dot r`` in frame A, ``R_A r theta sigma_dot``
 in the base frame (erratum 42). :class:`EulerOrientation`: each angle interpolated by
 the timing law, ``omega = T(phi) phi_dot``. Peaks come from
-:func:`._peaks.peak_value` (dense sampling and refinement).
+:func:`.peaks.peak_value` (dense sampling and refinement).
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ from functools import cached_property
 
 import numpy as np
 
-from ._peaks import _check_time, _check_timing, peak_value, timing_knots
+from .peaks import check_time, check_timing, peak_value, timing_knots
 from .rotations import check_rotation, euler_rate_matrix, euler_to_rot, rot_to_axis_angle, rot_to_euler, skew
 
 __all__ = ["AxisAngleOrientation", "EulerOrientation"]
@@ -55,7 +55,7 @@ class AxisAngleOrientation:
     def __init__(self, R_A, R_B, timing, length=None):
         self.R_A, self.R_B = check_rotation(R_A), check_rotation(R_B)
         self.timing = timing
-        self.T = _check_timing(timing)
+        self.T = check_timing(timing)
         self.length = _normaliser(timing, length)
         aa = rot_to_axis_angle(self.R_A.T @ self.R_B)
         self.axis, self.angle = np.array(aa.axis), float(aa.angle)
@@ -70,20 +70,20 @@ class AxisAngleOrientation:
 
     def rotation(self, t) -> np.ndarray:
         """``R(t)``, shape ``S + (3, 3)``."""
-        t = _check_time(t, self.T)
+        t = check_time(t, self.T)
         phi = self.angle * np.asarray(self.timing.position(t), dtype=float)[..., None, None] / self.length
         rel = np.eye(3) + np.sin(phi) * self._K + (1.0 - np.cos(phi)) * (self._K @ self._K)
         return self.R_A @ rel
 
     def angular_velocity(self, t, frame: str = "base") -> np.ndarray:
         """``omega(t)`` [rad/s] in ``frame``, shape ``S + (3,)``."""
-        t = _check_time(t, self.T)
+        t = check_time(t, self.T)
         rate = self.angle * np.asarray(self.timing.velocity(t), dtype=float) / self.length
         return rate[..., None] * self._frame_axis(frame)
 
     def angular_acceleration(self, t, frame: str = "base") -> np.ndarray:
         """``omega_dot(t)`` [rad/s^2] in ``frame``, shape ``S + (3,)``."""
-        t = _check_time(t, self.T)
+        t = check_time(t, self.T)
         acc = self.angle * np.asarray(self.timing.acceleration(t), dtype=float) / self.length
         return acc[..., None] * self._frame_axis(frame)
 
@@ -131,7 +131,7 @@ class EulerOrientation:
             raise ValueError(f"Expected two sets of 3 Euler angles, got {angles_A!r} and {angles_B!r}")
         euler_to_rot(seq, self.angles_A)  # validates the sequence name
         self.timing = timing
-        self.T = _check_timing(timing)
+        self.T = check_timing(timing)
         self.length = _normaliser(timing, length)
         self.delta = self.angles_B - self.angles_A
         self._order = [2, 1, 0] if seq == "RPY" else [0, 1, 2]
@@ -146,7 +146,7 @@ class EulerOrientation:
             raise ValueError(f"Expected solution 0 or 1 (a singular rotation has only 0), got {solution!r}") from None
 
     def _sig(self, t):
-        t = _check_time(t, self.T)
+        t = check_time(t, self.T)
         return tuple(np.asarray(f(t), dtype=float) / self.length
                      for f in (self.timing.position, self.timing.velocity, self.timing.acceleration))
 

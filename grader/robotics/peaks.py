@@ -1,6 +1,6 @@
 """Peaks of trajectory quantities over ``[0, T]``: dense sampling split at the timing
-law's switching times, then golden-section refinement (shared by :mod:`.cartesian`
-and :mod:`.orientation`)."""
+law's switching times, then golden-section refinement, and the checks of times and
+timing laws (shared by :mod:`.cartesian` and :mod:`.orientation`)."""
 
 from __future__ import annotations
 
@@ -8,9 +8,10 @@ import math
 
 import numpy as np
 
-__all__ = ["peak_value", "timing_knots"]
+__all__ = ["GOLDEN", "check_time", "check_timing", "peak_value", "timing_knots"]
 
-_GOLDEN = (math.sqrt(5.0) - 1.0) / 2.0
+GOLDEN = (math.sqrt(5.0) - 1.0) / 2.0
+"""The golden-section ratio ``(sqrt 5 - 1) / 2`` of the refinement."""
 _SAMPLES = 2000
 
 
@@ -72,7 +73,7 @@ def peak_value(fun, T: float, knots=(), samples: int = _SAMPLES):
     def f(x):
         return np.asarray(fun(x), dtype=float).reshape(x.shape[0], -1)[rows, col]
 
-    x1, x2 = hi - _GOLDEN * (hi - lo), lo + _GOLDEN * (hi - lo)
+    x1, x2 = hi - GOLDEN * (hi - lo), lo + GOLDEN * (hi - lo)
     f1, f2 = f(x1), f(x2)
     for _ in range(80):
         if np.all(hi - lo <= 1e-12 * T):
@@ -80,8 +81,8 @@ def peak_value(fun, T: float, knots=(), samples: int = _SAMPLES):
         left = f1 >= f2  # keep [lo, x2]
         hi = np.where(left, x2, hi)
         lo = np.where(left, lo, x1)
-        x2n = np.where(left, x1, lo + _GOLDEN * (hi - lo))
-        x1n = np.where(left, hi - _GOLDEN * (hi - lo), x2)
+        x2n = np.where(left, x1, lo + GOLDEN * (hi - lo))
+        x1n = np.where(left, hi - GOLDEN * (hi - lo), x2)
         fx = f(np.where(left, x1n, x2n))
         f2, f1 = np.where(left, f1, fx), np.where(left, fx, f2)
         x1, x2 = x1n, x2n
@@ -90,7 +91,12 @@ def peak_value(fun, T: float, knots=(), samples: int = _SAMPLES):
     return float(best[0]) if scalar else best
 
 
-def _check_time(t, T: float) -> np.ndarray:
+def check_time(t, T: float) -> np.ndarray:
+    """Times (float or array) in ``[0, T]``, up to rounding (then clipped into it).
+
+    >>> check_time([0.0, 1.0 + 1e-12], 1.0).tolist()
+    [0.0, 1.0]
+    """
     arr = np.asarray(t, dtype=float)
     if not np.all(np.isfinite(arr)):
         raise ValueError(f"Expected finite times, got {t!r}")
@@ -100,7 +106,9 @@ def _check_time(t, T: float) -> np.ndarray:
     return np.clip(arr, 0.0, T)
 
 
-def _check_timing(timing) -> float:
+def check_timing(timing) -> float:
+    """The duration ``T`` of a timing law: an object with ``position``, ``velocity``,
+    ``acceleration`` (of ``t``) and a positive ``T``."""
     for name in ("position", "velocity", "acceleration", "T"):
         if not hasattr(timing, name):
             raise ValueError(f"Expected a timing law with position/velocity/acceleration(t) and T, got {timing!r}")
