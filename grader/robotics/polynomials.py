@@ -1,5 +1,5 @@
-"""Polynomial joint trajectories (section 9.1 of the notes, errata 29-32) and the
-common :class:`Profile` interface that every trajectory of the package implements.
+"""Polynomial joint trajectories (section 9.1 of the notes, errata 29-32), on the
+common :class:`.profiles.Profile` interface (re-exported here).
 
 A polynomial profile of duration ``T`` is stored in the *time-normalised* variable
 ``tau = t / T`` as ``q(tau) = b_0 + b_1 tau + ... + b_n tau^n``; since ``d/dt =
@@ -12,26 +12,29 @@ The notes' *doubly normalised* form divides by ``dq = q_f - q_0`` as well,
 ``p = -2 tau^3 + 3 tau^2`` (cubic, eq. 56) and ``p = 6 tau^5 - 15 tau^4 + 10 tau^3``
 (quintic, eq. 59). Peaks of ``|q^(m)|`` are exact: the roots of ``q^(m+1)`` inside
 ``[0, T]`` and the two ends are compared (erratum 32), nothing is sampled.
-
-Every profile (:class:`Profile`) evaluates ``position``, ``velocity``,
-``acceleration`` and ``jerk`` on floats (giving floats) or arrays (giving arrays of
-the same shape). Outside ``[t_start, t_end]`` the end states are held: the joint keeps
-its boundary velocity with zero acceleration, ``q(t) = q(t_end) + v(t_end) (t -
-t_end)`` after the end (likewise before the start) -- for a rest-to-rest profile this
-simply holds the end position at rest.
 """
 
 from __future__ import annotations
 
 import math
-from abc import ABC, abstractmethod
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import cached_property, lru_cache
-from typing import NamedTuple
 
 import numpy as np
 from numpy.polynomial import polynomial as npoly
+
+from .profiles import (
+    ORDERS,
+    InfeasibleTrajectoryError,
+    Peak,
+    Profile,
+    Samples,
+    check_duration,
+    check_finite,
+    check_limit,
+    check_order,
+)
 
 __all__ = [
     "CUBIC_REST_TO_REST",
@@ -41,6 +44,7 @@ __all__ = [
     "PolynomialProfile",
     "Profile",
     "Samples",
+    "boundary_inverse",
     "check_duration",
     "check_limit",
     "cubic",
@@ -48,6 +52,7 @@ __all__ = [
     "polynomial_through",
     "quintic",
     "quintic_tau_coefficients",
+    "tau_polynomial_peak",
 ]
 
 #: Doubly normalised rest-to-rest cubic ``(a, b, c, d)`` of eq. (56), highest power first.
@@ -55,199 +60,7 @@ CUBIC_REST_TO_REST = (-2.0, 3.0, 0.0, 0.0)
 #: Doubly normalised rest-to-rest quintic ``(a, b, c, d, e, f)`` of eq. (59).
 QUINTIC_REST_TO_REST = (6.0, -15.0, 10.0, 0.0, 0.0, 0.0)
 
-_ORDERS = (0, 1, 2, 3)
-_NAMES = ("position", "velocity", "acceleration", "jerk")
 _TIE = 1e-12  # relative tolerance when several instants reach the same peak
-
-
-class InfeasibleTrajectoryError(ValueError):
-    """The requested motion cannot meet its bounds (or its duration is too short)."""
-
-
-class Peak(NamedTuple):
-    """Largest ``|f|`` of one derivative over the profile's time interval.
-
-    ``magnitude = |value|``; ``value`` is signed; ``time`` is the first instant [s]
-    at which it is reached.
-    """
-
-    magnitude: float
-    value: float
-    time: float
-
-
-class Samples(NamedTuple):
-    """Evenly spaced samples of a trajectory (arrays of equal length)."""
-
-    t: np.ndarray
-    position: np.ndarray
-    velocity: np.ndarray
-    acceleration: np.ndarray
-
-
-def check_duration(T: float, name: str = "duration T") -> float:
-    """Coerce ``T`` to a float and check that it is positive and finite.
-
-    >>> check_duration(2)
-    2.0
-    >>> check_duration(-1)
-    Traceback (most recent call last):
-    ...
-    ValueError: Expected a positive, finite duration T [s], got -1
-    """
-    try:
-        value = float(T)
-    except (TypeError, ValueError):
-        raise ValueError(f"Expected a positive, finite {name} [s], got {T!r}") from None
-    if not (value > 0 and math.isfinite(value)):
-        raise ValueError(f"Expected a positive, finite {name} [s], got {T!r}")
-    return value
-
-
-def check_limit(value: float | None, name: str, *, optional: bool = True) -> float | None:
-    """Coerce a bound such as ``v_max`` to a positive float (``None`` = no bound).
-
-    >>> check_limit(2, "v_max")
-    2.0
-    >>> check_limit(0, "a_max")
-    Traceback (most recent call last):
-    ...
-    ValueError: Expected a positive a_max, got 0
-    """
-    if value is None and optional:
-        return None
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"Expected a positive {name}, got {value!r}") from None
-    if not (x > 0 and not math.isnan(x)):
-        raise ValueError(f"Expected a positive {name}, got {value!r}")
-    return x
-
-
-def _finite(name: str, value: float) -> float:
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"Expected a finite number for {name}, got {value!r}") from None
-    if not math.isfinite(x):
-        raise ValueError(f"Expected a finite number for {name}, got {value!r}")
-    return x
-
-
-def _check_order(order: int) -> int:
-    if order not in _ORDERS:
-        raise ValueError(f"Expected a derivative order 0, 1, 2 or 3, got {order!r}")
-    return order
-
-
-class Profile(ABC):
-    """Interface of a one-joint trajectory ``q(t)`` on ``[t_start, t_start + T]``.
-
-    Subclasses give the duration ``T``, the derivatives inside the interval
-    (``_evaluate``) and exact peaks (``peak``). Outside the interval the end states
-    are held (boundary velocity kept, zero acceleration and jerk), see the module
-    docstring.
-    """
-
-    __slots__ = ()
-    T: float
-
-    @property
-    def t_start(self) -> float:
-        """Start time [s] (0 unless the profile says otherwise)."""
-        return 0.0
-
-    @property
-    def t_end(self) -> float:
-        """End time ``t_start + T`` [s]."""
-        return self.t_start + self.T
-
-    @abstractmethod
-    def _evaluate(self, t: np.ndarray, order: int) -> np.ndarray:
-        """Derivative ``order`` at times already clipped into ``[t_start, t_end]``."""
-
-    @abstractmethod
-    def peak(self, order: int) -> Peak:
-        """Exact peak of ``|d^order q / dt^order|`` over ``[t_start, t_end]``."""
-
-    def derivative(self, t, order: int = 0):
-        """``d^order q/dt^order`` at ``t`` (float or array), end states held outside."""
-        _check_order(order)
-        arr = np.asarray(t, dtype=float)
-        t0, t1 = self.t_start, self.t_end
-        if arr.size == 0 or (arr.min() >= t0 and arr.max() <= t1):  # fast path: all inside
-            out = np.asarray(self._evaluate(arr, order), dtype=float)
-            return float(out) if out.ndim == 0 else out
-        out = np.asarray(self._evaluate(np.clip(arr, t0, t1), order), dtype=float)
-        before, after = arr < t0, arr > t1
-        if order >= 2 and (before.any() or after.any()):
-            out = np.where(before | after, 0.0, out)
-        elif order == 0:
-            if before.any():
-                v0 = float(self._evaluate(np.asarray(t0), 1))
-                out = np.where(before, out + v0 * (arr - t0), out)
-            if after.any():
-                v1 = float(self._evaluate(np.asarray(t1), 1))
-                out = np.where(after, out + v1 * (arr - t1), out)
-        return float(out) if out.ndim == 0 else out
-
-    def position(self, t):
-        """Position ``q(t)`` [rad or m]."""
-        return self.derivative(t, 0)
-
-    def velocity(self, t):
-        """Velocity ``dq/dt`` [unit/s]."""
-        return self.derivative(t, 1)
-
-    def acceleration(self, t):
-        """Acceleration ``d^2q/dt^2`` [unit/s^2]."""
-        return self.derivative(t, 2)
-
-    def jerk(self, t):
-        """Jerk ``d^3q/dt^3`` [unit/s^3] (zero between the switches of a piecewise profile)."""
-        return self.derivative(t, 3)
-
-    def evaluate(self, t):
-        """``(position, velocity, acceleration)`` at ``t`` in one call."""
-        return self.position(t), self.velocity(t), self.acceleration(t)
-
-    def sample(self, n: int = 101) -> Samples:
-        """``n >= 2`` evenly spaced samples over ``[t_start, t_end]``."""
-        if int(n) != n or n < 2:
-            raise ValueError(f"Expected a whole number of samples n >= 2, got {n!r}")
-        t = np.linspace(self.t_start, self.t_end, int(n))
-        return Samples(t, *self.evaluate(t))
-
-    @property
-    def displacement(self) -> float:
-        """``q(t_end) - q(t_start)`` (signed)."""
-        return self.position(self.t_end) - self.position(self.t_start)
-
-    @property
-    def peak_velocity(self) -> float:
-        """Largest ``|qdot|`` over the motion."""
-        return self.peak(1).magnitude
-
-    @property
-    def peak_acceleration(self) -> float:
-        """Largest ``|qddot|`` over the motion."""
-        return self.peak(2).magnitude
-
-    @property
-    def peak_jerk(self) -> float:
-        """Largest ``|jerk|`` over the motion (``inf`` where the acceleration jumps)."""
-        return self.peak(3).magnitude
-
-    @property
-    def peak_velocity_signed(self) -> float:
-        """The velocity, with its sign, where ``|qdot|`` is largest."""
-        return self.peak(1).value
-
-    @property
-    def peak_acceleration_signed(self) -> float:
-        """The acceleration, with its sign, where ``|qddot|`` is largest."""
-        return self.peak(2).value
 
 
 # --------------------------------------------------------------------------- helpers
@@ -309,9 +122,13 @@ def _real_roots_in_unit(c) -> list[float]:
     return out
 
 
-def _tau_poly_peak(b, T: float, order: int) -> tuple[float, float, float]:
+def tau_polynomial_peak(b, T: float, order: int) -> tuple[float, float, float]:
     """``(|value|, value, tau)`` of the largest ``|q^(order)(t)|`` on [0, T] for the
-    polynomial ``q(tau)`` with ascending coefficients ``b`` (exact: roots + ends)."""
+    polynomial ``q(tau)`` with ascending coefficients ``b`` (exact: roots + ends).
+
+    >>> [round(x, 6) for x in tau_polynomial_peak((0.0, 0.0, 3.0, -2.0), 2.0, 1)]  # 1.5 / T at tau = 1/2
+    [0.75, 0.75, 0.5]
+    """
     d = _der(b, order)
     taus = sorted({0.0, 1.0, *_real_roots_in_unit(_der(d))})
     scale = T**order
@@ -334,8 +151,14 @@ def _boundary_matrix(n_start: int, n_end: int) -> list[list[int]]:
 
 
 @lru_cache(maxsize=64)
-def _boundary_inverse(n_start: int, n_end: int) -> np.ndarray:
-    """Inverse of :func:`_boundary_matrix` (exact rationals rounded once), read-only."""
+def boundary_inverse(n_start: int, n_end: int) -> np.ndarray:
+    """Inverse of the boundary-condition matrix of a polynomial in ``tau`` with
+    ``n_start`` conditions ``d^k/dtau^k`` at tau = 0 and ``n_end`` at tau = 1 (rows
+    ``k!`` at 0, ``j!/(j-k)!`` at 1), exact rationals rounded once; read-only.
+
+    >>> boundary_inverse(2, 2) @ [0.0, 0.0, 1.0, 0.0]   # rest to rest: 3 tau^2 - 2 tau^3
+    array([ 0.,  0.,  3., -2.])
+    """
     inv = _exact_inverse(_boundary_matrix(n_start, n_end))
     inv.flags.writeable = False
     return inv
@@ -383,7 +206,7 @@ class PolynomialProfile(Profile):
     T: float
 
     def __post_init__(self):
-        b = tuple(_finite("a polynomial coefficient", c) for c in self.tau_coefficients)
+        b = tuple(check_finite("a polynomial coefficient", c) for c in self.tau_coefficients)
         if not b:
             raise ValueError("Expected at least one polynomial coefficient, got none")
         object.__setattr__(self, "tau_coefficients", b)
@@ -392,7 +215,7 @@ class PolynomialProfile(Profile):
     @cached_property
     def _derivatives(self) -> tuple[np.ndarray, ...]:
         b = np.array(self.tau_coefficients)
-        return tuple(npoly.polyder(b, m) if m else b for m in _ORDERS)
+        return tuple(npoly.polyder(b, m) if m else b for m in ORDERS)
 
     def _evaluate(self, t, order):
         c = self._derivatives[order] / self.T**order
@@ -414,9 +237,9 @@ class PolynomialProfile(Profile):
         >>> [round(x, 6) for x in p.peak(2)]   # 10/sqrt(3) at tau = 1/2 - sqrt(3)/6
         [5.773503, 5.773503, 0.211325]
         """
-        _check_order(order)
+        check_order(order)
         if order not in self._peaks:
-            mag, val, tau = _tau_poly_peak(self.tau_coefficients, self.T, order)
+            mag, val, tau = tau_polynomial_peak(self.tau_coefficients, self.T, order)
             self._peaks[order] = Peak(mag, val, tau * self.T)
         return self._peaks[order]
 
@@ -431,7 +254,7 @@ class PolynomialProfile(Profile):
         >>> cubic(0.0, 2.0, 1.0, v0=1.0, vf=-1.0).boundary_values(1)
         (1.0, -1.0)
         """
-        d = self._derivatives[_check_order(order)]
+        d = self._derivatives[check_order(order)]
         s = self.T**order
         return float(d[0] / s), float(np.sum(d) / s)
 
@@ -515,7 +338,7 @@ def cubic(q0: float, qf: float, T: float, v0: float = 0.0, vf: float = 0.0) -> P
     (0.75, 1.5)
     """
     T = check_duration(T)
-    args = [_finite(n, x) for n, x in (("q0", q0), ("qf", qf), ("v0", v0), ("vf", vf))]
+    args = [check_finite(n, x) for n, x in (("q0", q0), ("qf", qf), ("v0", v0), ("vf", vf))]
     q0, qf, v0, vf = args
     return PolynomialProfile(cubic_tau_coefficients(q0, qf, T, v0, vf), T)
 
@@ -541,7 +364,7 @@ def quintic(
     """
     T = check_duration(T)
     names = ("q0", "qf", "v0", "vf", "a0", "af")
-    q0, qf, v0, vf, a0, af = (_finite(n, x) for n, x in zip(names, (q0, qf, v0, vf, a0, af)))
+    q0, qf, v0, vf, a0, af = (check_finite(n, x) for n, x in zip(names, (q0, qf, v0, vf, a0, af)))
     return PolynomialProfile(quintic_tau_coefficients(q0, qf, T, v0, vf, a0, af), T)
 
 
@@ -558,8 +381,8 @@ def polynomial_through(start, end, T: float) -> PolynomialProfile:
     [0.0, 0.0, 3.0, -2.0]
     """
     T = check_duration(T)
-    start = [_finite("a start condition", x) for x in np.atleast_1d(start)]
-    end = [_finite("an end condition", x) for x in np.atleast_1d(end)]
+    start = [check_finite("a start condition", x) for x in np.atleast_1d(start)]
+    end = [check_finite("an end condition", x) for x in np.atleast_1d(end)]
     if not start or not end:
         raise ValueError(
             f"Expected at least the positions at both ends, got start={start}, end={end}"
@@ -567,5 +390,5 @@ def polynomial_through(start, end, T: float) -> PolynomialProfile:
     if len(start) + len(end) > 12:
         raise ValueError(f"Expected at most 12 boundary conditions, got {len(start) + len(end)}")
     rhs = [x * T**k for k, x in enumerate(start)] + [x * T**k for k, x in enumerate(end)]
-    b = _boundary_inverse(len(start), len(end)) @ np.array(rhs)
+    b = boundary_inverse(len(start), len(end)) @ np.array(rhs)
     return PolynomialProfile(tuple(b), T)

@@ -27,7 +27,7 @@ from functools import cached_property
 
 import numpy as np
 
-from .polynomials import Peak, Profile, _check_order, _finite
+from .profiles import Peak, Profile, check_finite, check_order
 from .trajectories import JointTrajectory
 
 __all__ = ["CubicSpline", "cubic_spline", "solve_tridiagonal"]
@@ -78,7 +78,7 @@ class CubicSpline(Profile):
 
     def __post_init__(self):
         for name in ("times", "positions", "knot_accelerations"):
-            object.__setattr__(self, name, tuple(_finite(name, x) for x in getattr(self, name)))
+            object.__setattr__(self, name, tuple(check_finite(name, x) for x in getattr(self, name)))
         t = self.times
         if len(t) < 2 or not len(t) == len(self.positions) == len(self.knot_accelerations):
             raise ValueError(
@@ -160,7 +160,7 @@ class CubicSpline(Profile):
         >>> [round(p.magnitude, 6) for p in s.segment_peaks(1)]
         [1.5, 1.5]
         """
-        _check_order(order)
+        check_order(order)
         c, h = self.coefficients, np.diff(self.times)
         out = []
         for k in range(len(h)):
@@ -220,7 +220,7 @@ def cubic_spline(times, positions, *, v0=None, vf=None) -> CubicSpline | JointTr
     >>> round(s.position(1.0), 12), round(s.velocity(0.0), 12), round(s.velocity(3.0), 12)
     (1.0, 0.0, 0.0)
     """
-    t = np.array([_finite("a knot time", x) for x in np.atleast_1d(times)])
+    t = np.array([check_finite("a knot time", x) for x in np.atleast_1d(times)])
     q = np.asarray(positions, dtype=float)
     if q.ndim == 2:
         n = q.shape[1]
@@ -236,7 +236,7 @@ def cubic_spline(times, positions, *, v0=None, vf=None) -> CubicSpline | JointTr
         )
     if np.any(np.diff(t) <= 0):
         raise ValueError(f"Expected strictly increasing knot times, got {t.tolist()}")
-    v0 = None if v0 is None else _finite("v0", v0)
-    vf = None if vf is None else _finite("vf", vf)
-    M = _knot_accelerations(t, np.array([_finite("a position", x) for x in q]), v0, vf)
+    v0 = None if v0 is None else check_finite("v0", v0)
+    vf = None if vf is None else check_finite("vf", vf)
+    M = _knot_accelerations(t, np.array([check_finite("a position", x) for x in q]), v0, vf)
     return CubicSpline(tuple(t), tuple(q), tuple(M))

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .polynomials import InfeasibleTrajectoryError, Peak, Profile, _check_order, _finite
+from .profiles import InfeasibleTrajectoryError, Peak, Profile, check_finite, check_order
 from .trajectories import JointTrajectory
 
 __all__ = [
@@ -55,7 +55,7 @@ class ScaledProfile(Profile):
     def __post_init__(self):
         if not isinstance(self.base, Profile):
             raise ValueError(f"Expected a Profile to scale, got {type(self.base).__name__}")
-        k = _finite("scaling factor k", self.k)
+        k = check_finite("scaling factor k", self.k)
         if not k > 0:
             raise ValueError(f"Expected a positive scaling factor k, got {self.k!r}")
         object.__setattr__(self, "k", k)
@@ -77,14 +77,14 @@ class ScaledProfile(Profile):
 
     def derivative(self, t, order: int = 0):
         # the base's own end-state rule, mapped in time, is the same rule for the scaled profile
-        return self.base.derivative(self._base_time(t), _check_order(order)) / self.k**order
+        return self.base.derivative(self._base_time(t), check_order(order)) / self.k**order
 
     def evaluate(self, t):
         q, v, a = self.base.evaluate(self._base_time(t))
         return q, v / self.k, a / self.k**2
 
     def peak(self, order: int) -> Peak:
-        p = self.base.peak(_check_order(order))
+        p = self.base.peak(check_order(order))
         s = self.k**order
         return Peak(p.magnitude / s, p.value / s, self.t_start + self.k * (p.time - self.t_start))
 
@@ -256,7 +256,7 @@ def scale_knot_times(times, k: float) -> np.ndarray:
     array([1., 3., 7.])
     """
     t = np.atleast_1d(np.asarray(times, dtype=float))
-    k = _finite("scaling factor k", k)
+    k = check_finite("scaling factor k", k)
     if not k > 0:
         raise ValueError(f"Expected a positive scaling factor k, got {k!r}")
     if t.ndim != 1 or t.size == 0 or not np.all(np.isfinite(t)):

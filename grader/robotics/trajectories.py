@@ -36,22 +36,16 @@ from numpy.polynomial import polynomial as npoly
 from .polynomials import (
     CUBIC_REST_TO_REST,
     QUINTIC_REST_TO_REST,
-    InfeasibleTrajectoryError,
-    Peak,
     PolynomialProfile,
-    Profile,
-    Samples,
-    _boundary_inverse,
-    _finite,
-    _tau_poly_peak,
-    check_duration,
-    check_limit,
+    boundary_inverse,
     cubic,
     cubic_tau_coefficients,
     polynomial_through,
     quintic,
     quintic_tau_coefficients,
+    tau_polynomial_peak,
 )
+from .profiles import InfeasibleTrajectoryError, Peak, Profile, Samples, check_duration, check_finite, check_limit
 from .trapezoidal import (
     TrapezoidalProfile,
     bang_bang,
@@ -192,7 +186,7 @@ def _minimum_time(start: list[float], end: list[float], limits: dict[int, float]
     if dq == 0 and not any(start[1:]) and not any(end[1:]):
         return 0.0
     n, kmax = ns + ne - 1, max(ns, ne) - 1
-    Minv = _boundary_inverse(ns, ne)
+    Minv = boundary_inverse(ns, ne)
     B = np.zeros((n + 1, kmax + 1))  # B[i, p]: coefficient of tau^i T^p in q(tau) - q_0
     for r, (k, val) in enumerate(zip([*range(ns), *range(ne)], [0.0, *start[1:], dq, *end[1:]])):
         B[:, k] += Minv[:, r] * val
@@ -207,7 +201,7 @@ def _minimum_time(start: list[float], end: list[float], limits: dict[int, float]
     def excess(T: float) -> float:
         """``max_m peak_m(T) / L_m - 1``: <= 0 iff the duration T meets every bound."""
         b = (B @ (T**powers)).tolist()
-        return max(_tau_poly_peak(b, T, m)[0] / Lm for m, Lm in limits.items()) - 1.0
+        return max(tau_polynomial_peak(b, T, m)[0] / Lm for m, Lm in limits.items()) - 1.0
 
     def feasible(T: float, rtol: float) -> bool:
         return excess(T) <= rtol
@@ -306,8 +300,8 @@ def minimum_time_polynomial(start, end, v_max=None, a_max=None, *, j_max=None) -
     >>> round(minimum_time_polynomial((0, 0), (1, 0), v_max=1.5), 12)   # cubic: 1.5 dq/V
     1.0
     """
-    start = [_finite("a start condition", x) for x in np.atleast_1d(start)]
-    end = [_finite("an end condition", x) for x in np.atleast_1d(end)]
+    start = [check_finite("a start condition", x) for x in np.atleast_1d(start)]
+    end = [check_finite("an end condition", x) for x in np.atleast_1d(end)]
     if not start or not end:
         raise ValueError(f"Expected at least the positions at both ends, got {start}, {end}")
     return _minimum_time(start, end, _limits(v_max, a_max, j_max))
@@ -323,7 +317,7 @@ def minimum_time_cubic(q0, qf, v_max=None, a_max=None, *, v0=0.0, vf=0.0, j_max=
     3.0
     """
     limits = _limits(v_max, a_max, j_max)
-    start, end = [_finite("q0", q0), _finite("v0", v0)], [_finite("qf", qf), _finite("vf", vf)]
+    start, end = [check_finite("q0", q0), check_finite("v0", v0)], [check_finite("qf", qf), check_finite("vf", vf)]
     if start[1] == 0 and end[1] == 0:
         return _rest_to_rest(abs(end[0] - start[0]), limits, (1.5, 6.0, 12.0))
     return _minimum_time(start, end, limits)
@@ -343,7 +337,7 @@ def minimum_time_quintic(
     """
     limits = _limits(v_max, a_max, j_max)
     names = ("q0", "v0", "a0", "qf", "vf", "af")
-    vals = [_finite(n, x) for n, x in zip(names, (q0, v0, a0, qf, vf, af))]
+    vals = [check_finite(n, x) for n, x in zip(names, (q0, v0, a0, qf, vf, af))]
     start, end = vals[:3], vals[3:]
     if not any(start[1:]) and not any(end[1:]):
         return _rest_to_rest(abs(end[0] - start[0]), limits, (15 / 8, 10 / math.sqrt(3), 60.0))
@@ -512,11 +506,11 @@ def coordinated(
         raise ValueError(f"Expected profile in {_KINDS}, got {profile!r}")
     if rule not in ("acceleration", "synchronized"):
         raise ValueError(f"Expected rule 'acceleration' or 'synchronized', got {rule!r}")
-    dq = [_finite("a displacement", x) for x in np.atleast_1d(displacements)]
+    dq = [check_finite("a displacement", x) for x in np.atleast_1d(displacements)]
     n = len(dq)
     if n == 0 or not any(dq):
         raise ValueError(f"Expected at least one non-zero displacement, got {dq}")
-    starts = [0.0] * n if q0 is None else [_finite("q0", x) for x in np.broadcast_to(q0, (n,))]
+    starts = [0.0] * n if q0 is None else [check_finite("q0", x) for x in np.broadcast_to(q0, (n,))]
     poly = profile in ("cubic", "quintic")
     V = _per_joint(v_max, n, "v_max", required=False)
     A = _per_joint(a_max, n, "a_max", required=not poly)

@@ -24,15 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .polynomials import (
-    InfeasibleTrajectoryError,
-    Peak,
-    Profile,
-    _check_order,
-    _finite,
-    check_duration,
-    check_limit,
-)
+from .profiles import InfeasibleTrajectoryError, Peak, Profile, check_duration, check_finite, check_limit, check_order
 
 __all__ = [
     "TrapezoidalProfile",
@@ -84,7 +76,7 @@ class TrapezoidalProfile(Profile):
 
     def __post_init__(self):
         for name in ("q0", "dq", "v", "a", "Ts", "T"):
-            object.__setattr__(self, name, _finite(name, getattr(self, name)))
+            object.__setattr__(self, name, check_finite(name, getattr(self, name)))
         L, v, a, Ts, T = abs(self.dq), self.v, self.a, self.Ts, self.T
         if min(v, a, Ts, T) < 0:
             raise ValueError(f"Expected v, a, Ts, T >= 0, got v={v}, a={a}, Ts={Ts}, T={T}")
@@ -146,7 +138,7 @@ class TrapezoidalProfile(Profile):
         Peak(magnitude=2.0, value=2.0, time=0.5)
         """
         s = math.copysign(1.0, self.dq)
-        if _check_order(order) == 0:
+        if check_order(order) == 0:
             if abs(self.q0) >= abs(self.qf):
                 return Peak(abs(self.q0), self.q0, 0.0)
             return Peak(abs(self.qf), self.qf, self.T)
@@ -155,7 +147,7 @@ class TrapezoidalProfile(Profile):
 
 
 def _distance(L: float) -> tuple[float, float]:
-    dq = _finite("displacement L", L)
+    dq = check_finite("displacement L", L)
     return dq, abs(dq)
 
 
@@ -195,7 +187,7 @@ def trapezoidal(L: float, v_max: float | None, a_max: float, q0: float = 0.0) ->
     dq, L = _distance(L)
     A = check_limit(a_max, "a_max", optional=False)
     V = check_limit(v_max, "v_max")
-    q0 = _finite("q0", q0)
+    q0 = check_finite("q0", q0)
     if L == 0:
         return TrapezoidalProfile(q0, 0.0, 0.0, 0.0, 0.0, 0.0)
     if V is not None and L * A > V * V:
@@ -217,7 +209,7 @@ def bang_bang_with_time(L: float, T: float, q0: float = 0.0) -> TrapezoidalProfi
     """
     dq, L = _distance(L)
     T = check_duration(T)
-    return TrapezoidalProfile(_finite("q0", q0), dq, 2 * L / T, 4 * L / T**2, T / 2, T)
+    return TrapezoidalProfile(check_finite("q0", q0), dq, 2 * L / T, 4 * L / T**2, T / 2, T)
 
 
 def bang_bang(
@@ -235,7 +227,7 @@ def bang_bang(
     A = check_limit(a_max, "a_max", optional=False)
     V = check_limit(v_max, "v_max")
     if L == 0:
-        return TrapezoidalProfile(_finite("q0", q0), 0.0, 0.0, 0.0, 0.0, 0.0)
+        return TrapezoidalProfile(check_finite("q0", q0), 0.0, 0.0, 0.0, 0.0, 0.0)
     T = 2 * math.sqrt(L / A)
     if V is not None and 2 * L / V > T:
         return bang_bang_with_time(dq, 2 * L / V, q0)
@@ -269,7 +261,7 @@ def trapezoidal_with_time(
     """
     dq, L = _distance(L)
     T = check_duration(T)
-    q0 = _finite("q0", q0)
+    q0 = check_finite("q0", q0)
     given = [name for name, x in (("a", a), ("v", v), ("Ts", Ts)) if x is not None]
     if len(given) != 1:
         raise ValueError(f"Expected exactly one of a, v, Ts, got {given or 'none'}")
@@ -297,7 +289,7 @@ def trapezoidal_with_time(
             return bang_bang_with_time(dq, T, q0)
         Ts = T - L / v
         return TrapezoidalProfile(q0, dq, v, v / Ts, Ts, T)
-    Ts = _finite("Ts", Ts)
+    Ts = check_finite("Ts", Ts)
     if not 0 < Ts <= T / 2:
         raise ValueError(f"Expected 0 < Ts <= T/2 = {T / 2!r}, got Ts = {Ts!r}")
     if Ts == T / 2:
