@@ -14,6 +14,7 @@ import numpy as np
 import sympy
 
 __all__ = [
+    "check_gain",
     "check_length",
     "check_matrix",
     "check_real",
@@ -121,3 +122,22 @@ def check_sym_matrix(name: str, value: Any) -> sympy.Matrix:
     if m.rows == 0 and m.cols == 0:
         raise ValueError(f"Expected a non-empty matrix for {name}, got {value!r}")
     return sympy.Matrix(m)
+
+
+def check_gain(name: str, K: Any, m: int) -> np.ndarray:
+    """A gain as an ``(m, m)`` matrix from a scalar (``k I``), a diagonal vector or a matrix.
+
+    >>> check_gain("K", [1.0, 2.0], 2)
+    array([[1., 0.],
+           [0., 2.]])
+    """
+    arr = np.asarray(K, dtype=float)
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"Expected a finite gain {name}, got {K!r}")
+    if arr.ndim == 0:
+        return float(arr) * np.eye(m)
+    if arr.shape == (m,):
+        return np.diag(arr)
+    if arr.shape == (m, m):
+        return arr
+    raise ValueError(f"Expected the gain {name} as a scalar, a length-{m} vector or a {m}x{m} matrix, got shape {arr.shape}")

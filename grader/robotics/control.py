@@ -28,6 +28,9 @@ import math
 import numpy as np
 import sympy as sp
 
+from .checks import check_gain
+from .pseudoinverse import SingularJacobianError, check_invertible, right_inverse_times
+
 __all__ = [
     "ConstantSpeedReference",
     "SingularJacobianError",
@@ -46,15 +49,12 @@ __all__ = [
     "single_link_gravity_torque",
     "single_link_inertia",
     "single_link_torque",
+    "skew_times",
     "task_error",
     "time_constant",
 ]
 
 ZERO_ANGLES = ("down", "horizontal", "up")
-
-
-class SingularJacobianError(ArithmeticError):
-    """The Jacobian is singular (or too ill-conditioned) to be inverted."""
 
 
 def _positive(name: str, value) -> float:
@@ -72,43 +72,13 @@ def _vec(name: str, value, m: int | None = None) -> np.ndarray:
     return arr
 
 
-def _gain(name: str, K, m: int) -> np.ndarray:
-    """Gain as an ``(m, m)`` matrix from a scalar, a diagonal vector or a matrix."""
-    arr = np.asarray(K, dtype=float)
-    if not np.all(np.isfinite(arr)):
-        raise ValueError(f"Expected a finite gain {name}, got {K!r}")
-    if arr.ndim == 0:
-        return float(arr) * np.eye(m)
-    if arr.shape == (m,):
-        return np.diag(arr)
-    if arr.shape == (m, m):
-        return arr
-    raise ValueError(f"Expected the gain {name} as a scalar, a length-{m} vector or a {m}x{m} matrix, got shape {arr.shape}")
+def skew_times(omega, e: np.ndarray) -> np.ndarray:
+    """``S(w) e``: ``w x e`` in 3-D, ``w (-e_y, e_x)`` for a scalar ``w`` in 2-D
+    (the frame-rate term of the rotated-error law, erratum 47).
 
-
-def _jacobian(J, rcond: float) -> np.ndarray:
-    arr = np.asarray(J, dtype=float)
-    if arr.ndim != 2 or not np.all(np.isfinite(arr)):
-        raise ValueError(f"Expected a finite 2-D Jacobian matrix, got {J!r}")
-    m, n = arr.shape
-    if m > n:
-        raise ValueError(f"Expected a square or redundant Jacobian (rows <= columns), got shape {arr.shape}")
-    sv = np.linalg.svd(arr, compute_uv=False)
-    if sv[0] == 0 or sv[-1] <= rcond * sv[0]:
-        ratio = 0.0 if sv[0] == 0 else sv[-1] / sv[0]
-        raise SingularJacobianError(
-            f"Expected a non-singular Jacobian, got sigma_min/sigma_max = {ratio:.3g} <= rcond = {rcond:g}")
-    return arr
-
-
-def _inverse_times(J: np.ndarray, v: np.ndarray) -> np.ndarray:
-    if J.shape[0] == J.shape[1]:
-        return np.linalg.solve(J, v)
-    return J.T @ np.linalg.solve(J @ J.T, v)
-
-
-def _skew_times(omega, e: np.ndarray) -> np.ndarray:
-    """``S(w) e``: ``w x e`` in 3-D, ``w (-e_y, e_x)`` for a scalar ``w`` in 2-D."""
+    >>> skew_times(2.0, np.array([1.0, 0.0]))
+    array([0., 2.])
+    """
     if e.shape[0] == 2:
         w = float(np.asarray(omega, dtype=float))
         return w * np.array([-e[1], e[0]])
@@ -126,7 +96,7 @@ def joint_control_velocity(q, q_d, q_dot_d, K) -> np.ndarray:
     q = _vec("q", q)
     n = q.shape[0]
     q_d, q_dot_d = _vec("q_d", q_d, n), _vec("q_dot_d", q_dot_d, n)
-    return q_dot_d + _gain("K", K, n) @ (q_d - q)
+    return q_dot_d + check_gain("K", K, n) @ (q_d - q)
 
 
 def cartesian_control_velocity(J, p, p_d, p_dot_d, K, *, rcond: float = 1e-10) -> np.ndarray:
@@ -139,10 +109,10 @@ def cartesian_control_velocity(J, p, p_d, p_dot_d, K, *, rcond: float = 1e-10) -
     >>> print(cartesian_control_velocity(J, [0, 0], [1, 1], [0, 0.5], 4.0))
     [2.  4.5]
     """
-    J = _jacobian(J, rcond)
+    J = check_invertible(J, rcond)
     m = J.shape[0]
     p, p_d, p_dot_d = _vec("p", p, m), _vec("p_d", p_d, m), _vec("p_dot_d", p_dot_d, m)
-    return _inverse_times(J, p_dot_d + _gain("K", K, m) @ (p_d - p))
+    return right_inverse_times(J, p_dot_d + check_gain("K", K, m) @ (p_d - p))
 
 
 def cartesian_control_acceleration(J, J_dot, q_dot, p, p_d, p_dot_d, p_ddot_d, K_P, K_D,
@@ -158,7 +128,7 @@ def cartesian_control_acceleration(J, J_dot, q_dot, p, p_d, p_dot_d, p_ddot_d, K
     ...                                      [0, 0], [0, 0], 4.0, 4.0))
     [4. 0.]
     """
-    J = _jacobian(J, rcond)
+    J = check_invertible(J, rcond)
     m, n = J.shape
     J_dot = np.asarray(J_dot, dtype=float)
     if J_dot.shape != J.shape:
@@ -166,9 +136,9 @@ def cartesian_control_acceleration(J, J_dot, q_dot, p, p_d, p_dot_d, p_ddot_d, K
     q_dot = _vec("q_dot", q_dot, n)
     p, p_d = _vec("p", p, m), _vec("p_d", p_d, m)
     p_dot_d, p_ddot_d = _vec("p_dot_d", p_dot_d, m), _vec("p_ddot_d", p_ddot_d, m)
-    rhs = (p_ddot_d + _gain("K_D", K_D, m) @ (p_dot_d - J @ q_dot)
-           + _gain("K_P", K_P, m) @ (p_d - p) - J_dot @ q_dot)
-    return _inverse_times(J, rhs)
+    rhs = (p_ddot_d + check_gain("K_D", K_D, m) @ (p_dot_d - J @ q_dot)
+           + check_gain("K_P", K_P, m) @ (p_d - p) - J_dot @ q_dot)
+    return right_inverse_times(J, rhs)
 
 
 def rotated_gain(R, K_task) -> np.ndarray:
@@ -185,7 +155,7 @@ def rotated_gain(R, K_task) -> np.ndarray:
     R = np.asarray(R, dtype=float)
     if R.ndim != 2 or R.shape[0] != R.shape[1] or not np.abs(R.T @ R - np.eye(R.shape[0])).max() <= 1e-9:
         raise ValueError(f"Expected an orthonormal square frame matrix R, got {R!r}")
-    K = _gain("K_task", K_task, R.shape[0])
+    K = check_gain("K_task", K_task, R.shape[0])
     return R @ K @ R.T
 
 
@@ -212,14 +182,14 @@ def rotated_error_control_velocity(J, p, p_d, p_dot_d, R, K_task, omega=None,
     >>> print(rotated_error_control_velocity(np.eye(2), [0, 0], [1, 0], [0, 0], np.eye(2), [2.0, 5.0], omega=1.0))
     [ 2. -1.]
     """
-    J = _jacobian(J, rcond)
+    J = check_invertible(J, rcond)
     m = J.shape[0]
     p, p_d, p_dot_d = _vec("p", p, m), _vec("p_d", p_d, m), _vec("p_dot_d", p_dot_d, m)
     e = p_d - p
     v = p_dot_d + rotated_gain(R, K_task) @ e
     if omega is not None:
-        v = v - _skew_times(omega, e)
-    return _inverse_times(J, v)
+        v = v - skew_times(omega, e)
+    return right_inverse_times(J, v)
 
 
 def error_at(e0, K, t) -> np.ndarray:
@@ -232,7 +202,7 @@ def error_at(e0, K, t) -> np.ndarray:
     [0.367879 1.      ]
     """
     e0 = _vec("e0", e0)
-    Km = _gain("K", K, e0.shape[0])
+    Km = check_gain("K", K, e0.shape[0])
     if not np.allclose(Km, Km.T, rtol=1e-12, atol=1e-12 * max(1.0, np.abs(Km).max())):
         raise ValueError("Expected a symmetric gain matrix K (scalar, diagonal or R K R^T), got a non-symmetric one")
     lam, V = np.linalg.eigh((Km + Km.T) / 2)

@@ -31,7 +31,15 @@ from typing import Any
 import numpy as np
 
 from .checks import check_length, check_real, check_vector
-from .ik_numeric import IKConvergenceError, IKIterate, IKResult, SingularJacobianError, gradient_method, newton_raphson
+from .ik_numeric import (
+    IKConvergenceError,
+    IKIterate,
+    IKResult,
+    IKSingularJacobianError,
+    SingularJacobianError,
+    gradient_method,
+    newton_raphson,
+)
 from .pseudoinverse import dls, pinv, weighted_pinv
 from .trig_equations import InfiniteSolutionsError, NoSolutionError, wrap_angle
 
@@ -39,6 +47,7 @@ __all__ = [
     "IKConvergenceError",
     "IKIterate",
     "IKResult",
+    "IKSingularJacobianError",
     "InfiniteSolutionsError",
     "NoSolutionError",
     "SingularJacobianError",

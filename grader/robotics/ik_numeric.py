@@ -11,7 +11,8 @@ The gradient step descends ``||e||^2 / 2`` and stalls where ``J^T e = 0, e != 0`
 (``e`` in ``N(J^T)``, erratum 18). Both return an :class:`IKResult` with the whole
 history and ``converged``/``status``; ``raise_on_failure=True`` raises
 :class:`IKConvergenceError` (carrying that result) instead. A singular Jacobian in
-Newton's method always raises :class:`SingularJacobianError`, also with the history.
+Newton's method always raises :class:`IKSingularJacobianError` (a
+:class:`~.pseudoinverse.SingularJacobianError`), also with the history.
 """
 
 from __future__ import annotations
@@ -23,9 +24,17 @@ from typing import Any
 import numpy as np
 
 from .checks import check_real, check_vector
-from .pseudoinverse import pinv
+from .pseudoinverse import SingularJacobianError, pinv
 
-__all__ = ["IKConvergenceError", "IKIterate", "IKResult", "SingularJacobianError", "gradient_method", "newton_raphson"]
+__all__ = [
+    "IKConvergenceError",
+    "IKIterate",
+    "IKResult",
+    "IKSingularJacobianError",
+    "SingularJacobianError",
+    "gradient_method",
+    "newton_raphson",
+]
 
 @dataclass(frozen=True)
 class IKIterate:
@@ -47,7 +56,7 @@ class IKResult:
     ``status`` is one of ``"converged"`` (``||e|| <= tol``), ``"max_iter"``,
     ``"small_step"`` (``||dq|| <= step_tol`` with ``||e|| > tol``), ``"stalled"``
     (gradient: ``e`` in ``N(J^T)``), ``"diverged"`` (non-finite values), and
-    ``"singular"`` in the result carried by a :class:`SingularJacobianError`.
+    ``"singular"`` in the result carried by an :class:`IKSingularJacobianError`.
     """
 
     method: str
@@ -85,11 +94,16 @@ class IKConvergenceError(ArithmeticError):
         self.result = result
 
 
-class SingularJacobianError(IKConvergenceError):
-    """Newton's step is undefined: ``J(q_k)`` is rank deficient at the iterate ``q``."""
+class IKSingularJacobianError(SingularJacobianError, IKConvergenceError):
+    """Newton's step is undefined: ``J(q_k)`` is rank deficient at the iterate ``q``.
+
+    Both a :class:`~.pseudoinverse.SingularJacobianError` (with ``q`` and ``jacobian``)
+    and an :class:`IKConvergenceError` (with the ``result`` and its history).
+    """
 
     def __init__(self, message: str, result: IKResult, q: np.ndarray, jacobian: np.ndarray):
-        super().__init__(message, result)
+        ArithmeticError.__init__(self, message)
+        self.result = result
         self.q = q
         self.jacobian = jacobian
 
@@ -141,7 +155,7 @@ def _iterate(method: str, f: Callable, jac: Callable, r_d: Any, q0: Any, step_ru
                 result = IKResult(method, tuple(history), False, stop.status,
                                   f"{stop.message} at iteration {k}, q = {q.tolist()}")
                 if stop.status == "singular":
-                    raise SingularJacobianError(f"{method}: {result.message}", result, q.copy(), jq)
+                    raise IKSingularJacobianError(f"{method}: {result.message}", result, q.copy(), jq)
                 if raise_on_failure:
                     raise IKConvergenceError(f"{method} failed: {result.message}", result) from None
                 return result
@@ -187,8 +201,9 @@ def newton_raphson(f: Callable, J: Callable, r_d: Any, q0: Any, *, tol: float = 
 
     Raises
     ------
-    SingularJacobianError
-        If ``J(q_k)`` is rank deficient (carries ``q``, ``jacobian`` and the history).
+    IKSingularJacobianError
+        If ``J(q_k)`` is rank deficient (a :class:`SingularJacobianError` carrying ``q``,
+        ``jacobian`` and the history).
 
     Examples
     --------

@@ -1,5 +1,7 @@
 """Pseudo-inverse, weighted pseudo-inverse and damped least squares (section 8.2 of
-the notes; erratum 16).
+the notes; erratum 16), and the inversion of a Jacobian that must be regular
+(:func:`check_invertible`, :func:`right_inverse_times`, :class:`SingularJacobianError`,
+shared by :mod:`.control`, :mod:`.simulation` and :mod:`.ik_numeric`).
 
 ``J^+ = J^T (J J^T)^{-1}`` for full row rank and ``(J^T J)^{-1} J^T`` for full column
 rank; numerically the SVD, with singular values at rounding level treated as zero.
@@ -16,7 +18,56 @@ import sympy
 
 from .checks import check_matrix, check_real, check_sym_matrix, is_symbolic
 
-__all__ = ["dls", "pinv", "weighted_pinv"]
+__all__ = ["SingularJacobianError", "check_invertible", "dls", "pinv", "right_inverse_times", "weighted_pinv"]
+
+
+class SingularJacobianError(ArithmeticError):
+    """A Jacobian is singular (or too ill-conditioned) where it must be inverted.
+
+    ``q`` and ``jacobian`` are the configuration and the matrix where it happened, when
+    the code that raised knows them (else ``None``).
+    """
+
+    def __init__(self, message: str, q: Any = None, jacobian: Any = None):
+        super().__init__(message)
+        self.q = q
+        self.jacobian = jacobian
+
+
+def check_invertible(J: Any, rcond: float = 1e-10) -> np.ndarray:
+    """A finite square or redundant (rows <= columns) Jacobian as a float array, or
+    :class:`SingularJacobianError` if ``sigma_min <= rcond sigma_max``.
+
+    >>> check_invertible([[1.0, 0.0], [0.0, 0.0]])
+    Traceback (most recent call last):
+    ...
+    grader.robotics.pseudoinverse.SingularJacobianError: Expected a non-singular Jacobian, got sigma_min/sigma_max = 0 <= rcond = 1e-10
+    """
+    arr = np.asarray(J, dtype=float)
+    if arr.ndim != 2 or not np.all(np.isfinite(arr)):
+        raise ValueError(f"Expected a finite 2-D Jacobian matrix, got {J!r}")
+    m, n = arr.shape
+    if m > n:
+        raise ValueError(f"Expected a square or redundant Jacobian (rows <= columns), got shape {arr.shape}")
+    sv = np.linalg.svd(arr, compute_uv=False)
+    if sv[0] == 0 or sv[-1] <= rcond * sv[0]:
+        ratio = 0.0 if sv[0] == 0 else sv[-1] / sv[0]
+        raise SingularJacobianError(
+            f"Expected a non-singular Jacobian, got sigma_min/sigma_max = {ratio:.3g} <= rcond = {rcond:g}",
+            jacobian=arr)
+    return arr
+
+
+def right_inverse_times(J: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """``J^-1 v`` for a square ``J``, ``J^# v = J^T (J J^T)^-1 v`` for a redundant one
+    (full row rank, erratum 16), by solving rather than inverting.
+
+    >>> right_inverse_times(np.array([[1.0, 1.0]]), np.array([2.0]))
+    array([1., 1.])
+    """
+    if J.shape[0] == J.shape[1]:
+        return np.linalg.solve(J, v)
+    return J.T @ np.linalg.solve(J @ J.T, v)
 
 def pinv(J: Any, *, rtol: float | None = None, simplify: bool = False) -> Any:
     """Moore-Penrose pseudo-inverse ``J^+`` (eq. 22, erratum 16).

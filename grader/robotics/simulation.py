@@ -12,8 +12,8 @@ the laws of :mod:`.control`:
 
 A singular Jacobian met during the run (``sigma_min <= rcond sigma_max``, or for a
 square ``J`` a sign change of ``det J`` between two evaluations: a step across a
-singularity) raises :class:`~grader.robotics.control.SingularJacobianError` naming
-the time and ``q``.
+singularity) raises :class:`~grader.robotics.pseudoinverse.SingularJacobianError` naming
+the time and ``q`` (also its attributes ``q`` and ``jacobian``).
 """
 
 from __future__ import annotations
@@ -24,14 +24,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .control import (
-    SingularJacobianError,
-    _gain,
-    _inverse_times,
-    _jacobian,
-    _skew_times,
-    cartesian_control_acceleration,
-)
+from .checks import check_gain
+from .control import cartesian_control_acceleration, skew_times
+from .pseudoinverse import SingularJacobianError, check_invertible, right_inverse_times
 
 __all__ = [
     "ControlRun",
@@ -114,15 +109,15 @@ class _JacobianGuard:
     def __call__(self, q: np.ndarray, t: float) -> np.ndarray:
         where = f"t = {t:.6g}, q = {np.round(q, 6).tolist()}"
         try:
-            Jq = _jacobian(self.J(q), self.rcond)
+            Jq = check_invertible(self.J(q), self.rcond)
         except SingularJacobianError as exc:
-            raise SingularJacobianError(f"Singular Jacobian at {where}: {exc}") from exc
+            raise SingularJacobianError(f"Singular Jacobian at {where}: {exc}", q.copy(), exc.jacobian) from exc
         if Jq.shape[0] == Jq.shape[1]:
             sign = float(np.sign(np.linalg.det(Jq)))
             if self.last is not None and sign != self.last[1]:
                 raise SingularJacobianError(
                     f"Singular Jacobian crossed between t = {self.last[0]:.6g} and {where}: det J changed sign "
-                    "(the reference leaves the reachable region or passes through a singularity)")
+                    "(the reference leaves the reachable region or passes through a singularity)", q.copy(), Jq)
             self.last = (t, sign)
         return Jq
 
@@ -136,7 +131,7 @@ def simulate_joint_control(q_d: Callable, q_dot_d: Callable, K, q0, t_final: flo
     """
     q0 = np.atleast_1d(np.asarray(q0, dtype=float))
     n = q0.shape[0]
-    Km = _gain("K", K, n)
+    Km = check_gain("K", K, n)
 
     def rhs(t, q):
         return _call_vec("q_dot_d", q_dot_d, t, n) + Km @ (_call_vec("q_d", q_d, t, n) - q)
@@ -166,16 +161,16 @@ def simulate_kinematic_control(f: Callable, J: Callable, p_d: Callable, p_dot_d:
     """
     q0 = np.atleast_1d(np.asarray(q0, dtype=float))
     m = _call_vec("f", f, q0).shape[0]
-    gain = K if callable(K) else (lambda t, _K=_gain("K", K, m): _K)
+    gain = K if callable(K) else (lambda t, _K=check_gain("K", K, m): _K)
     guard = _JacobianGuard(J, rcond)
 
     def rhs(t, q):
         Jq = guard(q, t)
         e = _call_vec("p_d", p_d, t, m) - _call_vec("f", f, q, m)
-        v = _call_vec("p_dot_d", p_dot_d, t, m) + _gain("K", gain(t), m) @ e
+        v = _call_vec("p_dot_d", p_dot_d, t, m) + check_gain("K", gain(t), m) @ e
         if frame_rate is not None:
-            v = v - _skew_times(frame_rate(t), e)
-        return _inverse_times(Jq, v)
+            v = v - skew_times(frame_rate(t), e)
+        return right_inverse_times(Jq, v)
 
     t, q = rk4(rhs, q0, t_final, dt)
     p = np.array([_call_vec("f", f, qi, m) for qi in q])

@@ -226,3 +226,19 @@ def test_errors(call, exc, message):
 
 def test_singular_is_an_arithmetic_error():
     assert issubclass(C.SingularJacobianError, ArithmeticError)
+
+
+def test_one_singular_jacobian_error_for_control_simulation_and_newton():
+    from grader.robotics import ik, pseudoinverse, simulation
+
+    assert C.SingularJacobianError is ik.SingularJacobianError is pseudoinverse.SingularJacobianError
+    f = lambda q: np.array([np.cos(q[0]) + np.cos(q[0] + q[1]), np.sin(q[0]) + np.sin(q[0] + q[1])])  # noqa: E731
+    J = lambda q: np.array([[-np.sin(q[0]) - np.sin(q[0] + q[1]), -np.sin(q[0] + q[1])],  # noqa: E731
+                            [np.cos(q[0]) + np.cos(q[0] + q[1]), np.cos(q[0] + q[1])]])
+    with pytest.raises(C.SingularJacobianError) as newton:  # stretched arm: Newton's step is undefined
+        ik.newton_raphson(f, J, [1.0, 1.0], [0.0, 0.0])
+    assert isinstance(newton.value, ik.IKConvergenceError) and newton.value.q.tolist() == [0.0, 0.0]
+    with pytest.raises(C.SingularJacobianError) as run:
+        simulation.simulate_kinematic_control(f, J, lambda t: [1.0, 1.0], lambda t: [0.0, 0.0], 1.0,
+                                              [0.0, 0.0], 1.0, 0.1)
+    assert run.value.q.tolist() == [0.0, 0.0] and run.value.jacobian.shape == (2, 2)
