@@ -92,7 +92,29 @@ def normalise(text: str) -> str:
     """
     if text.isascii():
         return _DOT_PRODUCT.sub("*", text) if "." in text else text
-    return _DOT_PRODUCT.sub("*", _GROUPING.sub("\x1f", text).translate(_TABLE))
+    return _DOT_PRODUCT.sub("*", _group_digits(text).translate(_TABLE))
+
+
+def _group_digits(text: str) -> str:
+    """Digit-group spaces marked, outside brackets and braces only: inside them a space
+    separates entries (``[1 234]`` is two entries, whatever space was pasted)."""
+    if not _GROUPING.search(text):
+        return text
+    out, depth, start = [], 0, 0
+    for i, ch in enumerate(text):
+        if ch in "[{":
+            if depth == 0:
+                out.append(_GROUPING.sub("\x1f", text[start:i]))
+                start = i
+            depth += 1
+        elif ch in "]}" and depth:
+            depth -= 1
+            if depth == 0:
+                out.append(text[start:i + 1])
+                start = i + 1
+    tail = text[start:]
+    out.append(tail if depth else _GROUPING.sub("\x1f", tail))
+    return "".join(out)
 
 
 def tokenize(text: str, limits: Limits = DEFAULT_LIMITS) -> list[Token]:

@@ -48,6 +48,11 @@ class TestGroupingAndTranspose:
     def test_thin_spaces_group_digits(self, text, expected):
         assert value(text) == expected
 
+    def test_not_inside_brackets(self):  # there a space separates entries, whatever space was pasted
+        assert grade_answer("vector", [1, 234], "[1\u2009234]").correct
+        assert grade_answer("vector", [1, 234], "[1\u00a0234]").correct
+        assert value("2\u202f029 + 1") == 2030
+
     def test_an_ordinary_space_does_not(self):
         with pytest.raises(AnswerError, match="without the space"):
             parse("2 029")
