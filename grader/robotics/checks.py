@@ -14,11 +14,13 @@ import numpy as np
 import sympy
 
 __all__ = [
+    "check_column",
     "check_gain",
     "check_length",
     "check_matrix",
     "check_real",
     "check_sym_matrix",
+    "check_symbols",
     "check_vector",
     "is_symbolic",
 ]
@@ -141,3 +143,36 @@ def check_gain(name: str, K: Any, m: int) -> np.ndarray:
     if arr.shape == (m, m):
         return arr
     raise ValueError(f"Expected the gain {name} as a scalar, a length-{m} vector or a {m}x{m} matrix, got shape {arr.shape}")
+
+
+def check_symbols(q_symbols: Any, what: str = "joint symbols") -> tuple[sympy.Symbol, ...]:
+    """A non-empty tuple of sympy symbols (one symbol is a tuple of one).
+
+    >>> check_symbols(sympy.Symbol("q"))
+    (q,)
+    """
+    if isinstance(q_symbols, sympy.Symbol):
+        q_symbols = (q_symbols,)
+    try:
+        qs = tuple(q_symbols)
+    except TypeError:
+        raise ValueError(f"Expected a sequence of sympy symbols as {what}, got {q_symbols!r}") from None
+    if not qs or not all(isinstance(s, sympy.Symbol) for s in qs):
+        raise ValueError(f"Expected a non-empty sequence of sympy symbols as {what}, got {q_symbols!r}")
+    return qs
+
+
+def check_column(r: Any) -> sympy.Matrix:
+    """A task vector as an ``(m, 1)`` sympy ``Matrix`` (a row is turned into a column).
+
+    >>> check_column([sympy.Symbol("x"), 1]).shape
+    (2, 1)
+    """
+    if isinstance(r, str):
+        raise ValueError(f"Expected a sympy vector, got the string {r!r}")
+    M = sympy.Matrix(r)
+    if M.shape[1] != 1:
+        M = M.reshape(M.shape[0] * M.shape[1], 1) if M.shape[0] == 1 else None
+    if M is None:
+        raise ValueError(f"Expected a task vector (m x 1), got shape {sympy.Matrix(r).shape}")
+    return M

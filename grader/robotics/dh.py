@@ -27,13 +27,14 @@ closed-form ``A_i``, compiled once per table (:func:`numeric_chain`).
 from __future__ import annotations
 
 import functools
-import numbers
 import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
 import sympy as sp
+
+from .dh_symbolic import StructuralPose, as_expr, is_numeric, tidy
 
 __all__ = [
     "DHCheck",
@@ -45,6 +46,7 @@ __all__ = [
     "end_effector_rotation",
     "forward_kinematics",
     "frames",
+    "joint_substitution",
     "joint_variables",
     "numeric_chain",
 ]
@@ -62,20 +64,6 @@ def joint_variables(n: int, prefix: str = "q") -> tuple[sp.Symbol, ...]:
     if int(n) != n or n < 1:
         raise ValueError(f"Expected a positive number of joints, got {n!r}")
     return tuple(sp.Symbol(f"{prefix}{i}", real=True) for i in range(1, int(n) + 1))
-
-
-def _expr(x, where: str) -> sp.Expr:
-    if isinstance(x, sp.Basic):
-        return x
-    if isinstance(x, bool) or isinstance(x, str):
-        raise ValueError(f"Expected a number or a sympy expression for {where}, got {x!r}")
-    if isinstance(x, numbers.Integral):
-        return sp.Integer(int(x))
-    if isinstance(x, numbers.Real):
-        if not np.isfinite(float(x)):
-            raise ValueError(f"Expected a finite number for {where}, got {x!r}")
-        return sp.Float(float(x))
-    raise ValueError(f"Expected a number or a sympy expression for {where}, got {x!r}")
 
 
 def _radians(x: sp.Expr) -> sp.Expr:
@@ -170,7 +158,7 @@ class DHTable:
         if isinstance(row, (str, bytes)) or len(row) != 4:
             raise ValueError(f"Expected row {i + 1} as (alpha, a, d, theta), got {row!r}")
         names = ("alpha", "a", "d", "theta")
-        return tuple(_expr(x, f"{names[k]} of row {i + 1}") for k, x in enumerate(row))
+        return tuple(as_expr(x, f"{names[k]} of row {i + 1}") for k, x in enumerate(row))
 
     @staticmethod
     def _find_joint(i, d, theta, kind):
@@ -228,6 +216,16 @@ class DHTable:
         return len(self.rows)
 
     @property
+    def gains(self) -> tuple:
+        """The constant factor ``k_i`` of each joint variable in its slot (``k q_i + c``).
+
+        >>> q1, q2 = joint_variables(2)
+        >>> DHTable([(0, 1, 0, q1), (0, 1, -q2, 0)]).gains
+        (1, -1)
+        """
+        return self._gains
+
+    @property
     def parameters(self) -> tuple[sp.Symbol, ...]:
         """Free symbols other than the joint variables (link lengths...), by name."""
         free = set().union(*(e.free_symbols for r in self.rows for e in r))
@@ -244,7 +242,7 @@ class DHTable:
         joint_names = {s.name for s in self.joint_symbols}
         if joint_names & set(by_name):
             raise ValueError(f"Expected parameters only, got joint variables {sorted(joint_names & set(by_name))}")
-        rep = {s: _expr(by_name[s.name], s.name) for s in self.parameters if s.name in by_name}
+        rep = {s: as_expr(by_name[s.name], s.name) for s in self.parameters if s.name in by_name}
         rows = [tuple(e.xreplace(rep) for e in r) for r in self.rows]
         return DHTable(rows, self.joint_types, self.joint_symbols)
 
@@ -273,81 +271,19 @@ def dh_transform(alpha, a, d, theta):
     """
     args = (alpha, a, d, theta)
     if any(isinstance(x, sp.Basic) for x in args):
-        alpha, a, d, theta = (_expr(x, "a DH parameter") for x in args)
+        alpha, a, d, theta = (as_expr(x, "a DH parameter") for x in args)
         ca, sa, ct, st = sp.cos(alpha), sp.sin(alpha), sp.cos(theta), sp.sin(theta)
         return sp.Matrix([[ct, -st * ca, st * sa, a * ct], [st, ct * ca, -ct * sa, a * st],
                           [0, sa, ca, d], [0, 0, 0, 1]])
-    alpha, a, d, theta = (float(_expr(x, "a DH parameter")) for x in args)
+    alpha, a, d, theta = (float(as_expr(x, "a DH parameter")) for x in args)
     ca, sa, ct, st = np.cos(alpha), np.sin(alpha), np.cos(theta), np.sin(theta)
     return np.array([[ct, -st * ca, st * sa, a * ct], [st, ct * ca, -ct * sa, a * st],
                      [0.0, sa, ca, d], [0.0, 0.0, 0.0, 1.0]])
 
 
-def _tidy(e):
-    """Expand, then pull out common factors (skipped for long sums, where it costs much
-    and gives little)."""
-    e = sp.expand(e)
-    if e.is_Add and len(e.args) > 24:
-        return e
-    return sp.factor_terms(e, sign=False)
-
-
-class _Pose:
-    """Structural pose ``R = Rb Rz(phi)``, origin ``p``; rotations about parallel z axes merge."""
-
-    __slots__ = ("Rb", "phi", "p")
-
-    def __init__(self, phi=sp.S.Zero):
-        self.Rb, self.phi, self.p = sp.eye(3), phi, sp.zeros(3, 1)
-
-    def rot_z(self, theta):
-        self.phi = self.phi + theta
-
-    def translate(self, v):  # v in the current frame
-        c, s = sp.cos(self.phi), sp.sin(self.phi)
-        w = sp.Matrix([c * v[0] - s * v[1], s * v[0] + c * v[1], v[2]])
-        self.p = self.p + (self.Rb * w).applyfunc(sp.expand)
-
-    def rot_x(self, alpha):
-        k = alpha / sp.pi
-        if alpha == 0 or (k.is_integer and k.is_even):
-            return
-        if k.is_integer and k.is_odd:  # Rz(phi) Rx(pi) = Rx(pi) Rz(-phi)
-            self.Rb = self.Rb * sp.diag(1, -1, -1)
-            self.phi = -self.phi
-            return
-        c, s = sp.cos(alpha), sp.sin(alpha)
-        self.Rb = (self.Rb * self.rz() * sp.Matrix([[1, 0, 0], [0, c, -s], [0, s, c]])).applyfunc(sp.expand)
-        self.phi = sp.S.Zero
-
-    def row(self, alpha, a, d, theta):
-        self.rot_z(theta)
-        c, s = sp.cos(self.phi), sp.sin(self.phi)
-        self.p = self.p + (self.Rb * sp.Matrix([a * c, a * s, d])).applyfunc(sp.expand)
-        self.rot_x(alpha)
-
-    def inverse_row(self, alpha, a, d, theta):  # A^-1 = Rx(-alpha) Tx(-a) Tz(-d) Rz(-theta)
-        self.rot_x(-alpha)
-        self.translate((-a, 0, -d))
-        self.rot_z(-theta)
-
-    def rz(self):
-        c, s = sp.cos(self.phi), sp.sin(self.phi)
-        return sp.Matrix([[c, -s, 0], [s, c, 0], [0, 0, 1]])
-
-    def rotation(self):
-        return (self.Rb * self.rz()).applyfunc(_tidy)
-
-    def transform(self):
-        T = sp.eye(4)
-        T[:3, :3] = self.rotation()
-        T[:3, 3] = self.p.applyfunc(_tidy)
-        return T
-
-
 @functools.lru_cache(maxsize=128)
 def _symbolic_frames(table: DHTable) -> tuple[sp.ImmutableMatrix, ...]:
-    pose, out = _Pose(), [sp.ImmutableMatrix(sp.eye(4))]
+    pose, out = StructuralPose(), [sp.ImmutableMatrix(sp.eye(4))]
     for row in table.rows:
         pose.row(*row)
         out.append(sp.ImmutableMatrix(pose.transform()))
@@ -437,7 +373,7 @@ def _numeric_chain(table: DHTable) -> NumericChain:
             f"{list(table.parameters)}; give them values with table.subs({{...}}) or params="
         )
     cols = [[], [], [], [], []]
-    for (alpha, a, d, theta), q, kind, g in zip(table.rows, table.joint_symbols, table.joint_types, table._gains):
+    for (alpha, a, d, theta), q, kind, g in zip(table.rows, table.joint_symbols, table.joint_types, table.gains):
         vals = [alpha, a, d.subs(q, 0), theta.subs(q, 0), g]
         for c, v in zip(cols, vals):
             c.append(float(v))
@@ -445,18 +381,18 @@ def _numeric_chain(table: DHTable) -> NumericChain:
     return NumericChain(*arr, revolute=np.array([k == "R" for k in table.joint_types]))
 
 
-def _is_numeric(q) -> bool:
-    if isinstance(q, np.ndarray) and q.dtype.kind in "fiu":
-        return True
-    vals = np.asarray(q, dtype=object).reshape(-1)
-    return not any(isinstance(v, sp.Basic) for v in vals)
+def joint_substitution(table: DHTable, q) -> dict:
+    """``{joint symbol: value}`` for joint values ``q`` (numbers or sympy expressions),
+    the mapping that evaluates the table's symbolic kinematics at ``q``.
 
-
-def _joint_values(table: DHTable, q):
+    >>> from grader.robotics.robots import planar_2r
+    >>> joint_substitution(planar_2r(), [0, sp.pi / 2])
+    {q1: 0, q2: pi/2}
+    """
     vals = list(np.asarray(q, dtype=object).reshape(-1))
     if len(vals) != table.n:
         raise ValueError(f"Expected {table.n} joint values, got {len(vals)}")
-    return dict(zip(table.joint_symbols, (_expr(v, "a joint value") for v in vals)))
+    return dict(zip(table.joint_symbols, (as_expr(v, "a joint value") for v in vals)))
 
 
 def frames(table: DHTable, q=None) -> list:
@@ -473,10 +409,10 @@ def frames(table: DHTable, q=None) -> list:
         raise ValueError(f"Expected a DHTable, got {type(table).__name__}")
     if q is None:
         return [sp.Matrix(T) for T in _symbolic_frames(table)]
-    if _is_numeric(q):
+    if is_numeric(q):
         return list(numeric_chain(table).frames(q))
-    rep = _joint_values(table, q)
-    return [sp.Matrix(T.xreplace(rep)).applyfunc(_tidy) for T in _symbolic_frames(table)]
+    rep = joint_substitution(table, q)
+    return [sp.Matrix(T.xreplace(rep)).applyfunc(tidy) for T in _symbolic_frames(table)]
 
 
 def forward_kinematics(table: DHTable, q=None):
@@ -493,7 +429,7 @@ def forward_kinematics(table: DHTable, q=None):
     """
     if not isinstance(table, DHTable):
         raise ValueError(f"Expected a DHTable, got {type(table).__name__}")
-    if q is not None and _is_numeric(q):
+    if q is not None and is_numeric(q):
         return numeric_chain(table)(q)
     return frames(table, q)[-1]
 

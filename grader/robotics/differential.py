@@ -17,10 +17,9 @@ from collections.abc import Sequence
 import numpy as np
 import sympy as sp
 
+from .checks import check_column, check_symbols
 from .dh import DHTable
 from .jacobians import (
-    _column,
-    _symbols,
     analytic_jacobian,
     geometric_jacobian,
     geometric_jacobian_derivative,
@@ -82,7 +81,7 @@ def joint_acceleration_symbols(q_symbols: Sequence[sp.Symbol]) -> tuple[sp.Symbo
     >>> joint_acceleration_symbols(sp.symbols("q1 q2"))
     (ddq1, ddq2)
     """
-    return tuple(sp.Symbol(f"dd{s.name}", real=True) for s in _symbols(q_symbols))
+    return tuple(sp.Symbol(f"dd{s.name}", real=True) for s in check_symbols(q_symbols))
 
 
 def task_derivatives(r, q_symbols, qdot_symbols=None, qddot_symbols=None):
@@ -96,12 +95,12 @@ def task_derivatives(r, q_symbols, qdot_symbols=None, qddot_symbols=None):
     >>> rd[0], rdd[0]
     (-dq*sin(q), -ddq*sin(q) - dq**2*cos(q))
     """
-    qs = _symbols(q_symbols)
-    qd = joint_rate_symbols(qs) if qdot_symbols is None else _symbols(qdot_symbols, "joint-rate symbols")
-    qdd = joint_acceleration_symbols(qs) if qddot_symbols is None else _symbols(qddot_symbols, "acceleration symbols")
+    qs = check_symbols(q_symbols)
+    qd = joint_rate_symbols(qs) if qdot_symbols is None else check_symbols(qdot_symbols, "joint-rate symbols")
+    qdd = joint_acceleration_symbols(qs) if qddot_symbols is None else check_symbols(qddot_symbols, "acceleration symbols")
     if not len(qs) == len(qd) == len(qdd):
         raise ValueError(f"Expected {len(qs)} rate and acceleration symbols, got {len(qd)} and {len(qdd)}")
-    J = analytic_jacobian(_column(r), qs)
+    J = analytic_jacobian(check_column(r), qs)
     Jd = jacobian_derivative(J, qs, qd)
     return task_velocity(J, sp.Matrix(qd)), task_acceleration(J, Jd, sp.Matrix(qd), sp.Matrix(qdd))
 

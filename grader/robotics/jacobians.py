@@ -27,7 +27,9 @@ import sympy as sp
 from sympy.printing.latex import LatexPrinter
 from sympy.printing.str import StrPrinter
 
-from .dh import DHTable, _expr, _is_numeric, _joint_values, _Pose, _symbolic_frames, _tidy, numeric_chain
+from .checks import check_column, check_symbols
+from .dh import DHTable, frames, joint_substitution, numeric_chain
+from .dh_symbolic import StructuralPose, as_expr, is_numeric, tidy
 
 __all__ = [
     "ShorthandPrinter",
@@ -41,29 +43,6 @@ __all__ = [
     "shorthand",
     "shorthand_latex",
 ]
-
-
-def _symbols(q_symbols, what="joint symbols") -> tuple[sp.Symbol, ...]:
-    if isinstance(q_symbols, sp.Symbol):
-        q_symbols = (q_symbols,)
-    try:
-        qs = tuple(q_symbols)
-    except TypeError:
-        raise ValueError(f"Expected a sequence of sympy symbols as {what}, got {q_symbols!r}") from None
-    if not qs or not all(isinstance(s, sp.Symbol) for s in qs):
-        raise ValueError(f"Expected a non-empty sequence of sympy symbols as {what}, got {q_symbols!r}")
-    return qs
-
-
-def _column(r) -> sp.Matrix:
-    if isinstance(r, str):
-        raise ValueError(f"Expected a sympy vector, got the string {r!r}")
-    M = sp.Matrix(r)
-    if M.shape[1] != 1:
-        M = M.reshape(M.shape[0] * M.shape[1], 1) if M.shape[0] == 1 else None
-    if M is None:
-        raise ValueError(f"Expected a task vector (m x 1), got shape {sp.Matrix(r).shape}")
-    return M
 
 
 def analytic_jacobian(r, q_symbols: Sequence[sp.Symbol], q=None, *, simplify: bool = True):
@@ -82,10 +61,10 @@ def analytic_jacobian(r, q_symbols: Sequence[sp.Symbol], q=None, *, simplify: bo
     array([[0., 0.],
            [2., 1.]])
     """
-    qs = _symbols(q_symbols)
-    J = _column(r).jacobian(qs)
+    qs = check_symbols(q_symbols)
+    J = check_column(r).jacobian(qs)
     if simplify:
-        J = J.applyfunc(_tidy)
+        J = J.applyfunc(tidy)
     if q is None:
         return J
     values = np.asarray(q, dtype=float).reshape(-1)
@@ -131,7 +110,7 @@ def rotate_jacobian(J, R):
         raise ValueError(f"Expected a 3x3 R and a 3- or 6-row J, got {tuple(Rm.shape)} and {tuple(Jm.shape)}")
     if sym:
         B = Rm.T if Jm.shape[0] == 3 else sp.diag(Rm.T, Rm.T)
-        return (B * Jm).applyfunc(lambda e: sp.trigsimp(_tidy(e)))
+        return (B * Jm).applyfunc(lambda e: sp.trigsimp(tidy(e)))
     B = Rm.T if Jm.shape[0] == 3 else np.block([[Rm.T, np.zeros((3, 3))], [np.zeros((3, 3)), Rm.T]])
     return B @ Jm
 
@@ -160,7 +139,7 @@ def _symbolic_jacobian(table: DHTable, frame: int, point, point_in: str) -> sp.I
     local = sp.Matrix(point) if point is not None and point_in == "ee" else None
     cols = []
     for i in range(1, n + 1):  # column i: joint i, axis z_{i-1}
-        S = _Pose()  # (k)T_{i-1} in structural form
+        S = StructuralPose()  # (k)T_{i-1} in structural form
         if i - 1 >= frame:
             for row in rows[frame:i - 1]:
                 S.row(*row)
@@ -168,31 +147,31 @@ def _symbolic_jacobian(table: DHTable, frame: int, point, point_in: str) -> sp.I
             for row in reversed(rows[i - 1:frame]):
                 S.inverse_row(*row)
         z = S.Rb[:, 2]
-        g = table._gains[i - 1]
+        g = table.gains[i - 1]
         if table.joint_types[i - 1] == "P":
             cols.append((g * z).col_join(sp.zeros(3, 1)))
             continue
         if point is not None and point_in == "base":
             cols.append(None)  # filled in below from base-frame vectors
             continue
-        W = _Pose(S.phi)  # Rz(phi) (i-1)p_E with the angle sums kept
+        W = StructuralPose(S.phi)  # Rz(phi) (i-1)p_E with the angle sums kept
         for row in rows[i - 1:]:
             W.row(*row)
         w = W.p if local is None else W.p + (W.Rb * W.rz() * local).applyfunc(sp.expand)
         lin = S.Rb * sp.Matrix([-w[1], w[0], 0])
         cols.append((g * lin).col_join(g * z))
     if point is not None and point_in == "base":
-        F = _symbolic_frames(table)
+        F = frames(table)
         p = sp.Matrix(point)
         for i, c in enumerate(cols):
             if c is None:
                 z, o = F[i][:3, 2], F[i][:3, 3]
-                cols[i] = (table._gains[i] * sp.Matrix(z).cross(p - o)).col_join(table._gains[i] * sp.Matrix(z))
+                cols[i] = (table.gains[i] * sp.Matrix(z).cross(p - o)).col_join(table.gains[i] * sp.Matrix(z))
         J = sp.Matrix.hstack(*cols)
         if frame:
             J = rotate_jacobian(J, F[frame][:3, :3])
-        return sp.ImmutableMatrix(J.applyfunc(_tidy))
-    return sp.ImmutableMatrix(sp.Matrix.hstack(*cols).applyfunc(_tidy))
+        return sp.ImmutableMatrix(J.applyfunc(tidy))
+    return sp.ImmutableMatrix(sp.Matrix.hstack(*cols).applyfunc(tidy))
 
 
 def geometric_jacobian(table: DHTable, q=None, *, frame: int | None = None, point=None, point_in: str = "ee"):
@@ -229,14 +208,14 @@ def geometric_jacobian(table: DHTable, q=None, *, frame: int | None = None, poin
         raise ValueError(f"Expected a DHTable, got {type(table).__name__}")
     k = _check_frame(table, frame)
     pt = _check_point(point, point_in)
-    if q is not None and _is_numeric(q) and (pt is None or _is_numeric(pt)):
+    if q is not None and is_numeric(q) and (pt is None or is_numeric(pt)):
         return _numeric_jacobian(table, q, k, pt, point_in)
     if pt is not None:
-        pt = tuple(_expr(x, "a point coordinate") for x in pt)
+        pt = tuple(as_expr(x, "a point coordinate") for x in pt)
     J = sp.Matrix(_symbolic_jacobian(table, k, pt, point_in))
     if q is None:
         return J
-    return J.xreplace(_joint_values(table, q)).applyfunc(_tidy)
+    return J.xreplace(joint_substitution(table, q)).applyfunc(tidy)
 
 
 def _numeric_jacobian(table, q, k, point, point_in):
@@ -269,7 +248,7 @@ def joint_rate_symbols(q_symbols: Sequence[sp.Symbol]) -> tuple[sp.Symbol, ...]:
     >>> joint_rate_symbols(sp.symbols("q1 q2"))
     (dq1, dq2)
     """
-    return tuple(sp.Symbol(f"d{s.name}", real=True) for s in _symbols(q_symbols))
+    return tuple(sp.Symbol(f"d{s.name}", real=True) for s in check_symbols(q_symbols))
 
 
 def jacobian_derivative(J, q_symbols: Sequence[sp.Symbol], qdot_symbols: Sequence[sp.Symbol] | None = None):
@@ -281,8 +260,8 @@ def jacobian_derivative(J, q_symbols: Sequence[sp.Symbol], qdot_symbols: Sequenc
     >>> jacobian_derivative(sp.Matrix([[sp.cos(q1 + q2), q2]]), [q1, q2])
     Matrix([[-(dq1 + dq2)*sin(q1 + q2), dq2]])
     """
-    qs = _symbols(q_symbols)
-    qd = joint_rate_symbols(qs) if qdot_symbols is None else _symbols(qdot_symbols, "joint-rate symbols")
+    qs = check_symbols(q_symbols)
+    qd = joint_rate_symbols(qs) if qdot_symbols is None else check_symbols(qdot_symbols, "joint-rate symbols")
     if len(qd) != len(qs):
         raise ValueError(f"Expected {len(qs)} joint-rate symbols, got {len(qd)}")
     M = sp.Matrix(J)
@@ -395,7 +374,7 @@ class _ShorthandLatexPrinter(_ShorthandMixin, LatexPrinter):
 def _index_setting(joint_symbols):
     if joint_symbols is None:
         return None
-    return {s: str(i + 1) for i, s in enumerate(_symbols(joint_symbols))}
+    return {s: str(i + 1) for i, s in enumerate(check_symbols(joint_symbols))}
 
 
 def shorthand(expr, joint_symbols: Sequence[sp.Symbol] | None = None) -> str:
