@@ -32,14 +32,13 @@ from dataclasses import dataclass
 import numpy as np
 import sympy as sp
 
-from .rotations import (
-    _AXIS,
-    _check_angles3,
-    _check_vector3,
-    _exact,
-    _moving,
-    _to_sym,
+from .elementary_rotations import (
+    AXIS_INDEX,
+    as_sympy,
     check_euler_sequence,
+    check_vector3,
+    exact_components,
+    moving_axes,
     rot,
 )
 
@@ -88,11 +87,11 @@ def euler_rate_matrix(seq: str, angles, frame: str = "base"):
     """
     seq = check_euler_sequence(seq)
     frame = _check_frame(frame)
-    phi = _check_angles3(angles)
+    phi = check_vector3(angles, "angles")
     sym = isinstance(phi, list)
-    axes, mphi = _moving(seq, phi)
+    axes, mphi = moving_axes(seq, phi)
     E = sp.eye(3) if sym else np.eye(3)
-    e1, e2, e3 = (E[:, _AXIS[a]] for a in axes)
+    e1, e2, e3 = (E[:, AXIS_INDEX[a]] for a in axes)
     R1, R2, R3 = (rot(a, p) for a, p in zip(axes, mphi))
     if frame == "base":
         cols = [e1, R1 @ e2, R1 @ R2 @ e3]
@@ -118,11 +117,11 @@ def euler_rate_determinant(seq: str, angles):
     -1.0
     """
     seq = check_euler_sequence(seq)
-    mid = _check_angles3(angles)[1]
+    mid = check_vector3(angles, "angles")[1]
     cos, sin = (sp.cos, sp.sin) if isinstance(mid, sp.Basic) else (math.cos, math.sin)
     if seq == "RPY":
         return cos(mid)
-    i, j, k = (_AXIS[a] for a in seq)
+    i, j, k = (AXIS_INDEX[a] for a in seq)
     if i == k:
         return -sin(mid)
     return cos(mid) if j == (i + 1) % 3 else -cos(mid)
@@ -199,9 +198,9 @@ def omega_from_euler_rates(seq: str, angles, rates, frame: str = "base"):
     [1. 2. 3.]
     """
     T = euler_rate_matrix(seq, angles, frame)
-    d = _check_vector3(rates, "Euler-angle rates")
+    d = check_vector3(rates, "Euler-angle rates")
     if isinstance(T, sp.MatrixBase) or isinstance(d, list):
-        return sp.Matrix(T) * sp.Matrix(_exact(list(rates)))
+        return sp.Matrix(T) * sp.Matrix(exact_components(list(rates)))
     return T @ d
 
 
@@ -224,13 +223,13 @@ def euler_rates_from_omega(seq: str, angles, omega, frame: str = "base", tol: fl
     """
     det = euler_rate_determinant(seq, angles)
     T = euler_rate_matrix(seq, angles, frame)
-    w = _check_vector3(omega, "an angular velocity omega")
+    w = check_vector3(omega, "an angular velocity omega")
     info = euler_rate_singularities(seq)
-    mid = _check_angles3(angles)[1]
+    mid = check_vector3(angles, "angles")[1]
     if isinstance(T, sp.MatrixBase) or isinstance(w, list):
-        det = sp.simplify(_to_sym(det))
+        det = sp.simplify(as_sympy(det))
         if not (det.is_zero or (det.is_number and abs(complex(det)) < tol)):
-            T, w = sp.Matrix(T), sp.Matrix(_exact(list(omega)))
+            T, w = sp.Matrix(T), sp.Matrix(exact_components(list(omega)))
             return (T.adjugate() * w / det).applyfunc(sp.simplify)
         shown = f"{info.angle_name} = {mid}"
         det_shown = "0"

@@ -16,8 +16,9 @@ Conventions (``docs/design.md``), angles in radians:
 
 Inverse conversions (:func:`rot_to_euler`, :func:`rot_to_axis_angle`) return *all*
 solutions with a flag for the singular cases, see :class:`EulerSolutions` and
-:class:`AxisAngleSolutions`. The angular-velocity maps ``omega = T(phi) phi_dot`` live in
-:mod:`.angular_rates` and are re-exported here.
+:class:`AxisAngleSolutions`. Elementary rotations and sequence names come from
+:mod:`.elementary_rotations`; the angular-velocity maps ``omega = T(phi) phi_dot`` live
+in :mod:`.angular_rates`. Both are re-exported here.
 """
 
 from __future__ import annotations
@@ -27,6 +28,30 @@ from dataclasses import dataclass
 
 import numpy as np
 import sympy as sp
+
+from .angular_rates import (
+    EulerRateSingularity,
+    RepresentationSingularityError,
+    euler_rate_determinant,
+    euler_rate_matrix,
+    euler_rate_singularities,
+    euler_rates_from_omega,
+    omega_from_euler_rates,
+)
+from .elementary_rotations import (
+    AXIS_INDEX,
+    EULER_SEQUENCES,
+    as_sympy,
+    check_angle,
+    check_euler_sequence,
+    check_vector3,
+    exact_components,
+    moving_axes,
+    rot,
+    rot_x,
+    rot_y,
+    rot_z,
+)
 
 __all__ = [
     "EULER_SEQUENCES",
@@ -49,8 +74,8 @@ __all__ = [
     "skew",
     "unskew",
 ]
-# Re-exported (lazily, see __getattr__ at the end) from .angular_rates, which imports this module.
-_RATE_NAMES = frozenset({
+# Re-exported from .angular_rates (which imports only .elementary_rotations, not this module).
+__all__ += [
     "EulerRateSingularity",
     "RepresentationSingularityError",
     "euler_rate_determinant",
@@ -58,156 +83,7 @@ _RATE_NAMES = frozenset({
     "euler_rate_singularities",
     "euler_rates_from_omega",
     "omega_from_euler_rates",
-})
-__all__ += sorted(_RATE_NAMES)
-
-PROPER_SEQUENCES = ("ZYZ", "ZXZ", "XYX", "XZX", "YXY", "YZY")
-TAIT_BRYAN_SEQUENCES = ("XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX")
-EULER_SEQUENCES = PROPER_SEQUENCES + TAIT_BRYAN_SEQUENCES + ("RPY",)
-_AXIS = {"X": 0, "Y": 1, "Z": 2}
-
-
-# --------------------------------------------------------------------------- inputs
-def _is_sym(x) -> bool:
-    return isinstance(x, (sp.Basic, sp.MatrixBase))
-
-
-def _to_sym(x):
-    if isinstance(x, sp.Basic):
-        return x
-    if isinstance(x, (int, np.integer)):
-        return sp.Integer(int(x))
-    return sp.Float(float(x))
-
-
-def _check_angle(a, name: str = "angle"):
-    """A finite real number (-> float) or a sympy expression (returned as is)."""
-    if isinstance(a, sp.Basic):
-        return a
-    if isinstance(a, (bool, np.bool_, str, bytes)) or np.ndim(a) != 0:
-        raise ValueError(f"Expected a real {name} in radians (number or sympy expression), got {a!r}")
-    try:
-        x = float(a)
-    except (TypeError, ValueError):
-        raise ValueError(
-            f"Expected a real {name} in radians (number or sympy expression), got {a!r}"
-        ) from None
-    if not math.isfinite(x):
-        raise ValueError(f"Expected a finite {name} in radians, got {a!r}")
-    return x
-
-
-def _check_vector3(v, name: str):
-    """Three components: a float array (3,), or a list of sympy objects if any is symbolic."""
-    items = list(v) if isinstance(v, sp.MatrixBase) else v
-    if isinstance(items, (str, bytes)) or np.ndim(items) != 1 or len(items) != 3:
-        raise ValueError(f"Expected {name} with 3 components, got {v!r}")
-    comps = [_check_angle(c, f"component of {name}") for c in items]
-    if any(_is_sym(c) for c in comps):
-        return _exact(items)
-    return np.array(comps, dtype=float)
-
-
-def _exact(items) -> list:
-    """Validated components as sympy objects, integers kept exact."""
-    return [_to_sym(c) for c in items]
-
-
-def _check_angles3(angles, name: str = "angles"):
-    return _check_vector3(angles, name)
-
-
-def check_euler_sequence(seq) -> str:
-    """Validate an Euler sequence name and return it.
-
-    Accepted: the 12 moving-axis sequences of :data:`EULER_SEQUENCES` and ``"RPY"``.
-
-    >>> check_euler_sequence("ZYZ")
-    'ZYZ'
-    >>> check_euler_sequence("ZZY")  # doctest: +ELLIPSIS
-    Traceback (most recent call last):
-    ...
-    ValueError: Expected an Euler sequence among ZYZ, ..., ZYX or 'RPY', got 'ZZY' (two consecutive...
-    """
-    if isinstance(seq, str) and seq in EULER_SEQUENCES:
-        return seq
-    why = ""
-    if not isinstance(seq, str):
-        why = f" (type {type(seq).__name__}, not a string)"
-    elif seq.upper() in EULER_SEQUENCES:
-        why = " (names are upper case; lower case is refused because some libraries use it for fixed axes)"
-    elif len(seq) != 3 or any(c not in _AXIS for c in seq):
-        why = " (three letters among X, Y, Z)"
-    else:
-        why = " (two consecutive axes are equal)"
-    raise ValueError(
-        f"Expected an Euler sequence among {', '.join(EULER_SEQUENCES[:-1])} or 'RPY', "
-        f"got {seq!r}{why}"
-    )
-
-
-# ----------------------------------------------------------------- elementary rotations
-def rot(axis: str, a):
-    """Elementary rotation by ``a`` [rad] about the coordinate axis ``'x'``, ``'y'`` or ``'z'``.
-
-    ``Rx = [[1,0,0],[0,c,-s],[0,s,c]]``, ``Ry = [[c,0,s],[0,1,0],[-s,0,c]]``,
-    ``Rz = [[c,-s,0],[s,c,0],[0,0,1]]``. A number gives a (3, 3) array, a sympy
-    expression a sympy ``Matrix``. Upper-case axis names are accepted too.
-
-    >>> rot("z", math.pi / 2).round(6) + 0.0
-    array([[ 0., -1.,  0.],
-           [ 1.,  0.,  0.],
-           [ 0.,  0.,  1.]])
-    >>> rot("x", sp.Symbol("q"))
-    Matrix([
-    [1,      0,       0],
-    [0, cos(q), -sin(q)],
-    [0, sin(q),  cos(q)]])
-    """
-    if not isinstance(axis, str) or axis.upper() not in _AXIS:
-        raise ValueError(f"Expected a rotation axis 'x', 'y' or 'z', got {axis!r}")
-    i = _AXIS[axis.upper()]
-    a = _check_angle(a)
-    if _is_sym(a):
-        c, s, M = sp.cos(a), sp.sin(a), sp.eye(3)
-    else:
-        c, s, M = math.cos(a), math.sin(a), np.eye(3)
-    p, q = (i + 1) % 3, (i + 2) % 3  # (i, p, q) is a cyclic permutation of (0, 1, 2)
-    M[p, p], M[p, q], M[q, p], M[q, q] = c, -s, s, c
-    return M
-
-
-def rot_x(a):
-    """Rotation by ``a`` [rad] about x: ``[[1,0,0],[0,c,-s],[0,s,c]]`` (see :func:`rot`).
-
-    >>> rot_x(math.pi).round(6) + 0.0
-    array([[ 1.,  0.,  0.],
-           [ 0., -1., -0.],
-           [ 0.,  0., -1.]])
-    """
-    return rot("x", a)
-
-
-def rot_y(a):
-    """Rotation by ``a`` [rad] about y: ``[[c,0,s],[0,1,0],[-s,0,c]]`` (see :func:`rot`).
-
-    >>> rot_y(sp.pi / 2)
-    Matrix([
-    [ 0, 0, 1],
-    [ 0, 1, 0],
-    [-1, 0, 0]])
-    """
-    return rot("y", a)
-
-
-def rot_z(a):
-    """Rotation by ``a`` [rad] about z: ``[[c,-s,0],[s,c,0],[0,0,1]]`` (see :func:`rot`).
-
-    >>> print(rot_z(0.5) @ [1.0, 0.0, 0.0])
-    [0.87758256 0.47942554 0.        ]
-    """
-    return rot("z", a)
-
+]
 
 def skew(w):
     """Skew-symmetric matrix ``S(w)`` with ``S(w) v = w x v`` (eq. 36).
@@ -220,7 +96,7 @@ def skew(w):
      [ 3.  0. -1.]
      [-2.  1.  0.]]
     """
-    w = _check_vector3(w, "a vector w")
+    w = check_vector3(w, "a vector w")
     M = sp.zeros(3, 3) if isinstance(w, list) else np.zeros((3, 3))
     M[0, 1], M[0, 2], M[1, 2] = -w[2], w[1], -w[0]
     M[1, 0], M[2, 0], M[2, 1] = w[2], -w[1], w[0]
@@ -338,13 +214,6 @@ def _wrap(a: float) -> float:
 
 
 # ------------------------------------------------------------------------ Euler / RPY
-def _moving(seq: str, angles):
-    """(axes, angles) of the moving-axis product equal to ``seq`` with ``angles``."""
-    if seq == "RPY":
-        return "ZYX", [angles[2], angles[1], angles[0]]
-    return seq, list(angles)
-
-
 def euler_to_rot(seq: str, angles):
     """Rotation matrix of Euler angles ``(phi1, phi2, phi3)`` of a moving-axis sequence.
 
@@ -359,7 +228,7 @@ def euler_to_rot(seq: str, angles):
     True
     """
     seq = check_euler_sequence(seq)
-    axes, phi = _moving(seq, _check_angles3(angles))
+    axes, phi = moving_axes(seq, check_vector3(angles, "angles"))
     R1, R2, R3 = (rot(a, p) for a, p in zip(axes, phi))
     return R1 * R2 * R3 if isinstance(R1, sp.MatrixBase) else R1 @ R2 @ R3
 
@@ -430,8 +299,8 @@ def rot_to_euler(seq: str, R, tol: float = 1e-9, rot_tol: float = 1e-6) -> Euler
     """
     seq = check_euler_sequence(seq)
     A = _as_rotation(R, rot_tol)
-    axes, _ = _moving(seq, [0, 0, 0])
-    i, j, k = (_AXIS[c] for c in axes)
+    axes, _ = moving_axes(seq, [0, 0, 0])
+    i, j, k = (AXIS_INDEX[c] for c in axes)
     if i == k:  # proper: R[i, i] = cos(phi2)
         m = 3 - i - j
         c2, s2 = A[i, i], math.hypot(A[i, j], A[i, m])
@@ -499,15 +368,15 @@ def axis_angle_to_rot(axis, angle):
     [1, 0,  0],
     [0, 0, -1]])
     """
-    r = _check_vector3(axis, "a rotation axis")
-    t = _check_angle(angle)
-    if isinstance(r, list) or _is_sym(t):
-        r = sp.Matrix(_exact(list(axis)))
+    r = check_vector3(axis, "a rotation axis")
+    t = check_angle(angle)
+    if isinstance(r, list) or isinstance(t, sp.Basic):
+        r = sp.Matrix(exact_components(list(axis)))
         n2 = sp.simplify(r.dot(r))
         if n2.is_zero:
             raise ValueError(f"Expected a non-zero rotation axis, got {list(r)}")
         r = (r / sp.sqrt(n2)).applyfunc(sp.simplify)
-        t = _to_sym(t)
+        t = as_sympy(t)
         return sp.cos(t) * sp.eye(3) + (1 - sp.cos(t)) * r * r.T + sp.sin(t) * skew(r)
     n = float(np.linalg.norm(r))
     if not n > 1e-12:
@@ -613,16 +482,3 @@ def rot_angle_between(R1, R2, rot_tol: float = 1e-6) -> float:
     """
     A = check_rotation(R1, rot_tol).T @ check_rotation(R2, rot_tol)
     return _rotation_angle(A)
-
-
-def __getattr__(name: str):
-    """Lazy re-export of :mod:`.angular_rates` (which imports this module)."""
-    if name in _RATE_NAMES:
-        from . import angular_rates
-
-        return getattr(angular_rates, name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def __dir__():
-    return sorted(set(globals()) | _RATE_NAMES)
