@@ -14,6 +14,7 @@ from grader.robotics.cartesian import AxisAngleOrientation, CartesianTrajectory,
 from grader.robotics.paths import Circle, CircularArc, Ellipse, Helix, Line
 from grader.robotics.rotations import EULER_SEQUENCES, axis_angle_to_rot, euler_to_rot, unskew
 from grader.robotics.trajectories import cubic, quintic, trapezoidal
+from helpers import cases
 
 SEED = 5150
 H = 1e-6
@@ -66,7 +67,7 @@ def sampled_peaks(traj, n=100_001):
 CASES = [(k, j) for k in range(6) for j in range(3)] * 6  # 108 (path kind, law kind) pairs
 
 
-@pytest.mark.parametrize("case", range(len(CASES)))
+@cases("case", range(len(CASES)))
 def test_velocity_and_acceleration_by_finite_differences(case):
     rng = np.random.default_rng(SEED + case)
     kind, law = CASES[case]
@@ -86,7 +87,7 @@ def test_velocity_and_acceleration_by_finite_differences(case):
     assert traj.position(t.reshape(-1, 1)).shape == (t.size, 1, path.dim)
 
 
-@pytest.mark.parametrize("case", range(18))
+@cases("case", range(18))
 def test_peaks_against_dense_sampling(case):
     rng = np.random.default_rng(SEED + 500 + case)
     kind, law = CASES[case]
@@ -138,7 +139,7 @@ def feasible_ratio(traj, V, A, componentwise, n=100_001):
     return max(rv, ra)
 
 
-@pytest.mark.parametrize("case", range(30))
+@cases("case", range(30))
 def test_minimum_time_polynomial_is_feasible_and_tight(case):
     rng = np.random.default_rng(SEED + 1000 + case)
     path = random_path(rng, case)
@@ -185,7 +186,7 @@ def trapezoidal_time_circle_bruteforce(L, kappa, V, A):
     return min(T.min(), 2 * math.sqrt(L / a_bb))
 
 
-@pytest.mark.parametrize("case", range(25))
+@cases("case", range(25))
 def test_minimum_time_trapezoidal_constant_curvature(case):
     rng = np.random.default_rng(SEED + 1200 + case)
     kind = [0, 1, 2, 3, 4][case % 5]
@@ -212,7 +213,7 @@ def test_trapezoidal_numeric_route_agrees_with_closed_form():
         assert num == pytest.approx(minimum_time(path, "trapezoidal", V, A).T, rel=1e-6)
 
 
-@pytest.mark.parametrize("case", range(4))
+@cases("case", range(4))
 def test_minimum_time_trapezoidal_general_paths(case):
     rng = np.random.default_rng(SEED + 1400 + case)
     componentwise = case % 2 == 1

@@ -6,9 +6,10 @@ import numpy as np
 import pytest
 
 from grader.robotics import encoders as enc
+from helpers import random_cases
 
 TWO_PI = 2 * math.pi
-rng = np.random.default_rng(20261213)
+SEED = 20261213
 
 
 # -- hand-checked values (notes eq. 14, 16, errata 7-10) ------------------------------------
@@ -45,8 +46,8 @@ def test_tip_resolution_small_angle():
 
 # -- minimality: the answer meets the requirement and one less does not --------------------------
 
-@pytest.mark.parametrize("i", range(300))
-def test_bits_for_resolution_is_minimal(i):
+@random_cases(300, seed=SEED)
+def test_bits_for_resolution_is_minimal(rng):
     res = 10 ** rng.uniform(-7, -1)
     eta = float(rng.choice([1, 10, 50, 100, 160]))
     n = enc.bits_for_resolution(res, eta)
@@ -54,8 +55,8 @@ def test_bits_for_resolution_is_minimal(i):
     assert n == 0 or TWO_PI / (2 ** (n - 1) * eta) > res
 
 
-@pytest.mark.parametrize("i", range(300))
-def test_pulses_for_resolution_is_minimal(i):
+@random_cases(300, seed=SEED + 1)
+def test_pulses_for_resolution_is_minimal(rng):
     res = 10 ** rng.uniform(-6, -1)
     eta = float(rng.choice([1, 20, 100]))
     c = int(rng.choice([1, 2, 4]))
@@ -72,6 +73,7 @@ def test_exact_requirement_is_met_without_an_extra_bit():
 
 
 def test_sizing_is_monotone():
+    rng = np.random.default_rng(SEED + 2)
     res = np.sort(10 ** rng.uniform(-7, -1, 200))[::-1]  # coarser to finer
     bits = [enc.bits_for_resolution(r) for r in res]
     pulses = [enc.pulses_for_resolution(r) for r in res]
@@ -105,8 +107,8 @@ def _gray_to_binary_bitwise(word: str) -> int:
     return int("".join(map(str, bits)), 2)
 
 
-@pytest.mark.parametrize("i", range(200))
-def test_gray_word_to_angle_against_bitwise_decoding(i):
+@random_cases(200, seed=SEED + 3)
+def test_gray_word_to_angle_against_bitwise_decoding(rng):
     ns, nt = int(rng.integers(4, 14)), int(rng.integers(0, 7))
     word = "".join(rng.choice(["0", "1"], ns + nt))
     value = _gray_to_binary_bitwise(word)

@@ -10,6 +10,7 @@ import pytest
 
 from grader.robotics.paths import Circle, CircularArc, Ellipse, Helix, Line, Path
 from grader.robotics.rotations import axis_angle_to_rot, skew
+from helpers import cases
 
 RNG_SEED = 20240610
 H = 1e-5
@@ -61,9 +62,10 @@ def interior(path, rng, k=6):
     return rng.uniform(margin, path.L - margin, k)
 
 
-@pytest.mark.parametrize("path", PATHS, ids=lambda p: type(p).__name__)
-def test_arc_length_and_derivatives_by_finite_differences(path):
-    rng = np.random.default_rng(hash(type(path).__name__) % 1000 + int(path.L * 1e6) % 1000)
+@cases("i", range(len(PATHS)))
+def test_arc_length_and_derivatives_by_finite_differences(i):
+    path = PATHS[i]
+    rng = np.random.default_rng(RNG_SEED + i)  # (was seeded by hash(), which changes from run to run)
     s = interior(path, rng)
     t, c = path.tangent(s), path.curvature_vector(s)
     np.testing.assert_allclose(np.linalg.norm(t, axis=-1), 1.0, rtol=0, atol=1e-12)
@@ -79,8 +81,9 @@ def test_arc_length_and_derivatives_by_finite_differences(path):
     assert chords == pytest.approx(path.L, rel=1e-6) and chords <= path.L * (1 + 1e-12)
 
 
-@pytest.mark.parametrize("path", PATHS[:70], ids=lambda p: type(p).__name__)
-def test_frame_is_orthonormal_and_frame_rate_matches_finite_differences(path):
+@cases("i", range(70))
+def test_frame_is_orthonormal_and_frame_rate_matches_finite_differences(i):
+    path = PATHS[i]
     s = interior(path, np.random.default_rng(int(path.L * 1e3)), 4)
     if path.dim == 3 and isinstance(path, Line):
         with pytest.raises(ValueError, match="normal="):

@@ -17,6 +17,7 @@ from grader.robotics.simulation import (
     simulate_kinematic_control,
     simulate_second_order_control,
 )
+from helpers import cases
 
 SEED = 99017
 
@@ -82,7 +83,7 @@ def test_rk4_errors():
         rk4(lambda t, x: x, 1.0, 0.0, 0.1)
 
 
-@pytest.mark.parametrize("case", range(36))
+@cases("case", range(36))
 def test_cartesian_control_error_decays_exponentially_on_2r(case):
     rng = np.random.default_rng(SEED + case)
     robot = TwoR(*rng.uniform(0.4, 1.5, 2))
@@ -119,7 +120,7 @@ def planar_circle_task(rng):
     return robot, circle, speed
 
 
-@pytest.mark.parametrize("case", range(6))
+@cases("case", range(6))
 def test_rotated_gain_gives_separate_tangent_and_normal_decay(case):
     # erratum 47: q_dot = J^-1 (p_dot_d - S(w) e + R K R^T e) => R^T e decays as exp(-K_task t)
     rng = np.random.default_rng(SEED + 1000 + case)
@@ -155,7 +156,7 @@ def test_joint_space_control():
         np.testing.assert_allclose(run.p, run.q)
 
 
-@pytest.mark.parametrize("case", range(12))
+@cases("case", range(12))
 def test_second_order_law_on_2r(case):
     rng = np.random.default_rng(SEED + 3000 + case)
     robot = TwoR(*rng.uniform(0.5, 1.5, 2))

@@ -7,8 +7,9 @@ import pytest
 
 from grader.robotics import motors
 from grader.robotics import transmissions as tr
+from helpers import random_cases
 
-rng = np.random.default_rng(7)
+SEED = 7
 
 
 def test_ratios_hand_values():
@@ -20,8 +21,8 @@ def test_ratios_hand_values():
     assert tr.belt_ratio(0.02, 0.05) == pytest.approx(2.5)
 
 
-@pytest.mark.parametrize("i", range(200))
-def test_optimal_ratio_maximises_link_acceleration(i):
+@random_cases(200, seed=SEED + 0)
+def test_optimal_ratio_maximises_link_acceleration(rng):
     J_m, J_l, tau = 10 ** rng.uniform(-6, -3), 10 ** rng.uniform(-2, 1), rng.uniform(0.05, 5)
     eta_opt = tr.optimal_ratio(J_m, J_l)
     etas = eta_opt * np.linspace(0.2, 5, 4001)
@@ -33,8 +34,8 @@ def test_optimal_ratio_maximises_link_acceleration(i):
     assert tr.motor_torque_for_acceleration(J_m, J_l, eta_opt, 1.0) == pytest.approx(2 * math.sqrt(J_m * J_l))
 
 
-@pytest.mark.parametrize("i", range(200))
-def test_optimal_ratio_with_load_by_sampling(i):
+@random_cases(200, seed=SEED + 1)
+def test_optimal_ratio_with_load_by_sampling(rng):
     J_m, J_l = 10 ** rng.uniform(-6, -3), 10 ** rng.uniform(-2, 1)
     tau = rng.uniform(0.1, 5)
     eta0 = math.sqrt(J_l / J_m)
@@ -46,16 +47,16 @@ def test_optimal_ratio_with_load_by_sampling(i):
     assert tr.max_link_acceleration(tau, J_m, J_l, best, tau_L) >= acc.max() * (1 - 1e-9)
 
 
-@pytest.mark.parametrize("i", range(200))
-def test_torque_and_acceleration_are_inverse(i):
+@random_cases(200, seed=SEED + 2)
+def test_torque_and_acceleration_are_inverse(rng):
     J_m, J_l = 10 ** rng.uniform(-6, -3), 10 ** rng.uniform(-2, 1)
     eta, acc, tau_L = rng.uniform(5, 300), rng.uniform(-20, 20), rng.uniform(0, 10)
     tau = tr.motor_torque_for_acceleration(J_m, J_l, eta, acc, tau_load=tau_L)
     assert tr.max_link_acceleration(tau, J_m, J_l, eta, tau_L) == pytest.approx(acc, abs=1e-9)
 
 
-@pytest.mark.parametrize("i", range(200))
-def test_reflected_inertia_by_kinetic_energy(i):
+@random_cases(200, seed=SEED + 3)
+def test_reflected_inertia_by_kinetic_energy(rng):
     J_m = 10 ** rng.uniform(-6, -3)
     stages = [(rng.uniform(1.5, 50), 10 ** rng.uniform(-5, 0)) for _ in range(rng.integers(1, 5))]
     w_m = rng.uniform(1, 500)
@@ -67,8 +68,8 @@ def test_reflected_inertia_by_kinetic_energy(i):
     assert 0.5 * tr.reflected_inertia(J_m, stages) * w_m**2 == pytest.approx(energy)
 
 
-@pytest.mark.parametrize("i", range(200))
-def test_motor_torque_with_friction_by_power_balance(i):
+@random_cases(200, seed=SEED + 4)
+def test_motor_torque_with_friction_by_power_balance(rng):
     J_m, J_l, eta = 10 ** rng.uniform(-6, -3), 10 ** rng.uniform(-2, 1), rng.uniform(5, 200)
     a, w, tau_L, b_m, b_l = rng.uniform(-10, 10), rng.uniform(-3, 3), rng.uniform(0, 5), rng.uniform(0, 1e-3), rng.uniform(0, 1)
     tau = tr.motor_torque_for_acceleration(J_m, J_l, eta, a, link_speed=w, tau_load=tau_L, b_m=b_m, b_l=b_l)
@@ -78,8 +79,8 @@ def test_motor_torque_with_friction_by_power_balance(i):
     assert tau * w_m == pytest.approx(power, rel=1e-9, abs=1e-12)
 
 
-@pytest.mark.parametrize("i", range(200))
-def test_torque_through_stages_by_power_balance(i):
+@random_cases(200, seed=SEED + 5)
+def test_torque_through_stages_by_power_balance(rng):
     J_m = 10 ** rng.uniform(-6, -3)
     stages = [(rng.uniform(1.5, 30), 10 ** rng.uniform(-5, 0)) for _ in range(rng.integers(1, 4))]
     a, w, tau_L, b_m, b_l = rng.uniform(-10, 10), rng.uniform(-3, 3), rng.uniform(0, 5), rng.uniform(0, 1e-3), rng.uniform(0, 1)
@@ -101,8 +102,8 @@ def test_torque_through_stages_by_power_balance(i):
                                                                      b_m=b_m, b_l=b_l))
 
 
-@pytest.mark.parametrize("i", range(200))
-def test_dc_motor_steady_state_satisfies_both_equations(i):
+@random_cases(200, seed=SEED + 6)
+def test_dc_motor_steady_state_satisfies_both_equations(rng):
     V, R, k_t, k_v = rng.uniform(5, 48), rng.uniform(0.2, 5), rng.uniform(0.01, 0.5), rng.uniform(0.01, 0.5)
     tau_L, b = rng.uniform(0, 0.5), rng.uniform(0, 1e-3)
     s = motors.steady_state(V, R, k_t, k_v, tau_load=tau_L, b=b)
