@@ -35,6 +35,7 @@ module                      topic (section of the notes)
 :mod:`.simulation`          closed-loop RK4 simulation of the control laws (11)
 :mod:`.time_scaling`        uniform time scaling (12)
 :mod:`.checks`              input checks shared by the modules above
+:mod:`.solutions`           Solutions: the result shape of "all solutions" (a tuple)
 ==========================  ===========================================================
 
 Conventions (``docs/design.md``): SI units, angles in radians; a reduction ratio

@@ -3,8 +3,8 @@ notes), and the public face of the numerical methods (:mod:`.ik_numeric`:
 Newton-Raphson and gradient iterations) and of :mod:`.pseudoinverse` (pseudo-inverse
 and damped least squares), re-exported here.
 
-Closed forms return a tuple of joint vectors (numpy, radians wrapped to ``(-pi, pi]``)
-and raise :class:`UnreachableError` outside the workspace and
+Closed forms return all solutions as a :class:`~.solutions.Solutions` (a tuple of joint
+vectors: numpy, radians wrapped to ``(-pi, pi]``) and raise :class:`UnreachableError` outside the workspace and
 :class:`InfiniteSolutionsError` on a continuum of solutions (its ``family`` callable
 gives the solutions for chosen free joints). A target within ``tol (l1 + l2)`` of a
 workspace boundary counts as on it (one elbow solution).
@@ -41,6 +41,7 @@ from .ik_numeric import (
     newton_raphson,
 )
 from .pseudoinverse import dls, pinv, weighted_pinv
+from .solutions import Solutions
 from .trig_equations import InfiniteSolutionsError, NoSolutionError, wrap_angle
 
 __all__ = [
@@ -51,6 +52,7 @@ __all__ = [
     "InfiniteSolutionsError",
     "NoSolutionError",
     "SingularJacobianError",
+    "Solutions",
     "UnreachableError",
     "dls",
     "gradient_method",
@@ -83,7 +85,7 @@ def _planar_2r(x: float, y: float, l1: float, l2: float, tol: float) -> list[tup
         raise InfiniteSolutionsError(
             "Target at the base with l1 = l2: q2 = pi (arm folded) and q1 is arbitrary, "
             "infinitely many solutions", free="q1",
-            family=lambda q1: (np.array([wrap_angle(q1), math.pi]),))
+            family=lambda q1: Solutions((np.array([wrap_angle(q1), math.pi]),)))
     theta = math.atan2(y, x)
     if abs(r - r_max) <= eps:                       # outer boundary: stretched arm
         return [(wrap_angle(theta), 0.0)]
@@ -99,7 +101,7 @@ def _planar_2r(x: float, y: float, l1: float, l2: float, tol: float) -> list[tup
 
 
 def ik_planar_2r(x: float, y: float, l1: float, l2: float, *, tol: float = 1e-12
-                 ) -> tuple[np.ndarray, ...]:
+                 ) -> Solutions:
     """Inverse kinematics of the planar 2R arm, ``x = l1 c1 + l2 c12, y = l1 s1 + l2 s12``.
 
     ``c2 = (x^2 + y^2 - l1^2 - l2^2) / (2 l1 l2)``, ``s2 = +-sqrt(1 - c2^2)``,
@@ -114,7 +116,7 @@ def ik_planar_2r(x: float, y: float, l1: float, l2: float, *, tol: float = 1e-12
 
     Returns
     -------
-    tuple of ndarray, shape (2,)
+    Solutions of ndarray, shape (2,)
         ``(q1, q2)`` [rad]: two solutions, ``sin q2 > 0`` first (elbow on the clockwise
         side of the base-target line, "elbow down" in Siciliano et al. 2.12.1), then
         ``sin q2 < 0``; one on the boundary ``r = l1 + l2`` or ``r = |l1 - l2|``.
@@ -135,11 +137,11 @@ def ik_planar_2r(x: float, y: float, l1: float, l2: float, *, tol: float = 1e-12
     """
     x, y = check_real("x", x), check_real("y", y)
     l1, l2 = check_length("l1", l1), check_length("l2", l2)
-    return tuple(np.array(s) for s in _planar_2r(x, y, l1, l2, tol))
+    return Solutions(np.array(s) for s in _planar_2r(x, y, l1, l2, tol))
 
 
 def ik_planar_3r(x: float, y: float, phi: float, l1: float, l2: float, l3: float, *,
-                 tol: float = 1e-12) -> tuple[np.ndarray, ...]:
+                 tol: float = 1e-12) -> Solutions:
     """Inverse kinematics of the planar 3R arm with end-effector orientation
     ``phi = q1 + q2 + q3``: ``x = l1 c1 + l2 c12 + l3 c123`` (same for ``y`` with sines).
 
@@ -148,7 +150,7 @@ def ik_planar_3r(x: float, y: float, phi: float, l1: float, l2: float, l3: float
 
     Returns
     -------
-    tuple of ndarray, shape (3,)
+    Solutions of ndarray, shape (3,)
         ``(q1, q2, q3)`` [rad]; two solutions (``sin q2 > 0`` first), one on the boundary.
 
     Raises
@@ -172,16 +174,16 @@ def ik_planar_3r(x: float, y: float, phi: float, l1: float, l2: float, l3: float
     except InfiniteSolutionsError as err:
         raise InfiniteSolutionsError(
             f"{err} (wrist point at the base); q3 = phi - q1 - pi", free="q1",
-            family=lambda q1: (np.array([wrap_angle(q1), math.pi, wrap_angle(phi - q1 - math.pi)]),)
+            family=lambda q1: Solutions((np.array([wrap_angle(q1), math.pi, wrap_angle(phi - q1 - math.pi)]),))
         ) from None
     except UnreachableError as err:
         raise UnreachableError(f"Wrist point (x - l3 cos phi, y - l3 sin phi) = ({wx!r}, {wy!r}) "
                                f"is unreachable: {err}") from None
-    return tuple(np.array([q1, q2, wrap_angle(phi - q1 - q2)]) for q1, q2 in pairs)
+    return Solutions(np.array([q1, q2, wrap_angle(phi - q1 - q2)]) for q1, q2 in pairs)
 
 
 def ik_anthropomorphic(p: Any, d1: float = 0.0, a2: float | None = None,
-                       a3: float | None = None, *, tol: float = 1e-12) -> tuple[np.ndarray, ...]:
+                       a3: float | None = None, *, tol: float = 1e-12) -> Solutions:
     """Inverse kinematics of the anthropomorphic 3R arm (Siciliano et al., sec. 2.9.4,
     2.12.4): DH rows ``(alpha, a, d, theta) = (pi/2, 0, d1, q1), (0, a2, 0, q2), (0, a3, 0, q3)``,
     so that ``p = (c1 (a2 c2 + a3 c23), s1 (a2 c2 + a3 c23), d1 + a2 s2 + a3 s23)``.
@@ -200,7 +202,7 @@ def ik_anthropomorphic(p: Any, d1: float = 0.0, a2: float | None = None,
 
     Returns
     -------
-    tuple of ndarray, shape (3,)
+    Solutions of ndarray, shape (3,)
         Four solutions in the order (front, elbow up), (front, elbow down),
         (back, elbow up), (back, elbow down) — Siciliano's shoulder right/left x elbow
         up/down; "elbow up" means the elbow lies above the shoulder-wrist line
@@ -237,12 +239,12 @@ def ik_anthropomorphic(p: Any, d1: float = 0.0, a2: float | None = None,
             raise InfiniteSolutionsError(
                 "The point is the shoulder (on the z0 axis at height d1) and a2 = a3: q3 = pi, "
                 "q1 and q2 are arbitrary", free="q1, q2",
-                family=lambda q1, q2: (np.array([wrap_angle(q1), wrap_angle(q2), math.pi]),)
+                family=lambda q1, q2: Solutions((np.array([wrap_angle(q1), wrap_angle(q2), math.pi]),))
             ) from None
         raise InfiniteSolutionsError(
             f"The point ({px!r}, {py!r}, {p[2]!r}) is on the z0 axis (px = py = 0): shoulder "
             "singularity, q1 is arbitrary and infinitely many solutions exist", free="q1",
-            family=lambda q1: tuple(np.array([wrap_angle(q1), q2, q3]) for q2, q3 in pairs))
+            family=lambda q1: Solutions(np.array([wrap_angle(q1), q2, q3]) for q2, q3 in pairs))
     sols = []
     q1 = math.atan2(py, px)
     for shoulder, rho in ((q1, r), (wrap_angle(q1 + math.pi), -r)):
@@ -250,4 +252,4 @@ def ik_anthropomorphic(p: Any, d1: float = 0.0, a2: float | None = None,
         if len(pairs) == 2 and rho > 0:             # planar order is sin q3 > 0 first
             pairs = pairs[::-1]
         sols.extend(np.array([shoulder, q2, q3]) for q2, q3 in pairs)
-    return tuple(sols)
+    return Solutions(sols)

@@ -24,7 +24,6 @@ in :mod:`.angular_rates`. Both are re-exported here.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 import sympy as sp
@@ -52,6 +51,7 @@ from .elementary_rotations import (
     rot_y,
     rot_z,
 )
+from .solutions import Solutions
 
 __all__ = [
     "EULER_SEQUENCES",
@@ -244,9 +244,9 @@ def rpy_to_rot(roll, pitch, yaw):
     return euler_to_rot("RPY", [roll, pitch, yaw])
 
 
-@dataclass(frozen=True, eq=False)
-class EulerSolutions:
-    """All Euler (or RPY) angles of one rotation matrix, as returned by :func:`rot_to_euler`.
+class EulerSolutions(Solutions):
+    """All Euler (or RPY) angles of one rotation matrix, as returned by :func:`rot_to_euler`:
+    a :class:`~.solutions.Solutions` (a tuple of the solutions) with the attributes below.
 
     Attributes
     ----------
@@ -269,15 +269,22 @@ class EulerSolutions:
     """
 
     seq: str
-    solutions: tuple[np.ndarray, ...]
     singular: bool
-    sign: int = 0
-    value: float | None = None
+    sign: int
+    value: float | None
 
-    @property
-    def first(self) -> np.ndarray:
-        """The first solution (the only one when singular)."""
-        return self.solutions[0]
+    def __new__(cls, seq: str, solutions, singular: bool, sign: int = 0, value: float | None = None):
+        self = super().__new__(cls, solutions)
+        for name, v in (("seq", seq), ("singular", singular), ("sign", sign), ("value", value)):
+            object.__setattr__(self, name, v)
+        return self
+
+    def __getnewargs__(self):
+        return (self.seq, tuple(self), self.singular, self.sign, self.value)
+
+    def __repr__(self) -> str:
+        return (f"EulerSolutions(seq={self.seq!r}, solutions={tuple(self)!r}, singular={self.singular!r}, "
+                f"sign={self.sign!r}, value={self.value!r})")
 
 
 def rot_to_euler(seq: str, R, tol: float = 1e-9, rot_tol: float = 1e-6) -> EulerSolutions:
@@ -388,9 +395,10 @@ def axis_angle_to_rot(axis, angle):
     return np.eye(3) + math.sin(t) * K + (1.0 - math.cos(t)) * (K @ K)
 
 
-@dataclass(frozen=True, eq=False)
-class AxisAngleSolutions:
-    """All axis-angle pairs ``(r, theta)`` of one rotation, as returned by :func:`rot_to_axis_angle`.
+class AxisAngleSolutions(Solutions):
+    """All axis-angle pairs ``(r, theta)`` of one rotation, as returned by
+    :func:`rot_to_axis_angle`: a :class:`~.solutions.Solutions` (a tuple of the pairs)
+    with the attributes below.
 
     Attributes
     ----------
@@ -405,9 +413,21 @@ class AxisAngleSolutions:
         True for theta = pi.
     """
 
-    solutions: tuple[tuple[np.ndarray, float], ...]
     axis_defined: bool
     half_turn: bool
+
+    def __new__(cls, solutions, axis_defined: bool, half_turn: bool):
+        self = super().__new__(cls, solutions)
+        object.__setattr__(self, "axis_defined", axis_defined)
+        object.__setattr__(self, "half_turn", half_turn)
+        return self
+
+    def __getnewargs__(self):
+        return (tuple(self), self.axis_defined, self.half_turn)
+
+    def __repr__(self) -> str:
+        return (f"AxisAngleSolutions(solutions={tuple(self)!r}, axis_defined={self.axis_defined!r}, "
+                f"half_turn={self.half_turn!r})")
 
     @property
     def axis(self) -> np.ndarray:

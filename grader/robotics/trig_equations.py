@@ -25,6 +25,8 @@ from typing import Any
 
 import sympy
 
+from .solutions import Solutions
+
 __all__ = [
     "InfiniteSolutionsError",
     "NoSolutionError",
@@ -47,8 +49,8 @@ class InfiniteSolutionsError(ArithmeticError):
     free : str
         Name of the variable that can be chosen freely (e.g. ``"t"`` or ``"q1"``).
     family : callable or None
-        ``family(value)`` returns the solutions (in the format of the function that
-        raised) with the free variable set to ``value``.
+        ``family(value)`` returns the solutions (a :class:`~.solutions.Solutions`, as the
+        function that raised) with the free variable set to ``value``.
     """
 
     def __init__(self, message: str, free: str, family: Callable[[float], Any] | None = None):
@@ -74,7 +76,7 @@ def _real(name: str, value: Any) -> float:
 
 
 def solve_sin_cos(a: float, b: float, c: float, *, rtol: float = 1e-12, atol: float = 1e-12
-                  ) -> tuple[float, ...]:
+                  ) -> Solutions:
     """Real solutions ``t`` [rad] of ``a sin(t) + b cos(t) = c`` (eqs. 121-122).
 
     ``t = atan2(a, b) +- atan2(sqrt(a^2 + b^2 - c^2), c)``, wrapped to ``(-pi, pi]``,
@@ -93,8 +95,8 @@ def solve_sin_cos(a: float, b: float, c: float, *, rtol: float = 1e-12, atol: fl
 
     Returns
     -------
-    tuple of float
-        One or two angles in ``(-pi, pi]``.
+    Solutions of float
+        One or two angles in ``(-pi, pi]`` (a tuple, :class:`~.solutions.Solutions`).
 
     Raises
     ------
@@ -116,7 +118,7 @@ def solve_sin_cos(a: float, b: float, c: float, *, rtol: float = 1e-12, atol: fl
         if abs(c) <= atol:
             raise InfiniteSolutionsError(
                 "a = b = c = 0: the equation reads 0 = 0 and every t is a solution",
-                free="t", family=lambda t: (float(t),))
+                free="t", family=lambda t: Solutions((float(t),)))
         raise NoSolutionError(f"a = b = 0 but c = {c!r} != 0: the equation reads 0 = c, "
                               "no t solves it")
     disc = r2 - c * c
@@ -125,9 +127,9 @@ def solve_sin_cos(a: float, b: float, c: float, *, rtol: float = 1e-12, atol: fl
                               f"sqrt(a^2 + b^2) = {math.sqrt(r2)!r} < |c|, no real solution")
     phi = math.atan2(a, b)
     if disc <= rtol * r2:
-        return (wrap_angle(phi + math.atan2(0.0, c)),)
+        return Solutions((wrap_angle(phi + math.atan2(0.0, c)),))
     delta = math.atan2(math.sqrt(disc), c)
-    return (wrap_angle(phi + delta), wrap_angle(phi - delta))
+    return Solutions((wrap_angle(phi + delta), wrap_angle(phi - delta)))
 
 
 def _sym(name: str, value: Any) -> sympy.Expr:
@@ -165,7 +167,7 @@ def solvability_condition(a: Any, b: Any, c: Any, *, simplify: bool = False) -> 
     return sympy.Ge(a**2 + b**2, c**2)
 
 
-def solve_sin_cos_symbolic(a: Any, b: Any, c: Any) -> tuple[sympy.Expr, sympy.Expr]:
+def solve_sin_cos_symbolic(a: Any, b: Any, c: Any) -> Solutions:
     """The two solution branches of ``a sin(t) + b cos(t) = c`` as sympy expressions,
     ``atan2(a, b) + atan2(sqrt(a^2 + b^2 - c^2), c)`` and the one with ``-``.
 
@@ -180,4 +182,4 @@ def solve_sin_cos_symbolic(a: Any, b: Any, c: Any) -> tuple[sympy.Expr, sympy.Ex
     a, b, c = _sym("a", a), _sym("b", b), _sym("c", c)
     phi = sympy.atan2(a, b)
     delta = sympy.atan2(sympy.sqrt(a**2 + b**2 - c**2), c)
-    return (phi + delta, phi - delta)
+    return Solutions((phi + delta, phi - delta))
