@@ -75,13 +75,8 @@ def test_predicted_mistakes_give_their_feedback():
 def test_at_least_fifteen_templates_of_the_bank_predict_mistakes():
     with_mistakes = [t.id for t in BANK.templates.values() if any(p.mistakes for p in t.parts)]
     assert len(with_mistakes) >= 15  # issue 6
-    for t in BANK.templates.values():
-        for seed in range(20):
-            q = template_variant(t, seed)
-            for p in q.parts:
-                for wrong, feedback in p.mistakes:
-                    assert feedback.strip()
-                    assert wrong is not None
+    # that every predicted mistake has a value and a feedback in each variant is checked, on the same
+    # 20 seeds of every template, by tests/exercises/test_all_templates.py (which builds them anyway)
 
 
 def test_error_carried_forward_gives_credit_for_consistent_work():

@@ -6,19 +6,18 @@
 - each expected answer, printed the way a student would type it (as feedback files
   print it), is read back and graded correct: this ties the answer formatting to the
   parser for every kind in use;
-- each predicted mistake differs from the right answer in some variant (a mistake that
-  always equals the answer could never give its feedback), and where it differs it is
-  graded wrong.
+- each predicted mistake has a value and a feedback text in every variant, differs
+  from the right answer in some variant (a mistake that always equals the answer
+  could never give its feedback), and where it differs it is graded wrong.
 """
 
 import pytest
 
 from grader.answers import grade_answer
-from grader.bank import Bank, template_variant
 from grader.answers import expected_plain
 from grader.validation import finite_answer
+from helpers import BANK, question
 
-BANK = Bank.bundled()
 SEEDS = range(20)
 
 
@@ -28,11 +27,10 @@ def typed(part, value=None) -> str:
 
 @pytest.mark.parametrize("template_id", sorted(BANK.templates))
 def test_every_template(template_id):
-    t = BANK.template(template_id)
     statements = set()
     mistake_differs = {}
     for seed in SEEDS:
-        q = template_variant(t, seed)
+        q = question(template_id, seed)
         statements.add(q.statement + "\n".join(p.prompt for p in q.parts))  # what the student reads
         assert "{{" not in q.statement and "nan" not in q.statement.lower(), seed
         assert len(q.steps) >= 2 and all(s.title and (s.formula or s.result) for s in q.steps), seed
@@ -42,7 +40,8 @@ def test_every_template(template_id):
             options = part.options or {}
             verdict = grade_answer(part.kind, part.expected, typed(part), **options)
             assert verdict.correct, (seed, part.label, part.kind, typed(part), verdict.message)
-            for i, (wrong, _) in enumerate(part.mistakes):
+            for i, (wrong, feedback) in enumerate(part.mistakes):
+                assert wrong is not None and feedback.strip(), (seed, part.label, i)
                 differs = not grade_answer(part.kind, part.expected, typed(part, wrong), **options).correct
                 mistake_differs[(part.label, i)] = mistake_differs.get((part.label, i), False) or differs
     assert len(statements) >= len(SEEDS) // 2, f"only {len(statements)} distinct variants in {len(SEEDS)} seeds"

@@ -9,19 +9,13 @@ import math
 import numpy as np
 import pytest
 
-from grader.bank import Bank, template_variant
 from grader.exercises.format import plain_number
+from helpers import BANK, Rx, Ry, Rz, cases, variant
 
-BANK = Bank.bundled()
 SEEDS = range(60)
 IDS = ["cartesian-line-minimum-time", "cartesian-circle-trapezoidal", "cartesian-helix-quintic",
        "orientation-axis-angle-planning", "orientation-euler-planning"]
 DEG = math.pi / 180
-
-
-def variant(template_id, seed):
-    q = template_variant(BANK.template(template_id), seed)
-    return q, q.params, {p.label: p.expected for p in q.parts}
 
 
 def prompt(q, label):
@@ -50,21 +44,6 @@ def fd2(f, t, h=1e-4):
 
 
 # ---- elementary rotations --------------------------------------------------------------
-def Rx(a):
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
-
-
-def Ry(a):
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
-
-
-def Rz(a):
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
-
-
 def rodrigues(r, th):
     K = np.array([[0, -r[2], r[1]], [r[2], 0, -r[0]], [-r[1], r[0], 0]])
     return np.eye(3) + math.sin(th) * K + (1 - math.cos(th)) * K @ K
@@ -80,7 +59,7 @@ def vee_rate(Rfun, t, h=1e-6):
 
 
 # ---- line, polynomial law, minimum time --------------------------------------------------
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_line_minimum_time(seed):
     q, p, a = variant("cartesian-line-minimum-time", seed)
     pA = np.array([p["pA_x"], p["pA_y"], p["pA_z"]])
@@ -147,7 +126,7 @@ def circle_case(p):
     return dict(c=c, R=R, n=n, u=u, L=L, Ts=Ts, T=T, s=s, pos=pos, accel=accel)
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_circle_trapezoidal(seed):
     q, p, a = variant("cartesian-circle-trapezoidal", seed)
     k = circle_case(p)
@@ -180,7 +159,7 @@ def test_circle_trapezoidal(seed):
 
 
 # ---- helix with a quintic law -------------------------------------------------------------
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_helix_quintic(seed):
     q, p, a = variant("cartesian-helix-quintic", seed)
     c = np.array([p["c_x"], p["c_y"], p["c_z"]])
@@ -231,7 +210,7 @@ def test_axis_angle_grid_keeps_the_angle_away_from_0_and_pi():
     assert th.min() > 30 and th.max() < 150
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_axis_angle_orientation(seed):
     q, p, a = variant("orientation-axis-angle-planning", seed)
     RA = rpy(p["roll_A"], p["pitch_A"], p["yaw_A"])
@@ -275,7 +254,7 @@ def euler_R(seq, ang):
     return Rz(a1) @ Ry(a2) @ Rz(a3)  # ZYZ
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_euler_orientation(seed):
     q, p, a = variant("orientation-euler-planning", seed)
     seq, T = p["seq"], p["T"]

@@ -9,18 +9,12 @@ import math
 import numpy as np
 import pytest
 
-from grader.bank import Bank, template_variant
 from grader.exercises.format import plain_number
+from helpers import BANK, cases, variant
 
-BANK = Bank.bundled()
 SEEDS = range(60)
 IDS = ["control-cartesian-2r-law", "control-joint-decay", "control-rotated-gains", "control-single-link-torque"]
 DEG = math.pi / 180
-
-
-def variant(template_id, seed):
-    q = template_variant(BANK.template(template_id), seed)
-    return q, q.params, {p.label: p.expected for p in q.parts}
 
 
 def mistake(q, label, i=0):
@@ -80,7 +74,7 @@ def test_2r_grid_keeps_the_arm_away_from_singularities():
     assert worst > reach
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_cartesian_2r_law(seed):
     q, p, a = variant("control-cartesian-2r-law", seed)
     l1, l2 = p["l1"], p["l2"]
@@ -110,7 +104,7 @@ def test_cartesian_2r_law(seed):
 
 
 # ---- joint-space control ---------------------------------------------------------------------
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_joint_decay(seed):
     q, p, a = variant("control-joint-decay", seed)
     q0 = np.array([p["q0_1"], p["q0_2"], p["q0_3"]])
@@ -131,7 +125,7 @@ def test_joint_decay(seed):
 
 
 # ---- tangential and normal gains -------------------------------------------------------------
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_rotated_gains(seed):
     q, p, a = variant("control-rotated-gains", seed)
     p0 = np.array([p["x0"], p["y0"]])
@@ -165,7 +159,7 @@ def test_rotated_gains(seed):
 
 
 # ---- single link ---------------------------------------------------------------------------
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_single_link(seed):
     q, p, a = variant("control-single-link-torque", seed)
     m, d, I_c, I_m, n_r = p["m"], p["d"], p["I_c"], p["I_m"], p["n_r"]

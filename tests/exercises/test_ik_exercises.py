@@ -9,17 +9,11 @@ import math
 import numpy as np
 import pytest
 
-from grader.bank import Bank, template_variant
+from helpers import BANK, cases, variant
 
-BANK = Bank.bundled()
 SEEDS = range(60)
 TEMPLATES = ["ik-newton-gradient-2r", "ik-planar-2r-closed-form", "ik-planar-3r-orientation", "trig-sin-cos-2r-height"]
 TWO_PI = 2 * math.pi
-
-
-def variant(template_id, seed):
-    q = template_variant(BANK.template(template_id), seed)
-    return q, q.params, {p.label: p.expected for p in q.parts}
 
 
 def fk(q, lengths):
@@ -44,7 +38,7 @@ def same_vector(u, v, tol=1e-7):
 
 
 # -------------------------------------------------------------- Newton and gradient
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_newton_gradient_2r(seed):
     q, p, a = variant("ik-newton-gradient-2r", seed)
     L = (p["l1"], p["l2"])
@@ -68,7 +62,7 @@ def test_newton_gradient_2r(seed):
 
 
 # ------------------------------------------------------------------ closed-form 2R
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_planar_2r_closed_form(seed):
     q, p, a = variant("ik-planar-2r-closed-form", seed)
     l1, l2 = p["l1"], p["l2"]
@@ -99,7 +93,7 @@ def test_planar_2r_closed_form(seed):
 
 
 # ------------------------------------------------------------------ closed-form 3R
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_planar_3r_orientation(seed):
     q, p, a = variant("ik-planar-3r-orientation", seed)
     L = (p["l1"], p["l2"], p["l3"])
@@ -134,7 +128,7 @@ def roots(f, lo=-math.pi, hi=math.pi, n=20001):
     return out
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_sin_cos_height(seed):
     _, p, a = variant("trig-sin-cos-2r-height", seed)
     l1, l2, h = p["l1"], p["l2"], p["h"]

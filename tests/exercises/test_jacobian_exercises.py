@@ -13,19 +13,13 @@ import pytest
 import sympy as sp
 
 from grader.answers import grade_answer
-from grader.bank import Bank, template_variant
+from helpers import Rx, Rz, cases, question, variant
 
-BANK = Bank.bundled()
 SEEDS = range(60)
 TEMPLATES = ("jacobian-planar-3r-analytic", "jacobian-anthropomorphic-geometric", "jacobian-scara-geometric",
              "singularity-anthropomorphic-elbow", "singularity-planar-3r-position", "singularity-spherical-arm")
-RNG = np.random.default_rng(53)
+RNG_SEED = 53
 H = 1e-6
-
-
-def variant(template_id, seed):
-    q = template_variant(BANK.template(template_id), seed)
-    return q, q.params, {p.label: p.expected for p in q.parts}
 
 
 def fd(f, q, h=H):
@@ -73,16 +67,6 @@ def spans_kernel(basis, J, dim):
         assert np.linalg.norm(J @ v) <= 1e-6 * np.linalg.norm(v) * max(1.0, np.linalg.norm(J))
 
 
-def Rz(t):
-    c, s = math.cos(t), math.sin(t)
-    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1.0]])
-
-
-def Rx(t):
-    c, s = math.cos(t), math.sin(t)
-    return np.array([[1.0, 0, 0], [0, c, -s], [0, s, c]])
-
-
 def omega_columns(R_of_q, q, h=H):
     """Angular-velocity Jacobian from dR/dq_j R^T = S(w_j), by finite differences."""
     R = R_of_q(q)
@@ -127,15 +111,16 @@ def spherical_p(q, d2):
 
 
 # ----------------------------------------------------------------------------- Jacobians
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_planar_3r_analytic(seed):
+    rng = np.random.default_rng((RNG_SEED, seed))  # one generator per case: the same draws in any order
     _, p, a = variant("jacobian-planar-3r-analytic", seed)
     L = (p["l1"], p["l2"], p["l3"])
     q = rad(p, "q1_deg", "q2_deg", "q3_deg")
     J = fd(lambda x: planar3(x, *L), q)
     assert np.allclose(a["b"], J, atol=1e-7)
     for _ in range(4):
-        x = RNG.uniform(-np.pi, np.pi, 3)
+        x = rng.uniform(-np.pi, np.pi, 3)
         vals = {"q1": x[0], "q2": x[1], "q3": x[2]}
         Jx = fd(lambda y: planar3(y, *L), x)
         assert np.allclose(sym_eval(a["a"], vals), Jx, atol=1e-7)
@@ -148,15 +133,16 @@ def test_planar_3r_analytic(seed):
     assert np.allclose(a["e"], (planar3(q + t * qdot, *L) - planar3(q - t * qdot, *L)) / (2 * t), atol=1e-7)
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_anthropomorphic_geometric(seed):
+    rng = np.random.default_rng((RNG_SEED, seed))  # one generator per case: the same draws in any order
     _, p, a = variant("jacobian-anthropomorphic-geometric", seed)
     L = (p["d1"], p["a2"], p["a3"])
     q = rad(p, "q1_deg", "q2_deg", "q3_deg")
     JL = fd(lambda x: anthro_p(x, *L), q)
     assert np.allclose(a["b"], JL, atol=1e-7)
     for _ in range(3):
-        x = RNG.uniform(-np.pi, np.pi, 3)
+        x = rng.uniform(-np.pi, np.pi, 3)
         vals = {"q1": x[0], "q2": x[1], "q3": x[2]}
         assert np.allclose(sym_eval(a["a"], vals), omega_columns(anthro_R, x), atol=1e-7)
         Jx = fd(lambda y: anthro_p(y, *L), x)
@@ -167,8 +153,9 @@ def test_anthropomorphic_geometric(seed):
     assert np.allclose(a["e"], JL @ qdot, atol=1e-7)
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_scara_geometric(seed):
+    rng = np.random.default_rng((RNG_SEED, seed))  # one generator per case: the same draws in any order
     _, p, a = variant("jacobian-scara-geometric", seed)
     L = (p["a1"], p["a2"], p["d1"], p["d4"])
     q = np.array([math.radians(p["q1_deg"]), math.radians(p["q2_deg"]), p["q3"], math.radians(p["q4_deg"])])
@@ -181,7 +168,7 @@ def test_scara_geometric(seed):
     qdot = np.array([p["dq1"], p["dq2"], p["dq3"], p["dq4"]])
     assert np.allclose(a["c"], J @ qdot, atol=1e-7)
     for _ in range(3):
-        x = np.array([*RNG.uniform(-np.pi, np.pi, 2), RNG.uniform(0, 0.4), RNG.uniform(-np.pi, np.pi)])
+        x = np.array([*rng.uniform(-np.pi, np.pi, 2), rng.uniform(0, 0.4), rng.uniform(-np.pi, np.pi)])
         vals = dict(zip(("q1", "q2", "q3", "q4"), x))
         Jx = J6(x)
         assert np.allclose(sym_eval(a["a"], vals), Jx, atol=1e-7)
@@ -194,8 +181,9 @@ def printed_vector(prompt):
     return np.array([float(x) for x in m.group(1).replace("\\", "").split(",")])
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_anthropomorphic_elbow_singularity(seed):
+    rng = np.random.default_rng((RNG_SEED, seed))  # one generator per case: the same draws in any order
     qn, p, a = variant("singularity-anthropomorphic-elbow", seed)
     L = (p["d1"], p["a2"], p["a3"])
     q = np.radians([p["q1_deg"], p["q2_deg"], p["elbow_deg"]])
@@ -203,7 +191,7 @@ def test_anthropomorphic_elbow_singularity(seed):
     s = np.linalg.svd(J, compute_uv=False)
     assert s[-1] < 1e-7 < 1e-2 < s[-2]  # singular, and only once
     for _ in range(3):
-        x = RNG.uniform(-np.pi, np.pi, 3)
+        x = rng.uniform(-np.pi, np.pi, 3)
         Jx = fd(lambda y: anthro_p(y, *L), x)
         assert sym_scalar(a["a"], {"q1": x[0], "q2": x[1], "q3": x[2]}) == pytest.approx(np.linalg.det(Jx), abs=1e-7)
     assert a["b"] == svd_rank(J) == 2
@@ -217,8 +205,9 @@ def test_anthropomorphic_elbow_singularity(seed):
     assert a["e"] == (residual < 0.05)
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_planar_3r_position_mobility(seed):
+    rng = np.random.default_rng((RNG_SEED, seed))  # one generator per case: the same draws in any order
     _, p, a = variant("singularity-planar-3r-position", seed)
     L = (p["l1"], p["l2"], p["l3"])
 
@@ -234,7 +223,7 @@ def test_planar_3r_position_mobility(seed):
                    np.stack([L[0] + L[1] * c2 + L[2] * c23, L[1] * c2 + L[2] * c23, L[2] * c23], -1)], -2)
     sigma_min = np.linalg.svd(Jl, compute_uv=False)[:, -1]
     found = list(zip(q2[sigma_min < 1e-9], q3[sigma_min < 1e-9]))
-    q1 = RNG.uniform(-np.pi, np.pi)
+    q1 = rng.uniform(-np.pi, np.pi)
     want = sorted(tuple(v) for v in a["a"])
     assert len(want) == len(found) == 4
     assert np.allclose(sorted(found), want, atol=1e-9)
@@ -255,16 +244,17 @@ def test_planar_3r_position_mobility(seed):
     spans_kernel(a["e"], Js.T, 1)
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_spherical_arm_mobility(seed):
+    rng = np.random.default_rng((RNG_SEED, seed))  # one generator per case: the same draws in any order
     _, p, a = variant("singularity-spherical-arm", seed)
     d2 = p["d2"]
     for _ in range(3):
-        x = np.array([*RNG.uniform(-np.pi, np.pi, 2), RNG.uniform(0.1, 1)])
+        x = np.array([*rng.uniform(-np.pi, np.pi, 2), rng.uniform(0.1, 1)])
         Jx = fd(lambda y: spherical_p(y, d2), x)
         assert sym_scalar(a["a"], {"q1": x[0], "q2": x[1], "q3": x[2]}) == pytest.approx(np.linalg.det(Jx), abs=1e-7)
     # dense sampling of q2 on a 2.5-degree grid: det vanishes exactly at the expected values
-    q1, q3 = RNG.uniform(-np.pi, np.pi), RNG.uniform(0.2, 1.0)
+    q1, q3 = rng.uniform(-np.pi, np.pi), rng.uniform(0.2, 1.0)
     zeros = [q2 for q2 in np.radians(np.arange(0, 360, 2.5))
              if abs(np.linalg.det(fd(lambda y: spherical_p(y, d2), np.array([q1, q2, q3])))) < 1e-8]
     assert np.allclose(zeros, sorted(a["b"]), atol=1e-9)
@@ -287,7 +277,7 @@ def test_spherical_arm_mobility(seed):
 
 
 def test_hand_written_answers():
-    q = template_variant(BANK.template("singularity-anthropomorphic-elbow"), 0)
+    q = question("singularity-anthropomorphic-elbow", 0)
     parts = {pt.label: pt for pt in q.parts}
     a2, a3 = q.params["a2"], q.params["a3"]
     c3 = 1 if q.params["elbow_deg"] == 0 else -1
@@ -300,7 +290,7 @@ def test_hand_written_answers():
     det = parts["a"]
     text = f"-{a2}*{a3}*s3*({a2}*c2 + {a3}*c23)"
     assert grade_answer("expression", det.expected, text, **det.options).correct
-    q = template_variant(BANK.template("singularity-planar-3r-position"), 0)
+    q = question("singularity-planar-3r-position", 0)
     sing = next(pt for pt in q.parts if pt.label == "a")
     assert grade_answer("vector_set", sing.expected, "{[0, 0], [0, pi], [pi, 0], [-pi, pi]}", **sing.options).correct
     assert not grade_answer("vector_set", sing.expected, "{[0, 0], [pi, pi]}", **sing.options).correct

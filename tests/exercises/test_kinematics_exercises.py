@@ -12,18 +12,12 @@ import pytest
 import sympy as sp
 
 from grader.answers import grade_answer
-from grader.bank import Bank, template_variant
 from grader.render import expected_plain
+from helpers import cases, question, variant
 
-BANK = Bank.bundled()
 SEEDS = range(60)
 TEMPLATES = ("dh-anthropomorphic-arm", "dh-scara-pose", "dh-stanford-arm", "dh-which-table")
-RNG = np.random.default_rng(31)
-
-
-def variant(template_id, seed):
-    q = template_variant(BANK.template(template_id), seed)
-    return q, q.params, {p.label: p.expected for p in q.parts}
+RNG_SEED = 31
 
 
 def A(alpha, a, d, theta):
@@ -79,8 +73,9 @@ def anthropomorphic_p(q, d1, a2, a3):
     return np.array([math.cos(q1) * r, math.sin(q1) * r, d1 + a2 * math.sin(q2) + a3 * math.sin(q2 + q3)])
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_anthropomorphic_arm(seed):
+    rng = np.random.default_rng((RNG_SEED, seed))  # one generator per case: the same draws in any order
     _, p, a = variant("dh-anthropomorphic-arm", seed)
     d1, a2, a3 = p["d1"], p["a2"], p["a3"]
     q = rad(p, "q1_deg", "q2_deg", "q3_deg")
@@ -93,7 +88,7 @@ def test_anthropomorphic_arm(seed):
     R = np.array([[c1 * c23, -c1 * s23, s1], [s1 * c23, -s1 * s23, -c1], [s23, c23, 0]])
     assert np.allclose(a["c"], R, atol=1e-9)
     for _ in range(5):
-        qr = RNG.uniform(-np.pi, np.pi, 3)
+        qr = rng.uniform(-np.pi, np.pi, 3)
         got = sym_eval(a["d"], {"q1": qr[0], "q2": qr[1], "q3": qr[2]}).ravel()
         assert np.allclose(got, anthropomorphic_p(qr, d1, a2, a3), atol=1e-12)
 
@@ -107,14 +102,15 @@ def scara_T(q, a1, a2, d1, d4):
                      [0, 0, -1, d1 - q3 - d4], [0, 0, 0, 1]])
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_scara_pose(seed):
+    rng = np.random.default_rng((RNG_SEED, seed))  # one generator per case: the same draws in any order
     _, p, a = variant("dh-scara-pose", seed)
     L = (p["a1"], p["a2"], p["d1"], p["d4"])
     q = [math.radians(p["q1_deg"]), math.radians(p["q2_deg"]), p["q3"], math.radians(p["q4_deg"])]
     assert np.allclose(a["a"], scara_T(q, *L), atol=1e-9)
     for _ in range(4):
-        qr = [*RNG.uniform(-np.pi, np.pi, 2), RNG.uniform(0, 0.4), RNG.uniform(-np.pi, np.pi)]
+        qr = [*rng.uniform(-np.pi, np.pi, 2), rng.uniform(0, 0.4), rng.uniform(-np.pi, np.pi)]
         vals = dict(zip(("q1", "q2", "q3", "q4"), qr))
         T = scara_T(qr, *L)
         assert np.allclose(sym_eval(a["b"], vals).ravel(), T[:3, 3], atol=1e-12)
@@ -131,8 +127,9 @@ def wrist_R(q4, q5, q6):
                      [-s5 * c6, s5 * s6, c5]])
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_stanford_arm(seed):
+    rng = np.random.default_rng((RNG_SEED, seed))  # one generator per case: the same draws in any order
     _, p, a = variant("dh-stanford-arm", seed)
     d2, d6, q3 = p["d2"], p["d6"], p["q3"]
     q1, q2, q4, q5, q6 = rad(p, "q1_deg", "q2_deg", "q4_deg", "q5_deg", "q6_deg")
@@ -149,7 +146,7 @@ def test_stanford_arm(seed):
                     c2 * q3 + (-s2 * c4 * s5 + c2 * c5) * d6])  # eq. 2.68
     assert np.allclose(a["e"], tip, atol=1e-9)
     for _ in range(4):
-        r1, r2, r3 = RNG.uniform(-np.pi, np.pi), RNG.uniform(-np.pi, np.pi), RNG.uniform(0.2, 1)
+        r1, r2, r3 = rng.uniform(-np.pi, np.pi), rng.uniform(-np.pi, np.pi), rng.uniform(0.2, 1)
         want = [math.cos(r1) * math.sin(r2) * r3 - math.sin(r1) * d2,
                 math.sin(r1) * math.sin(r2) * r3 + math.cos(r1) * d2, math.cos(r2) * r3]
         assert np.allclose(sym_eval(a["a"], {"q1": r1, "q2": r2, "q3": r3}).ravel(), want, atol=1e-12)
@@ -219,7 +216,7 @@ def target_p(robot, p, q):
 TYPES = {"cylindrical": "RPP", "prr": "PRR", "spherical": "RRP", "anthropomorphic": "RRR"}
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_which_table(seed):
     qn, p, a = variant("dh-which-table", seed)
     robot, types = p["robot"], TYPES[p["robot"]]
@@ -251,7 +248,7 @@ def test_which_table(seed):
 
 
 def test_shorthand_typed_answers():
-    q = template_variant(BANK.template("dh-scara-pose"), 3)
+    q = question("dh-scara-pose", 3)
     parts = {p.label: p for p in q.parts}
     a1, a2, d1, d4 = (q.params[k] for k in ("a1", "a2", "d1", "d4"))
     text = f"[{a1}*c1 + {a2}*c12; {a1}*s1 + {a2}*s12; {d1} - q3 - {d4}]"
@@ -262,7 +259,7 @@ def test_shorthand_typed_answers():
 
 
 def test_symbolic_matrix_with_a_constant_row():  # was a bug of grader.answers.evaluate, now fixed
-    q = template_variant(BANK.template("dh-scara-pose"), 0)
+    q = question("dh-scara-pose", 0)
     part = next(p for p in q.parts if p.label == "d")  # A_2(q2): rows 3 and 4 are constants
     assert grade_answer(part.kind, part.expected, typed(part), **part.options).correct
 

@@ -9,12 +9,11 @@ import pytest
 import sympy as sp
 
 from grader.answers import grade_answer
-from grader.bank import Bank, template_variant
 from grader.answers import expected_plain
 from grader.exercises.robot_families import FAMILIES, dh_table
+from helpers import cases, question
 
-BANK = Bank.bundled()
-TEMPLATE = BANK.template("dh-robot-family-pose")
+TEMPLATE = "dh-robot-family-pose"
 
 
 def A(alpha, a, d, theta):
@@ -43,9 +42,9 @@ def configuration(statement: str, types: str) -> list[float]:
     return [math.radians(v) if t == "R" else v for v, t in zip(values, types)]
 
 
-@pytest.mark.parametrize("seed", range(80))
+@cases("seed", range(80))
 def test_family_pose(seed):
-    q = template_variant(TEMPLATE, seed)
+    q = question(TEMPLATE, seed)
     robot = q.params["arm"]
     rows, types = numeric_rows(robot)
     qbar = configuration(q.statement, types)
@@ -66,7 +65,7 @@ def test_family_pose(seed):
 
 
 def test_every_family_is_drawn_and_lengths_match_the_factories():
-    drawn = {template_variant(TEMPLATE, s).params["arm"]["family"] for s in range(120)}
+    drawn = {question(TEMPLATE, s).params["arm"]["family"] for s in range(120)}
     assert drawn == {"planar-3r", "prr", "cylindrical", "scara", "anthropomorphic", "spherical-arm", "stanford"}
     for name, fam in FAMILIES.items():
         robot = {"family": name, "lengths": {k: 0.3 for k in fam.lengths}}

@@ -10,32 +10,11 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from grader.bank import Bank, template_variant
+from helpers import Rx, Ry, Rz, cases, variant
 
-BANK = Bank.bundled()
 SEEDS = range(60)
 TEMPLATES = ["rpy-rotation-and-angles", "euler-rate-mapping", "rpy-angular-velocity", "rot-axis-angle-motion"]
 TWO_PI = 2 * math.pi
-
-
-def variant(template_id, seed):
-    q = template_variant(BANK.template(template_id), seed)
-    return q, q.params, {p.label: p.expected for p in q.parts}
-
-
-def Rx(a):
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
-
-
-def Ry(a):
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
-
-
-def Rz(a):
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
 
 
 ELEMENTARY = {"X": Rx, "Y": Ry, "Z": Rz}
@@ -85,7 +64,7 @@ def deg(p, *names):
 
 
 # ------------------------------------------------------------------ RPY conversions
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_rpy_rotation_and_angles(seed):
     _, p, a = variant("rpy-rotation-and-angles", seed)
     assert np.allclose(a["a"], rpy(*deg(p, "roll_deg", "pitch_deg", "yaw_deg")), atol=1e-12)
@@ -117,7 +96,7 @@ def test_rpy_rotation_and_angles(seed):
 
 
 # --------------------------------------------------------------- T(phi) of a sequence
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_euler_rate_mapping(seed):
     _, p, a = variant("euler-rate-mapping", seed)
     seq = p["seq"]
@@ -146,7 +125,7 @@ def test_euler_rate_mapping(seed):
 
 
 # ------------------------------------------------------------------- RPY rates
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_rpy_angular_velocity(seed):
     _, p, a = variant("rpy-angular-velocity", seed)
     phi = np.array(deg(p, "roll_deg", "pitch_deg", "yaw_deg"))
@@ -164,7 +143,7 @@ def test_rpy_angular_velocity(seed):
 
 
 # ------------------------------------------------------------------ axis-angle motion
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_rot_axis_angle_motion(seed):
     _, p, a = variant("rot-axis-angle-motion", seed)
     RA = rpy(*deg(p, "rollA_deg", "pitchA_deg", "yawA_deg"))

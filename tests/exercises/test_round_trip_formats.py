@@ -12,12 +12,11 @@ import re
 import pytest
 
 from grader.answers import grade_answer
-from grader.bank import Bank, template_variant
 from grader.answers import expected_markdown, expected_plain
 from grader.grading.grade import answer_options
 from grader.render.terminal import latex_to_text
+from helpers import BANK, question
 
-BANK = Bank.bundled()
 SEEDS = range(4)
 
 
@@ -32,10 +31,9 @@ def printed_forms(part) -> dict[str, str]:
 
 @pytest.mark.parametrize("template_id", sorted(BANK.templates))
 def test_printed_answers_grade_right(template_id):
-    t = BANK.template(template_id)
     failures = []
     for seed in SEEDS:
-        q = template_variant(t, seed)
+        q = question(template_id, seed)
         for part in q.parts:
             for form, text in printed_forms(part).items():
                 verdict = grade_answer(part.kind, part.expected, text, **answer_options(part))

@@ -8,20 +8,12 @@ import math
 import numpy as np
 import pytest
 
-from grader.bank import Bank, template_variant
 from grader.exercises import get_solver
 from grader.exercises.format import plain_number
+from helpers import BANK, cases, variant
 
-BANK = Bank.bundled()
 SEEDS = range(60)
 TEMPLATES = ("time-scaling-two-joint-quintic", "time-scaling-via-points", "time-scaling-trapezoid-new-bounds")
-
-
-def variant(tid, seed):
-    t = BANK.template(tid)
-    q = template_variant(t, seed)
-    data = {**q.params, **get_solver(t.solver)(q.params).values}
-    return q, data, {p.label: p.expected for p in q.parts}
 
 
 def solve(tid, params):
@@ -42,7 +34,7 @@ def fd_peaks(t, q):
 @pytest.mark.parametrize("tid", TEMPLATES)
 def test_printed_data_is_the_data_used(tid):
     for seed in range(30):
-        q, data, _ = variant(tid, seed)
+        q, data, _ = variant(tid, seed, values=True)
         for name, x in data.items():
             if isinstance(x, float):
                 assert float(plain_number(x, 6)) == x, (name, x)
@@ -56,9 +48,9 @@ def quintic(qi, dq, T, t):
     return qi + dq * (6 * s**5 - 15 * s**4 + 10 * s**3)
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_two_joint_quintic_slow_down(seed):
-    q, d, a = variant("time-scaling-two-joint-quintic", seed)
+    q, d, a = variant("time-scaling-two-joint-quintic", seed, values=True)
     T = d["T"]
     dq = [d["q1_f"] - d["q1_i"], d["q2_f"] - d["q2_i"]]
     bounds = [(d["V1"], d["A1"]), (d["V2"], d["A2"])]
@@ -100,9 +92,9 @@ def cubic_chain(times, qs, t):
     return out
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_via_points_speed_up_or_slow_down(seed):
-    q, d, a = variant("time-scaling-via-points", seed)
+    q, d, a = variant("time-scaling-via-points", seed, values=True)
     times = np.array([d[f"t{i}"] for i in range(4)])
     qs = np.array([d[f"q{i}"] for i in range(4)], dtype=float)
     V, A = d["V"], d["A"]
@@ -133,9 +125,9 @@ def test_via_points_speed_up_or_slow_down(seed):
     assert a["e"] == pytest.approx(fa, rel=1e-3)
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_trapezoid_new_bounds(seed):
-    q, d, a = variant("time-scaling-trapezoid-new-bounds", seed)
+    q, d, a = variant("time-scaling-trapezoid-new-bounds", seed, values=True)
     L, V, A, V2, A2 = abs(d["q_f"] - d["q_i"]), d["V"], d["A"], d["V2"], d["A2"]
     assert V2 <= V and A2 < A
     coast = L * A > V * V

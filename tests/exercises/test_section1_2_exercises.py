@@ -6,20 +6,15 @@ import math
 import numpy as np
 import pytest
 
-from grader.bank import Bank, template_variant
+from grader.bank import template_variant
+from helpers import BANK, cases, question, variant
 
-BANK = Bank.bundled()
 SEEDS = range(60)
 
 
-def answers(template_id, seed):
-    q = template_variant(BANK.template(template_id), seed)
-    return q.params, {p.label: p.expected for p in q.parts}
-
-
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_absolute_encoder_reduction(seed):
-    p, a = answers("absolute-encoder-reduction", seed)
+    _, p, a = variant("absolute-encoder-reduction", seed)
     res_m = 2 * math.pi / 2 ** p["bits"]
     res_l = res_m / p["eta"]
     assert a["a"] == pytest.approx(res_m)
@@ -29,9 +24,9 @@ def test_absolute_encoder_reduction(seed):
     assert a["d"] == n
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_incremental_encoder_sizing(seed):
-    p, a = answers("incremental-encoder-sizing", seed)
+    _, p, a = variant("incremental-encoder-sizing", seed)
     req = p["dx_mm"] / 1000 / p["L"]
     pulses = next(n for n in range(1, 10**7) if 2 * math.pi / (4 * n * p["eta"]) <= req * (1 + 1e-12))
     assert a["a"] == pytest.approx(req)
@@ -41,9 +36,9 @@ def test_incremental_encoder_sizing(seed):
     assert a["d"] == 4 * pulses
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_multiturn_encoder_sizing(seed):
-    p, a = answers("multiturn-encoder-sizing", seed)
+    _, p, a = variant("multiturn-encoder-sizing", seed)
     eta, rng, res = p["eta"], math.radians(p["range_deg"]), math.radians(p["res_link_deg"])
     ns = next(n for n in range(64) if 2 * math.pi / (2**n * eta) <= res * (1 + 1e-12))
     turns = math.ceil(round(eta * rng / (2 * math.pi), 9))
@@ -51,9 +46,9 @@ def test_multiturn_encoder_sizing(seed):
     assert (a["a"], a["b"], a["c"], a["d"]) == (ns, turns, nt, ns + nt)
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_gray_reading(seed):
-    q = template_variant(BANK.template("gray-code-multiturn"), seed)
+    q = question("gray-code-multiturn", seed)
     p = q.params
     word = q.statement.split("`")[1]  # the word as printed on the sheet
     ns, nt = p["single_bits"], p["turn_bits"]
@@ -70,9 +65,9 @@ def test_gray_reading(seed):
     assert a["d"] == pytest.approx(math.degrees(angle / p["eta"]))
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_harmonic_drive_chain(seed):
-    p, a = answers("harmonic-drive-chain", seed)
+    _, p, a = variant("harmonic-drive-chain", seed)
     n_fs = p["n_cs"] - 2
     eta = n_fs / (p["n_cs"] - n_fs) * p["r2_mm"] / p["r1_mm"]
     assert a["a"] == pytest.approx(n_fs / 2)
@@ -81,9 +76,9 @@ def test_harmonic_drive_chain(seed):
     assert a["d"] == pytest.approx(p["tau_link"] / eta)
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_optimal_reduction_ratio(seed):
-    p, a = answers("optimal-reduction-ratio", seed)
+    _, p, a = variant("optimal-reduction-ratio", seed)
     J_m, J_l, tau, eta, acc = p["J_m"], p["J_l"], p["tau_max"], p["eta"], p["acc"]
     etas = np.linspace(1, 2000, 400001)
     best = etas[np.argmax(etas * tau / (J_l + etas**2 * J_m))]
@@ -93,9 +88,9 @@ def test_optimal_reduction_ratio(seed):
     assert a["d"] == pytest.approx(tau / ((J_m + J_l / eta**2) * eta))
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_two_stage_transmission(seed):
-    p, a = answers("two-stage-transmission", seed)
+    _, p, a = variant("two-stage-transmission", seed)
     e1, e2 = p["eta1"], p["eta2"]
     # independent route: Newton's law body by body, gear forces eliminated by virtual work
     w_l = p["acc"]
@@ -107,9 +102,9 @@ def test_two_stage_transmission(seed):
     assert a["d"] == pytest.approx(tau)
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_dc_motor_steady_state(seed):
-    p, a = answers("dc-motor-steady-state", seed)
+    _, p, a = variant("dc-motor-steady-state", seed)
     V, R, k, tau = p["V"], p["R"], p["k"], p["tau_load"]
     # solve the two linear equations [R k; k 0] [i; w] = [V; tau] numerically
     i, w = np.linalg.solve([[R, k], [k, 0.0]], [V, tau])

@@ -11,18 +11,12 @@ import numpy as np
 import pytest
 
 from grader.answers import grade_answer
-from grader.bank import Bank, template_variant
 from grader.render import expected_plain
+from helpers import BANK, cases, question, variant
 
-BANK = Bank.bundled()
 SEEDS = range(60)
 TEMPLATES = ["statics-2r-torques", "statics-2r-ellipsoids", "statics-3r-redundant-velocity"]
 G = 9.81
-
-
-def variant(template_id, seed):
-    q = template_variant(BANK.template(template_id), seed)
-    return q, q.params, {p.label: p.expected for p in q.parts}
 
 
 def fk(q, lengths):
@@ -45,7 +39,7 @@ CIRCLE = np.array([(math.cos(t), math.sin(t)) for t in np.linspace(0, 2 * math.p
 
 
 # --------------------------------------------------------------------- torques
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_statics_2r_torques(seed):
     _, p, a = variant("statics-2r-torques", seed)
     L = (p["l1"], p["l2"])
@@ -71,7 +65,7 @@ def test_statics_2r_torques(seed):
 
 
 # ------------------------------------------------------------------ ellipsoids
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_statics_2r_ellipsoids(seed):
     _, p, a = variant("statics-2r-ellipsoids", seed)
     L = (p["l1"], p["l2"])
@@ -101,7 +95,7 @@ def test_ellipsoid_axes_are_well_defined_on_the_whole_grid():
 
 
 # --------------------------------------------------------------- redundant 3R
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_statics_3r_redundant_velocity(seed):
     _, p, a = variant("statics-3r-redundant-velocity", seed)
     L = (p["l1"], p["l2"], p["l3"])
@@ -123,7 +117,7 @@ def test_statics_3r_redundant_velocity(seed):
 
 def test_balancing_sign_is_the_opposite_of_applying():
     """Erratum 26: holding a load F_ext needs -J^T F_ext; the predicted mistake is +J^T F_ext."""
-    q = template_variant(BANK.template("statics-2r-torques"), 5)
+    q = question("statics-2r-torques", 5)
     part = next(p for p in q.parts if p.label == "c")
     wrong = expected_plain("vector", -np.asarray(part.expected), "", part.options)
     assert not grade_answer("vector", part.expected, wrong, **part.options).correct

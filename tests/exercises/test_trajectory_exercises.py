@@ -11,11 +11,10 @@ import math
 import numpy as np
 import pytest
 
-from grader.bank import Bank, template_variant
 from grader.exercises import get_solver
 from grader.exercises.format import plain_number
+from helpers import BANK, cases, variant
 
-BANK = Bank.bundled()
 SEEDS = range(60)
 TEMPLATES = (
     "joint-cubic-quintic-rest-to-rest",
@@ -26,14 +25,6 @@ TEMPLATES = (
     "spline-via-points",
     "trapezoid-coordinated-joints",
 )
-
-
-def variant(tid, seed):
-    """Params, printed data (params and solver values) and answers by part label."""
-    t = BANK.template(tid)
-    q = template_variant(t, seed)
-    data = {**q.params, **get_solver(t.solver)(q.params).values}
-    return q, data, {p.label: p.expected for p in q.parts}
 
 
 def grid(spec):
@@ -72,7 +63,7 @@ def dense_max(f, lo, hi, n=20001):
 def test_printed_data_is_the_data_used(tid):
     """Every number the statement prints (6 significant figures) is exactly the one solved."""
     for seed in range(30):
-        q, data, _ = variant(tid, seed)
+        q, data, _ = variant(tid, seed, values=True)
         for name, x in data.items():
             if isinstance(x, float):
                 assert float(plain_number(x, 6)) == x, (name, x)
@@ -81,9 +72,9 @@ def test_printed_data_is_the_data_used(tid):
 # ------------------------------------------------------------------ per template
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_rest_to_rest_cubic_quintic(seed):
-    q, d, a = variant("joint-cubic-quintic-rest-to-rest", seed)
+    q, d, a = variant("joint-cubic-quintic-rest-to-rest", seed, values=True)
     qi, qf, T, t1 = d["q_i"], d["q_f"], d["T"], d["t1"]
     dq = qf - qi
     assert abs(dq) == d["dq"] and 0 < t1 < T
@@ -113,9 +104,9 @@ def _min_duration(peaks_at_T1, V, A):
     return hi
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_quintic_minimum_time(seed):
-    q, d, a = variant("joint-quintic-minimum-time", seed)
+    q, d, a = variant("joint-quintic-minimum-time", seed, values=True)
     L, V, A = abs(d["q_f"] - d["q_i"]), d["V"], d["A"]
     tau = np.linspace(0, 1, 200001)
     quintic = (dense_max(lambda s: L * (30 * s**2 - 60 * s**3 + 30 * s**4), 0, 1, 200001),
@@ -137,9 +128,9 @@ def test_quintic_minimum_time_active_bound_is_clear_on_the_whole_grid():
         assert 10 <= A <= 2000
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_cubic_with_boundary_velocities(seed):
-    q, d, a = variant("joint-cubic-boundary-velocities", seed)
+    q, d, a = variant("joint-cubic-boundary-velocities", seed, values=True)
     qi, qf, vi, vf, T, t1 = d["q_i"], d["q_f"], d["v_i"], d["v_f"], d["T"], d["t1"]
     M = np.array([[1, 0, 0, 0], [0, 1, 0, 0], [1, T, T**2, T**3], [0, 1, 2 * T, 3 * T**2]], dtype=float)
     c0, c1, c2, c3 = np.linalg.solve(M, [qi, vi, qf, vf])
@@ -162,9 +153,9 @@ def _integrate(acc, t_end, n=400001):
     return v, x
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_trapezoid_minimum_time(seed):
-    q, d, a = variant("trapezoid-minimum-time", seed)
+    q, d, a = variant("trapezoid-minimum-time", seed, values=True)
     qi, qf, V, A, t1 = d["q_i"], d["q_f"], d["V"], d["A"], d["t1"]
     L, s = abs(qf - qi), math.copysign(1, qf - qi)
     coast = L * A > V * V
@@ -191,9 +182,9 @@ def test_trapezoid_profile_type_is_clear_on_the_whole_grid():
         assert 5 <= A <= 1000
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_bang_bang_coordinated(seed):
-    q, d, a = variant("bang-bang-coordinated-joints", seed)
+    q, d, a = variant("bang-bang-coordinated-joints", seed, values=True)
     dq = np.array([d[f"q{i}_f"] - d[f"q{i}_i"] for i in (1, 2, 3)])
     A = np.array([d["A1"], d["A2"], d["A3"]], dtype=float)
     own = 2 * np.sqrt(np.abs(dq) / A)
@@ -224,9 +215,9 @@ def test_bang_bang_slowest_joint_is_clear_on_the_whole_grid():
         assert all(x % 5 == 0 and 0 < abs(x) <= 150 for x in dq)
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_spline_via_points(seed):
-    q, d, a = variant("spline-via-points", seed)
+    q, d, a = variant("spline-via-points", seed, values=True)
     t = np.array([0.0, d["t1"], d["t2"], d["t3"]])
     qk = np.array([d["q0"], d["q1"], d["q2"], d["q3"]], dtype=float)
     h = np.diff(t)
@@ -258,9 +249,9 @@ def test_spline_via_points(seed):
     assert a["e"] == pytest.approx(c[j] @ [0, 0, 2, 6 * x], abs=1e-9)
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@cases("seed", SEEDS)
 def test_trapezoid_coordinated(seed):
-    q, d, a = variant("trapezoid-coordinated-joints", seed)
+    q, d, a = variant("trapezoid-coordinated-joints", seed, values=True)
     L = np.abs([d["q1_f"] - d["q1_i"], d["q2_f"] - d["q2_i"]])
     V = np.array([d["V1"], d["V2"]], dtype=float)
     A = np.array([d["A1"], d["A2"]], dtype=float)

@@ -3,27 +3,12 @@ angular-rate tests compare grader.robotics against."""
 
 import math
 
-import numpy as np
+from helpers import Rx, Ry, Rz  # the one written-out copy of the elementary rotations
 
 PROPER = ("ZYZ", "ZXZ", "XYX", "XZX", "YXY", "YZY")
 TAIT_BRYAN = ("XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX")
 ALL = PROPER + TAIT_BRYAN + ("RPY",)
 PI = math.pi
-
-
-def Rx(a):
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
-
-
-def Ry(a):
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
-
-
-def Rz(a):
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
 
 
 ELEM = {"X": Rx, "Y": Ry, "Z": Rz}
