@@ -13,21 +13,28 @@ from grader.paths import data_dir
 runner = CliRunner()
 
 
-def copy_bank(tmp_path):
+def copy_bank(tmp_path, templates):
+    """A bank with only these templates of the bundled one (and no exams)."""
     root = tmp_path / "bank"
-    shutil.copytree(data_dir("exercise_bank"), root)
+    (root / "templates").mkdir(parents=True)
+    for name in templates:
+        shutil.copy(data_dir("exercise_bank") / "templates" / f"{name}.yaml", root / "templates")
     return root
 
 
 def test_bundled_bank_validates():
-    result = runner.invoke(app, ["validate", "--samples", "40", "--json"])
+    # the command on the whole bank, its exams and its JSON report; every template's own sweep
+    # (what validate checks, on 200 samples) runs in tests/bank/test_variants.py
+    result = runner.invoke(app, ["validate", "--samples", "4", "--json"])
     assert result.exit_code == 0, result.stdout + result.stderr
     report = json.loads(result.stdout)
     assert report["ok"] and len(report["templates"]) == len(Bank.bundled().templates)
 
 
 def test_defects_are_reported(tmp_path):
-    root = copy_bank(tmp_path)
+    # the templates the defects go into, and one left good (validating the whole bank adds only time)
+    root = copy_bank(tmp_path, ["optimal-reduction-ratio", "dc-motor-steady-state", "harmonic-drive-chain",
+                                "absolute-encoder-reduction"])
     t = root / "templates"
     # a solver that fails for part of the range
     (t / "optimal-reduction-ratio.yaml").write_text(

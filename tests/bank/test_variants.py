@@ -5,12 +5,12 @@ import hmac
 
 import pytest
 
-from grader.bank import Bank, student_seed, template_variant
+from grader import validation
+from grader.bank import student_seed, template_variant
 from grader.bank.params import ParamSpec
 from grader.bank.rng import Stream
 from grader.validation import finite_answer
-
-BANK = Bank.bundled()
+from helpers import BANK, question
 
 
 def test_stream_is_pinned():
@@ -60,15 +60,28 @@ def test_samples_stay_in_range_and_on_grid(spec):
 
 
 @pytest.mark.parametrize("template_id", sorted(BANK.templates))
-def test_every_template_gives_varied_finite_variants(template_id):
-    t = BANK.template(template_id)
+def test_every_template_gives_varied_valid_variants(template_id, monkeypatch):
+    """200 variants of each template: what ``rob1 validate --samples 200`` checks (answers
+    finite and within their declared ranges, the solver's own checks, variety), and no
+    template syntax left in a statement. The variants validation draws are the shared
+    ones of :mod:`helpers` (other files check seeds below 120 of the same templates)."""
+    built = {}
+
+    def build(template, seed, fixed=None):
+        assert template.id == template_id and fixed is None
+        built[seed] = question(template_id, seed)
+        return built[seed]
+
+    monkeypatch.setattr(validation, "template_variant", build)
+    report = validation.validate_template(BANK.template(template_id), 200)
+    assert report.ok, report.problems
+    assert report.samples == 200 and sorted(built) == list(range(200))
     seen = set()
-    for seed in range(200):
-        q = template_variant(t, seed)
+    for seed, q in built.items():
         for p in q.parts:
-            assert finite_answer(p.expected), (p.key, p.expected)
+            assert finite_answer(p.expected), (seed, p.key, p.expected)
         seen.add(repr(sorted(q.params.items())))
-        assert "{{" not in q.statement and "{%" not in q.statement
+        assert "{{" not in q.statement and "{%" not in q.statement, seed
     assert len(seen) > 20
 
 
