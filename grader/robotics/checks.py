@@ -145,21 +145,57 @@ def check_gain(name: str, K: Any, m: int) -> np.ndarray:
     raise ValueError(f"Expected the gain {name} as a scalar, a length-{m} vector or a {m}x{m} matrix, got shape {arr.shape}")
 
 
-def check_symbols(q_symbols: Any, what: str = "joint symbols") -> tuple[sympy.Symbol, ...]:
-    """A non-empty tuple of sympy symbols (one symbol is a tuple of one).
+def check_symbols(q_symbols: Any, what: str = "joint symbols", like: Any = None) -> tuple[sympy.Symbol, ...]:
+    """A non-empty tuple of distinct sympy symbols, from symbols or their names.
 
-    >>> check_symbols(sympy.Symbol("q"))
-    (q,)
+    ``q_symbols`` is a symbol, a sequence of symbols or names, or one string of names
+    (``"q1 q2"``, ``"q1, q2"``). With ``like`` (an expression or a matrix), each name is
+    the symbol of that name in ``like``: sympy tells ``Symbol("q1")`` and
+    ``Symbol("q1", real=True)`` apart, so a symbol made with other assumptions than
+    those of the expression (``sp.symbols("q1 q2")`` for the real joint variables of
+    :mod:`.robots`) would otherwise be a different variable, and every derivative in it
+    zero. A name found nowhere in ``like`` gives a real symbol (or the symbol passed).
+
+    >>> q1 = sympy.Symbol("q1", real=True)
+    >>> check_symbols("q1 q2", like=sympy.Matrix([sympy.cos(q1)]))[0] is q1
+    True
+    >>> check_symbols([sympy.Symbol("q1")], like=sympy.cos(q1))[0].is_real
+    True
+    >>> check_symbols([1, 2])
+    Traceback (most recent call last):
+    ...
+    ValueError: Expected a non-empty sequence of sympy symbols or their names as joint symbols, got [1, 2]
     """
     if isinstance(q_symbols, sympy.Symbol):
         q_symbols = (q_symbols,)
+    elif isinstance(q_symbols, str):
+        q_symbols = q_symbols.replace(",", " ").split()
     try:
-        qs = tuple(q_symbols)
+        items = tuple(q_symbols)
     except TypeError:
-        raise ValueError(f"Expected a sequence of sympy symbols as {what}, got {q_symbols!r}") from None
-    if not qs or not all(isinstance(s, sympy.Symbol) for s in qs):
-        raise ValueError(f"Expected a non-empty sequence of sympy symbols as {what}, got {q_symbols!r}")
-    return qs
+        raise ValueError(f"Expected a sequence of sympy symbols or their names as {what}, got {q_symbols!r}") from None
+    if not items or not all(isinstance(s, sympy.Symbol) or (isinstance(s, str) and s.strip()) for s in items):
+        raise ValueError(f"Expected a non-empty sequence of sympy symbols or their names as {what}, got {q_symbols!r}")
+    names = [s.name if isinstance(s, sympy.Symbol) else s.strip() for s in items]
+    twice = sorted({n for n in names if names.count(n) > 1})
+    if twice:
+        raise ValueError(f"Expected distinct {what}, got {', '.join(twice)} more than once in {q_symbols!r}")
+    present: dict[str, list[sympy.Symbol]] = {}
+    if like is not None:
+        for sym in getattr(like, "free_symbols", set()):
+            if isinstance(sym, sympy.Symbol):
+                present.setdefault(sym.name, []).append(sym)
+    out = []
+    for item, name in zip(items, names):
+        found = present.get(name, [])
+        if len(found) > 1:
+            raise ValueError(f"Expected one symbol named {name} in the expression, got {len(found)} with different "
+                             f"assumptions ({', '.join(sorted(str(f.assumptions0) for f in found))})")
+        if found:
+            out.append(found[0])
+        else:
+            out.append(item if isinstance(item, sympy.Symbol) else sympy.Symbol(name, real=True))
+    return tuple(out)
 
 
 def check_column(r: Any) -> sympy.Matrix:

@@ -40,6 +40,7 @@ __all__ = [
     "DHCheck",
     "DHTable",
     "NumericChain",
+    "as_dh_table",
     "check_dh_table",
     "dh_transform",
     "end_effector_position",
@@ -253,6 +254,40 @@ class DHTable:
         return "\n".join("  ".join(c.ljust(w[k]) for k, c in enumerate(x)).rstrip() for x in [head, *body])
 
 
+def as_dh_table(table, joint_types: str | Sequence[str] | None = None) -> DHTable:
+    """The :class:`DHTable` of what a user has where a table is expected.
+
+    A :class:`DHTable` is returned as it is (``joint_types``, if given, must agree).
+    A list of rows ``(alpha, a, d, theta)`` becomes ``DHTable(rows, joint_types)`` when
+    the rows hold joint variables (``q1, q2, ...``; types inferred when omitted), and
+    ``DHTable.from_numbers(rows, joint_types)`` when they hold numbers only (then the
+    joint types are needed: the joint slot's number is its offset).
+
+    >>> q1, q2 = joint_variables(2)
+    >>> as_dh_table([(0, 1, 0, q1), (0, 1, 0, q2)]).joint_types
+    ('R', 'R')
+    >>> as_dh_table([(0, 1, 0, 0), (0, 0, 0.5, 0)], "RP").rows[1]
+    (0, 0, q2 + 0.5, 0)
+    >>> as_dh_table([(0, 1, 0, 0)])
+    Traceback (most recent call last):
+    ...
+    ValueError: Expected joint types ('R'/'P' per row, e.g. joint_types="RP") for rows of numbers, got none
+    """
+    if isinstance(table, DHTable):
+        if joint_types is not None and tuple(str(t).upper() for t in joint_types) != table.joint_types:
+            raise ValueError(f"Expected joint types {''.join(table.joint_types)} of the table, got {joint_types!r}")
+        return table
+    if isinstance(table, (str, bytes, Mapping)) or not hasattr(table, "__iter__"):
+        raise ValueError(f"Expected a DHTable or a list of DH rows (alpha, a, d, theta), got {type(table).__name__}")
+    rows = [tuple(r) if hasattr(r, "__iter__") and not isinstance(r, (str, bytes)) else r for r in table]
+    symbolic = any(isinstance(x, sp.Basic) and x.free_symbols for r in rows if isinstance(r, tuple) for x in r)
+    if symbolic:
+        return DHTable(rows, joint_types)
+    if joint_types is None:
+        raise ValueError("Expected joint types ('R'/'P' per row, e.g. joint_types=\"RP\") for rows of numbers, got none")
+    return DHTable.from_numbers(rows, joint_types)
+
+
 # ----------------------------------------------------------------------------- symbolic
 
 
@@ -346,18 +381,20 @@ class NumericChain:
         return T
 
 
-def numeric_chain(table: DHTable, params: Mapping | None = None) -> NumericChain:
+def numeric_chain(table: DHTable | Sequence, params: Mapping | None = None, *,
+                  joint_types: str | None = None) -> NumericChain:
     """Compile a table once into a fast numeric FK callable (cached per table).
 
     ``params`` gives values to the table's parameters (by symbol or name).
+    ``table`` is a :class:`DHTable` or its rows (with ``joint_types`` for rows of
+    numbers), see :func:`as_dh_table`.
 
     >>> from grader.robotics.robots import planar_2r
     >>> fk = numeric_chain(planar_2r(), {"l1": 1.0, "l2": 1.0})
     >>> np.round(fk([0.0, np.pi / 2])[:3, 3], 6)
     array([1., 1., 0.])
     """
-    if not isinstance(table, DHTable):
-        raise ValueError(f"Expected a DHTable, got {type(table).__name__}")
+    table = as_dh_table(table, joint_types)
     if params:
         table = table.subs(params)
     chain = table._cache.get("chain")
@@ -395,18 +432,19 @@ def joint_substitution(table: DHTable, q) -> dict:
     return dict(zip(table.joint_symbols, (as_expr(v, "a joint value") for v in vals)))
 
 
-def frames(table: DHTable, q=None) -> list:
+def frames(table: DHTable | Sequence, q=None, *, joint_types: str | None = None) -> list:
     """All frames ``0T_i = A_1 ... A_i`` for i = 0..n (``0T_0 = I``).
 
     ``q=None`` gives simplified sympy matrices in the joint variables; numeric ``q``
     gives numpy arrays; ``q`` holding sympy values gives substituted sympy matrices.
+    ``table`` is a :class:`DHTable` or its rows (with ``joint_types`` for rows of
+    numbers), see :func:`as_dh_table`.
 
     >>> from grader.robotics.robots import planar_2r
     >>> frames(planar_2r())[2][0, 3]
     l1*cos(q1) + l2*cos(q1 + q2)
     """
-    if not isinstance(table, DHTable):
-        raise ValueError(f"Expected a DHTable, got {type(table).__name__}")
+    table = as_dh_table(table, joint_types)
     if q is None:
         return [sp.Matrix(T) for T in _symbolic_frames(table)]
     if is_numeric(q):
@@ -415,10 +453,12 @@ def frames(table: DHTable, q=None) -> list:
     return [sp.Matrix(T.xreplace(rep)).applyfunc(tidy) for T in _symbolic_frames(table)]
 
 
-def forward_kinematics(table: DHTable, q=None):
+def forward_kinematics(table: DHTable | Sequence, q=None, *, joint_types: str | None = None):
     """Direct kinematics ``0T_n(q) = A_1(q_1) ... A_n(q_n)`` (4x4).
 
     Symbolic (sympy Matrix, simplified) when ``q`` is None; numpy when ``q`` is numeric.
+    ``table`` is a :class:`DHTable` or its rows (with ``joint_types`` for rows of
+    numbers), see :func:`as_dh_table`.
 
     >>> from grader.robotics.robots import planar_2r
     >>> T = forward_kinematics(planar_2r())
@@ -426,33 +466,35 @@ def forward_kinematics(table: DHTable, q=None):
     Matrix([[l1*cos(q1) + l2*cos(q1 + q2), l1*sin(q1) + l2*sin(q1 + q2)]])
     >>> np.round(forward_kinematics(planar_2r().subs({"l1": 1, "l2": 1}), [0, 0])[:3, 3], 6)
     array([2., 0., 0.])
+    >>> np.round(forward_kinematics([(0, 1, 0, 0), (0, 1, 0, 0)], [0, np.pi / 2], joint_types="RR")[:3, 3], 6)
+    array([1., 1., 0.])
     """
-    if not isinstance(table, DHTable):
-        raise ValueError(f"Expected a DHTable, got {type(table).__name__}")
+    table = as_dh_table(table, joint_types)
     if q is not None and is_numeric(q):
         return numeric_chain(table)(q)
     return frames(table, q)[-1]
 
 
-def end_effector_position(table: DHTable, q=None):
-    """``0p_E = 0T_n[:3, 3]`` (3-vector: sympy column or numpy array, shape (3,)).
+def end_effector_position(table: DHTable | Sequence, q=None, *, joint_types: str | None = None):
+    """``0p_E = 0T_n[:3, 3]`` (3-vector: sympy column or numpy array, shape (3,)); ``table``
+    as in :func:`forward_kinematics`.
 
     >>> from grader.robotics.robots import planar_2r
     >>> end_effector_position(planar_2r())[1]
     l1*sin(q1) + l2*sin(q1 + q2)
     """
-    T = forward_kinematics(table, q)
+    T = forward_kinematics(table, q, joint_types=joint_types)
     return T[:3, 3] if isinstance(T, sp.MatrixBase) else T[:3, 3].copy()
 
 
-def end_effector_rotation(table: DHTable, q=None):
-    """``0R_n = 0T_n[:3, :3]`` (3x3).
+def end_effector_rotation(table: DHTable | Sequence, q=None, *, joint_types: str | None = None):
+    """``0R_n = 0T_n[:3, :3]`` (3x3); ``table`` as in :func:`forward_kinematics`.
 
     >>> from grader.robotics.robots import planar_2r
     >>> end_effector_rotation(planar_2r())[0, 0]
     cos(q1 + q2)
     """
-    T = forward_kinematics(table, q)
+    T = forward_kinematics(table, q, joint_types=joint_types)
     return T[:3, :3] if isinstance(T, sp.MatrixBase) else T[:3, :3].copy()
 
 
@@ -488,7 +530,7 @@ def _as_constant_transform(T, name):
     return M
 
 
-def check_dh_table(table: DHTable, target, *, joint_symbols: Sequence[sp.Symbol] | None = None,
+def check_dh_table(table: DHTable | Sequence, target, *, joint_symbols: Sequence[sp.Symbol] | None = None,
                    position_only: bool = False, base=None, tool=None, samples: int = 64,
                    seed: int = 0, tol: float = 1e-8) -> DHCheck:
     """Does a proposed DH table reproduce a given direct kinematics?
@@ -500,7 +542,7 @@ def check_dh_table(table: DHTable, target, *, joint_symbols: Sequence[sp.Symbol]
 
     Parameters
     ----------
-    table : DHTable
+    table : DHTable, or its rows (holding the joint variables, see :func:`as_dh_table`)
     target : sympy Matrix 4x4 (or 3x1 for a position), or callable
         In the joint variables, matched to the table's joints by name, or by order
         of ``joint_symbols``. A callable takes ``(q, params_by_name)``.
@@ -519,8 +561,7 @@ def check_dh_table(table: DHTable, target, *, joint_symbols: Sequence[sp.Symbol]
     >>> print(check_dh_table(wrong, p).message)
     The table differs from the target in entries p[1], p[2].
     """
-    if not isinstance(table, DHTable):
-        raise ValueError(f"Expected a DHTable, got {type(table).__name__}")
+    table = as_dh_table(table)
     if int(samples) < 1:
         raise ValueError(f"Expected at least one sample, got {samples!r}")
     base, tool = _as_constant_transform(base, "base"), _as_constant_transform(tool, "tool")

@@ -88,19 +88,21 @@ def task_derivatives(r, q_symbols, qdot_symbols=None, qddot_symbols=None):
     """Symbolic ``(r_dot, r_ddot)`` of a task vector ``r(q)`` along a joint motion.
 
     ``r_dot = J q_dot``, ``r_ddot = J q_ddot + J_dot q_dot`` with ``J = dr/dq``;
-    rate symbols default to ``dq_i`` and ``ddq_i``.
+    rate symbols default to ``dq_i`` and ``ddq_i``; joint symbols are matched to those of
+    ``r`` by name, as in :func:`.jacobians.analytic_jacobian`.
 
     >>> q = sp.Symbol("q")
     >>> rd, rdd = task_derivatives([sp.cos(q)], [q])
     >>> rd[0], rdd[0]
     (-dq*sin(q), -ddq*sin(q) - dq**2*cos(q))
     """
-    qs = check_symbols(q_symbols)
+    r = check_column(r)
+    qs = check_symbols(q_symbols, like=r)
     qd = joint_rate_symbols(qs) if qdot_symbols is None else check_symbols(qdot_symbols, "joint-rate symbols")
     qdd = joint_acceleration_symbols(qs) if qddot_symbols is None else check_symbols(qddot_symbols, "acceleration symbols")
     if not len(qs) == len(qd) == len(qdd):
         raise ValueError(f"Expected {len(qs)} rate and acceleration symbols, got {len(qd)} and {len(qdd)}")
-    J = analytic_jacobian(check_column(r), qs)
+    J = analytic_jacobian(r, qs)
     Jd = jacobian_derivative(J, qs, qd)
     return task_velocity(J, sp.Matrix(qd)), task_acceleration(J, Jd, sp.Matrix(qd), sp.Matrix(qdd))
 

@@ -28,7 +28,7 @@ from sympy.printing.latex import LatexPrinter
 from sympy.printing.str import StrPrinter
 
 from .checks import check_column, check_symbols
-from .dh import DHTable, frames, joint_substitution, numeric_chain
+from .dh import DHTable, as_dh_table, frames, joint_substitution, numeric_chain
 from .dh_symbolic import StructuralPose, as_expr, is_numeric, tidy
 
 __all__ = [
@@ -49,7 +49,11 @@ def analytic_jacobian(r, q_symbols: Sequence[sp.Symbol], q=None, *, simplify: bo
     """Analytic Jacobian ``J = dr/dq`` of a task vector ``r(q)`` (eq. 24), m x n.
 
     Symbolic (sympy) when ``q`` is None, else evaluated at the numeric ``q``
-    (numpy, every other symbol must be gone).
+    (numpy, every other symbol must be gone). The joint symbols are matched to those of
+    ``r`` by name (:func:`.checks.check_symbols`), so names (``"q1 q2"``) and symbols
+    made with other assumptions (``sp.symbols("q1 q2")`` for the real joint variables
+    of :mod:`.robots`) work; an ``r`` with symbols none of which is a joint raises
+    ``ValueError`` rather than giving a zero Jacobian.
 
     >>> q1, q2 = sp.symbols("q1 q2")
     >>> r = sp.Matrix([sp.cos(q1) + sp.cos(q1 + q2), sp.sin(q1) + sp.sin(q1 + q2)])
@@ -57,12 +61,16 @@ def analytic_jacobian(r, q_symbols: Sequence[sp.Symbol], q=None, *, simplify: bo
     Matrix([
     [-sin(q1) - sin(q1 + q2), -sin(q1 + q2)],
     [ cos(q1) + cos(q1 + q2),  cos(q1 + q2)]])
-    >>> np.round(analytic_jacobian(r, [q1, q2], [0.0, 0.0]), 6) + 0.0
+    >>> np.round(analytic_jacobian(r, "q1 q2", [0.0, 0.0]), 6) + 0.0
     array([[0., 0.],
            [2., 1.]])
     """
-    qs = check_symbols(q_symbols)
-    J = check_column(r).jacobian(qs)
+    R = check_column(r)
+    qs = check_symbols(q_symbols, like=R)
+    if R.free_symbols and not R.free_symbols & set(qs):
+        raise ValueError(f"Expected r to depend on the joint symbols {', '.join(map(str, qs))}, got an r in "
+                         f"{', '.join(sorted(map(str, R.free_symbols)))} only")
+    J = R.jacobian(qs)
     if simplify:
         J = J.applyfunc(tidy)
     if q is None:
@@ -174,12 +182,14 @@ def _symbolic_jacobian(table: DHTable, frame: int, point, point_in: str) -> sp.I
     return sp.ImmutableMatrix(sp.Matrix.hstack(*cols).applyfunc(tidy))
 
 
-def geometric_jacobian(table: DHTable, q=None, *, frame: int | None = None, point=None, point_in: str = "ee"):
+def geometric_jacobian(table: DHTable | Sequence, q=None, *, frame: int | None = None, point=None,
+                       point_in: str = "ee", joint_types: str | None = None):
     """Geometric Jacobian ``J(q)`` (6 x n, linear over angular, eq. 25-28 with errata 19-21).
 
     Parameters
     ----------
-    table : DHTable
+    table : DHTable, or its rows (with ``joint_types`` for rows of numbers, see
+        :func:`.dh.as_dh_table`)
     q : None, numeric (n,), or sympy values
         None gives the simplified symbolic Jacobian (sympy); numeric gives numpy.
     frame : int, optional
@@ -204,8 +214,7 @@ def geometric_jacobian(table: DHTable, q=None, *, frame: int | None = None, poin
            [ 1.,  0.],
            [ 1.,  1.]])
     """
-    if not isinstance(table, DHTable):
-        raise ValueError(f"Expected a DHTable, got {type(table).__name__}")
+    table = as_dh_table(table, joint_types)
     k = _check_frame(table, frame)
     pt = _check_point(point, point_in)
     if q is not None and is_numeric(q) and (pt is None or is_numeric(pt)):
@@ -254,24 +263,26 @@ def joint_rate_symbols(q_symbols: Sequence[sp.Symbol]) -> tuple[sp.Symbol, ...]:
 def jacobian_derivative(J, q_symbols: Sequence[sp.Symbol], qdot_symbols: Sequence[sp.Symbol] | None = None):
     """Time derivative ``dJ/dt = sum_j (dJ/dq_j) qdot_j`` (chain rule), symbolic.
 
-    ``qdot_symbols`` default to :func:`joint_rate_symbols`.
+    ``qdot_symbols`` default to :func:`joint_rate_symbols`; joint symbols are matched to
+    those of ``J`` by name, as in :func:`analytic_jacobian`.
 
     >>> q1, q2 = sp.symbols("q1 q2")
     >>> jacobian_derivative(sp.Matrix([[sp.cos(q1 + q2), q2]]), [q1, q2])
     Matrix([[-(dq1 + dq2)*sin(q1 + q2), dq2]])
     """
-    qs = check_symbols(q_symbols)
-    qd = joint_rate_symbols(qs) if qdot_symbols is None else check_symbols(qdot_symbols, "joint-rate symbols")
+    M = sp.Matrix(J)
+    qs = check_symbols(q_symbols, like=M)
+    qd = joint_rate_symbols(qs) if qdot_symbols is None else check_symbols(qdot_symbols, "joint-rate symbols", M)
     if len(qd) != len(qs):
         raise ValueError(f"Expected {len(qs)} joint-rate symbols, got {len(qd)}")
-    M = sp.Matrix(J)
     Jd = sp.zeros(*M.shape)
     for s, sd in zip(qs, qd):
         Jd += M.diff(s) * sd
     return Jd.applyfunc(lambda e: sp.factor_terms(sp.collect(sp.expand(e), qd)))
 
 
-def geometric_jacobian_derivative(table: DHTable, q, qdot, *, point=None) -> np.ndarray:
+def geometric_jacobian_derivative(table: DHTable | Sequence, q, qdot, *, point=None,
+                                  joint_types: str | None = None) -> np.ndarray:
     """Numeric ``dJ/dt`` of the base-frame geometric Jacobian at ``(q, qdot)``, 6 x n.
 
     With w_{i-1}, v_{i-1} the angular velocity of frame i-1 and the velocity of its
@@ -280,14 +291,15 @@ def geometric_jacobian_derivative(table: DHTable, q, qdot, *, point=None) -> np.
         revolute:  [ (w_{i-1} x z_{i-1}) x (p_E - p_{i-1}) + z_{i-1} x (v_E - v_{i-1}) ; w_{i-1} x z_{i-1} ]
         prismatic: [ w_{i-1} x z_{i-1} ; 0 ]
 
-    ``point`` is a point in frame n, as in :func:`geometric_jacobian`.
+    ``point`` is a point in frame n and ``table`` a table or its rows, as in
+    :func:`geometric_jacobian`.
 
     >>> from grader.robotics.robots import planar_2r
     >>> np.round(geometric_jacobian_derivative(planar_2r(1, 1), [0, 0], [1, 0])[:2], 6)
     array([[-2., -1.],
            [ 0.,  0.]])
     """
-    chain = numeric_chain(table)
+    chain = numeric_chain(table, joint_types=joint_types)
     qd = np.asarray(qdot, dtype=float).reshape(-1)
     if qd.shape != (chain.n,) or not np.all(np.isfinite(qd)):
         raise ValueError(f"Expected {chain.n} finite joint rates, got {qdot!r}")
@@ -371,10 +383,10 @@ class _ShorthandLatexPrinter(_ShorthandMixin, LatexPrinter):
         return self._trig("s", expr, exp)
 
 
-def _index_setting(joint_symbols):
+def _index_setting(joint_symbols, expr):
     if joint_symbols is None:
         return None
-    return {s: str(i + 1) for i, s in enumerate(check_symbols(joint_symbols))}
+    return {s: str(i + 1) for i, s in enumerate(check_symbols(joint_symbols, like=expr))}
 
 
 def shorthand(expr, joint_symbols: Sequence[sp.Symbol] | None = None) -> str:
@@ -387,7 +399,7 @@ def shorthand(expr, joint_symbols: Sequence[sp.Symbol] | None = None) -> str:
     >>> shorthand(l1 * sp.cos(q1) + l2 * sp.cos(q1 + q2) - sp.sin(2 * q2))
     'l1*c1 + l2*c12 - sin(2*q2)'
     """
-    return ShorthandPrinter({"joint_index": _index_setting(joint_symbols)}).doprint(expr)
+    return ShorthandPrinter({"joint_index": _index_setting(joint_symbols, expr)}).doprint(expr)
 
 
 def shorthand_latex(expr, joint_symbols: Sequence[sp.Symbol] | None = None) -> str:
@@ -399,4 +411,4 @@ def shorthand_latex(expr, joint_symbols: Sequence[sp.Symbol] | None = None) -> s
     >>> print(shorthand_latex(sp.cos(q1 - q2)))  # not a sum of joints: written in full
     \\cos{\\left(q_{1} - q_{2} \\right)}
     """
-    return _ShorthandLatexPrinter({"joint_index": _index_setting(joint_symbols)}).doprint(expr)
+    return _ShorthandLatexPrinter({"joint_index": _index_setting(joint_symbols, expr)}).doprint(expr)

@@ -27,6 +27,8 @@ import numpy as np
 import sympy as sp
 from sympy.simplify.fu import TR10i
 
+from .checks import check_symbols
+
 __all__ = [
     "JointEquation",
     "SingularityAnalysis",
@@ -183,7 +185,7 @@ def _product(coeff, factors):
 def _joints_in(J, q_symbols):
     if q_symbols is None:
         return tuple(sorted(J.free_symbols, key=str))
-    return tuple(q_symbols)
+    return check_symbols(q_symbols, like=J)
 
 
 def _minors(J):
@@ -485,9 +487,7 @@ def singular_configurations(J, q_symbols: Sequence[sp.Symbol], *,
     """
     if not isinstance(J, sp.MatrixBase):
         raise ValueError(f"Expected a sympy Jacobian, got {type(J).__name__}")
-    joints = tuple(q_symbols)
-    if not joints or not all(isinstance(q, sp.Symbol) for q in joints):
-        raise ValueError(f"Expected sympy joint symbols, got {q_symbols!r}")
+    joints = check_symbols(q_symbols, like=J)
     if joint_types is not None:
         if len(joint_types) != len(joints) or any(t not in "RP" for t in joint_types):
             raise ValueError(f"Expected {len(joints)} joint types from 'R'/'P', got {joint_types!r}")
@@ -538,17 +538,19 @@ def singular_configurations(J, q_symbols: Sequence[sp.Symbol], *,
 def _at(J, at, q_symbols):
     if at is None:
         return J
+    if not isinstance(J, sp.MatrixBase):
+        raise ValueError("Expected a sympy Jacobian when 'at' is given, got a numeric array")
     if isinstance(at, Mapping):
-        rep = dict(at)
+        keys = check_symbols(list(at), "symbols of 'at'", like=J)  # by name, as the joint symbols
+        rep = dict(zip(keys, at.values()))
     else:
         if q_symbols is None:
             raise ValueError("Expected q_symbols with a sequence of joint values, got none")
+        qs = check_symbols(q_symbols, like=J)
         vals = list(at)
-        if len(vals) != len(q_symbols):
-            raise ValueError(f"Expected {len(q_symbols)} joint values, got {len(vals)}")
-        rep = dict(zip(q_symbols, vals))
-    if not isinstance(J, sp.MatrixBase):
-        raise ValueError("Expected a sympy Jacobian when 'at' is given, got a numeric array")
+        if len(vals) != len(qs):
+            raise ValueError(f"Expected {len(qs)} joint values, got {len(vals)}")
+        rep = dict(zip(qs, vals))
     return J.subs(rep)
 
 

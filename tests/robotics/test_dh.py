@@ -233,7 +233,7 @@ def test_numeric_evaluation_errors():
         forward_kinematics(planar_2r(1, 1), [0.0, 0.0, 1.0])
     with pytest.raises(ValueError, match="Expected 2 joint values"):
         frames(planar_2r(), [sp.pi])
-    with pytest.raises(ValueError, match="Expected a DHTable"):
+    with pytest.raises(ValueError, match="Expected joint types .* for rows of numbers, got none"):
         forward_kinematics([(0, 1, 0, 0)])
     with pytest.raises(ValueError, match="parameters only"):
         planar_2r().subs({"q1": 0})
@@ -336,3 +336,55 @@ def test_scara_table_checks_against_its_hand_written_kinematics():
                         [sp.sin(ph), -sp.cos(ph), 0, a1 * sp.sin(q1) + a2 * sp.sin(q1 + q2)],
                         [0, 0, -1, d1 - q3 - d4], [0, 0, 0, 1]])
     assert check_dh_table(scara(), target).matches
+
+
+# ----------------------------------------------------------------------------- plain rows
+
+
+def test_plain_rows_of_numbers_against_elementary_products():
+    """A list of rows and joint types where a DHTable is expected: the joint variable is
+    added to theta (R) or d (P) of each row, then Rz Tz Tx Rx multiplied out here."""
+    rng = np.random.default_rng(31)
+    for _ in range(60):
+        n = int(rng.integers(1, 6))
+        types = "".join(rng.choice(["R", "P"], n))
+        rows = [tuple(float(x) for x in rng.uniform(-2, 2, 4)) for _ in range(n)]
+        q = rng.uniform(-PI, PI, n)
+        T = np.eye(4)
+        for (alpha, a, d, theta), qi, t in zip(rows, q, types):
+            theta, d = (theta + qi, d) if t == "R" else (theta, d + qi)
+            T = T @ rz(theta) @ tz(d) @ tx(a) @ rx(alpha)
+        for given in (rows, [list(r) for r in rows], np.array(rows)):
+            np.testing.assert_allclose(forward_kinematics(given, q, joint_types=types), T, atol=1e-12)
+        np.testing.assert_allclose(end_effector_position(rows, q, joint_types=types), T[:3, 3], atol=1e-12)
+        np.testing.assert_allclose(end_effector_rotation(rows, q, joint_types=types), T[:3, :3], atol=1e-12)
+        np.testing.assert_allclose(frames(rows, q, joint_types=types)[-1], T, atol=1e-12)
+        np.testing.assert_allclose(numeric_chain(rows, joint_types=types)(q), T, atol=1e-12)
+
+
+def test_plain_rows_with_joint_variables_infer_the_joint_types():
+    q1, q2 = sp.symbols("q1 q2")  # no assumptions: found by name, as DHTable does
+    l1, l2 = sp.symbols("l1 l2", positive=True)
+    rows = [(0, l1, 0, q1), (0, l2, 0, q2)]
+    p = forward_kinematics(rows)[:2, 3]
+    assert sp.simplify(p[0] - (l1 * sp.cos(q1) + l2 * sp.cos(q1 + q2))) == 0
+    assert sp.simplify(p[1] - (l1 * sp.sin(q1) + l2 * sp.sin(q1 + q2))) == 0
+    assert check_dh_table(rows, p.col_join(sp.Matrix([0]))).matches
+    numeric = [(0, 1.0, 0, q1), (0.5, 0.5, 0.2, q2)]
+    fk = naive_fk(DHTable(numeric))
+    for x in np.random.default_rng(32).uniform(-PI, PI, (10, 2)):
+        np.testing.assert_allclose(forward_kinematics(numeric, x), fk(x), atol=1e-12)
+
+
+def test_plain_rows_errors_say_what_was_expected():
+    with pytest.raises(ValueError, match="Expected a DHTable or a list of DH rows .*, got str"):
+        forward_kinematics("RR")
+    with pytest.raises(ValueError, match="Expected a DHTable or a list of DH rows .*, got dict"):
+        frames({"rows": []})
+    with pytest.raises(ValueError, match="Expected joint types RR of the table, got 'RP'"):
+        forward_kinematics(planar_2r(), joint_types="RP")
+    with pytest.raises(ValueError, match="Expected 2 joint types"):
+        forward_kinematics([(0, 1, 0, 0), (0, 1, 0, 0)], [0, 0], joint_types="R")
+    with pytest.raises(ValueError, match="row 1 as \\(alpha, a, d, theta\\)"):
+        forward_kinematics([(0, 1, 0)], [0], joint_types="R")
+

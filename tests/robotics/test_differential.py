@@ -122,3 +122,18 @@ def test_errors():
         task_velocity(sp.eye(2), [sp.Symbol("x")])
     with pytest.raises(ValueError, match="rate and acceleration symbols"):
         task_derivatives([sp.Symbol("q")], [sp.Symbol("q")], sp.symbols("a b"))
+
+
+def test_task_derivatives_match_joint_symbols_by_name():
+    """sp.symbols("q1 q2") (no assumptions) for the real joint variables of planar_2r:
+    the same derivatives as with the table's own symbols, not zeros."""
+    table = planar_2r(1.0, 0.5)
+    p = forward_kinematics(table)[:2, 3]
+    r_dot, r_ddot = task_derivatives(p, sp.symbols("q1 q2"))
+    assert (r_dot, r_ddot) == task_derivatives(p, table.joint_symbols) == task_derivatives(p, "q1 q2")
+    q0, qd, qdd = np.array([0.3, 0.9]), np.array([0.7, -0.4]), np.array([0.2, 0.5])
+    q = motion(q0, qd, qdd)
+    values = dict(zip(table.joint_symbols, q0)) | {sp.Symbol(f"dq{i}", real=True): v for i, v in enumerate(qd, 1)} \
+        | {sp.Symbol(f"ddq{i}", real=True): v for i, v in enumerate(qdd, 1)}
+    fd = (forward_kinematics(table, q(H))[:2, 3] - forward_kinematics(table, q(-H))[:2, 3]) / (2 * H)
+    np.testing.assert_allclose(np.array(r_dot.xreplace(values), dtype=float).ravel(), fd, atol=1e-7)

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from grader.robotics.dh import DHTable, forward_kinematics, joint_variables
+from grader.robotics.dh import DHTable, forward_kinematics, joint_variables, numeric_chain
 from grader.robotics.jacobians import (
     analytic_jacobian,
     finite_difference_jacobian,
@@ -255,14 +255,14 @@ def test_geometric_jacobian_errors():
         geometric_jacobian(planar_2r(), point=(1, 2))
     with pytest.raises(ValueError, match="point_in 'ee'"):
         geometric_jacobian(planar_2r(), point=(1, 2, 3), point_in="tool")
-    with pytest.raises(ValueError, match="Expected a DHTable"):
+    with pytest.raises(ValueError, match="Expected joint types .* for rows of numbers"):
         geometric_jacobian(np.eye(4))
     with pytest.raises(ValueError, match="2 finite joint rates"):
         geometric_jacobian_derivative(planar_2r(1, 1), [0, 0], [1, 2, 3])
     with pytest.raises(ValueError, match="2 joint-rate symbols"):
         jacobian_derivative(sp.eye(2), sp.symbols("a b"), sp.symbols("x"))
-    with pytest.raises(ValueError, match="sympy symbols as joint symbols"):
-        analytic_jacobian([1, 2], ["q1"])
+    with pytest.raises(ValueError, match="sympy symbols or their names as joint symbols"):
+        analytic_jacobian([1, 2], [1])
     with pytest.raises(ValueError, match="only joint symbols"):
         analytic_jacobian([sp.Symbol("L") * sp.Symbol("q")], [sp.Symbol("q")], [1.0])
     with pytest.raises(ValueError, match="positive step"):
@@ -295,3 +295,51 @@ def test_shorthand_with_explicit_joints_and_latex():
     assert shorthand_latex(sp.sin(a) * sp.cos(a + b), joint_symbols=[a, b]) == "s_{1} c_{12}"
     assert shorthand_latex(sp.sin(sp.Symbol("q1") + sp.Symbol("q10"))) == "s_{1,10}"
     assert shorthand(sp.Matrix([[sp.cos(sp.Symbol("q1"))]])) == "Matrix([[c1]])"
+
+
+# ----------------------------------------------------------------------------- plain inputs
+
+
+def test_joint_symbols_are_matched_by_name_whatever_their_assumptions():
+    """planar_2r's joint variables are real symbols; sp.symbols("q1 q2") and names are
+    other sympy objects of the same names: each must give the Jacobian, never zeros."""
+    table = planar_2r(1.0, 0.5)
+    p = forward_kinematics(table)[:2, 3]
+    chain = numeric_chain(table)
+    exact = analytic_jacobian(p, table.joint_symbols)
+    rng = np.random.default_rng(41)
+    for given in (sp.symbols("q1 q2"), "q1 q2", "q1, q2", ["q1", "q2"], [sp.Symbol("q1"), "q2"]):
+        assert analytic_jacobian(p, given) == exact
+        for x in rng.uniform(-PI, PI, (5, 2)):
+            fd = finite_difference_jacobian(lambda v: chain(v)[:2, 3], x)
+            np.testing.assert_allclose(analytic_jacobian(p, given, x), fd, atol=1e-6)
+            assert np.abs(fd).max() > 0.1
+    J = geometric_jacobian(planar_2r())
+    qs, qds = table.joint_symbols, joint_rate_symbols(table.joint_symbols)
+    assert jacobian_derivative(J, sp.symbols("q1 q2"), qds) == jacobian_derivative(J, qs, qds) != sp.zeros(6, 2)
+    assert shorthand(p[0], sp.symbols("q1 q2")) == shorthand(p[0], qs) == "1.0*c1 + 0.5*c12"
+
+
+def test_joint_symbols_that_cannot_be_matched_raise():
+    q1 = sp.Symbol("q1", real=True)
+    with pytest.raises(ValueError, match="Expected r to depend on the joint symbols theta1, theta2, got an r in l1, l2, q1, q2 only"):
+        analytic_jacobian(forward_kinematics(planar_2r())[:2, 3], sp.symbols("theta1 theta2"))
+    with pytest.raises(ValueError, match="one symbol named q1 in the expression, got 2 with different assumptions"):
+        analytic_jacobian([q1 + sp.Symbol("q1")], "q1")
+    with pytest.raises(ValueError, match="distinct joint symbols, got q1 more than once"):
+        analytic_jacobian([q1], [q1, "q1"])
+    with pytest.raises(ValueError, match="sympy symbols or their names"):
+        analytic_jacobian([q1], "")
+
+
+def test_geometric_jacobian_of_plain_rows_against_finite_differences():
+    rng = np.random.default_rng(42)
+    for _ in range(30):
+        n = int(rng.integers(1, 5))
+        types = "".join(rng.choice(["R", "P"], n))
+        rows = [tuple(float(x) for x in rng.uniform(-1, 1, 4)) for _ in range(n)]
+        q = rng.uniform(-PI, PI, n)
+        fk = elementary_fk(DHTable.from_numbers(rows, types))
+        fd = finite_difference_jacobian(lambda v: fk(v)[:3, 3], q)
+        np.testing.assert_allclose(geometric_jacobian(rows, q, joint_types=types)[:3], fd, atol=1e-6)
+

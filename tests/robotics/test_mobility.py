@@ -232,8 +232,8 @@ def test_singularity_errors():
         singular_configurations(np.eye(2), [q1, q2])
     with pytest.raises(ValueError, match="2 joint types"):
         singular_configurations(sp.eye(2), [q1, q2], joint_types="R")
-    with pytest.raises(ValueError, match="sympy joint symbols"):
-        singular_configurations(sp.eye(2), ["q1"])
+    with pytest.raises(ValueError, match="sympy symbols or their names as joint symbols"):
+        singular_configurations(sp.eye(2), [1])
     with pytest.raises(ValueError, match="finite 2-D Jacobian"):
         singularity_condition(np.array([1.0, np.nan]))
 
@@ -336,3 +336,17 @@ def test_zero_task_acceleration_by_simulation():
         N = zero_task_acceleration(geometric_jacobian(table, q0)[:2])
         fk = lambda q, t=table: forward_kinematics(t, q)  # noqa: E731
         np.testing.assert_allclose(_simulate_from_rest(fk, q0, N[:, 0])[:2], 0, atol=1e-5)
+
+
+def test_joint_symbols_are_matched_by_name():
+    """sp.symbols("q1 q2") and names find planar_2r's real joint variables (the same
+    symbols twice made singular_configurations crash, and a dict of them rank the
+    Jacobian unsubstituted)."""
+    J = geometric_jacobian(planar_2r())[:2, :]
+    for given in (sp.symbols("q1 q2"), "q1 q2"):
+        res = singular_configurations(J, given)
+        assert [str(e) for case in res.cases for e in case] == ["q2 = 0 + k*pi"] and res.complete
+        assert singularity_condition(J, given) == singularity_condition(J, planar_2r().joint_symbols)
+        assert rank(J, [0.4, 0], q_symbols=given) == 1
+    assert rank(J, {sp.Symbol("q2"): 0}) == rank(J, {"q2": 0}) == 1 < rank(J, {"q2": 1})
+
