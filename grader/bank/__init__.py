@@ -17,10 +17,25 @@ from .yamlsafe import SchemaError
 
 __all__ = [
     "Bank", "Exam", "ExamQuestion", "Part", "PartSpec", "Question", "SchemaError", "TOPICS", "Template",
-    "Variant", "build_variant", "load_secret", "new_secret", "student_seed", "template_variant",
+    "UnknownId", "Variant", "build_variant", "load_secret", "new_secret", "student_seed", "template_variant",
 ]
 
 MAX_FILE_BYTES = 1_000_000
+
+
+class UnknownId(KeyError):
+    """No template or exam with this id in the bank; the message names the closest ids.
+
+    A KeyError (``bank.templates[id]`` raised one before), with the message as its
+    text rather than its quoted repr, and a type of its own so that a KeyError from
+    elsewhere (a bug in a solver) is never taken for a mistyped id.
+
+    >>> str(UnknownId("no template 'x' in bank"))
+    "no template 'x' in bank"
+    """
+
+    def __str__(self) -> str:
+        return str(self.args[0]) if self.args else ""
 
 
 def _read(path: Path) -> str:
@@ -104,13 +119,15 @@ class Bank:
                        and (question.difficulty is None or t.difficulty == question.difficulty)), key=lambda t: t.id)
 
     def template(self, template_id: str) -> Template:
+        """The template with this id, or :class:`UnknownId`."""
         try:
             return self.templates[template_id]
         except KeyError:
-            raise KeyError(self._unknown("template", template_id, self.templates)) from None
+            raise UnknownId(self._unknown("template", template_id, self.templates)) from None
 
     def exam(self, ref: str | Path) -> Exam:
-        """An exam by id, or from a file path (checked against this bank's templates)."""
+        """An exam by id, or from a file path (checked against this bank's templates);
+        :class:`UnknownId` when there is neither."""
         path = Path(ref)
         if path.suffix in (".yaml", ".yml") and path.is_file():
             exam = parse_exam(_read(path), path)
@@ -119,7 +136,7 @@ class Bank:
         try:
             return self.exams[str(ref)]
         except KeyError:
-            raise KeyError(self._unknown("exam", str(ref), self.exams)) from None
+            raise UnknownId(self._unknown("exam", str(ref), self.exams)) from None
 
     def variant(self, exam: Exam, seed: int, student: str | None = None) -> Variant:
         return build_variant(exam, [self.candidates(q) for q in exam.questions], seed, student)
