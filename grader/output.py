@@ -61,16 +61,17 @@ def warn(message: str) -> None:
 
 
 class Progress:
-    """A progress bar on a terminal's stderr; silent otherwise."""
+    """A progress bar on a terminal's stderr; silent otherwise, and for a single item.
+    The total may be given on each call (the library's callbacks pass it)."""
 
-    def __init__(self, label: str, total: int):
-        self.enabled = sys.stderr.isatty() and total > 1
+    def __init__(self, label: str, total: int = 0):
+        self.enabled = sys.stderr.isatty()
         self.label, self.total = label, total
 
     def __call__(self, done: int, total: int | None = None) -> None:
-        if not self.enabled:
-            return
         total = total or self.total
+        if not self.enabled or total <= 1:
+            return
         width = 30
         filled = int(width * done / total)
         sys.stderr.write(f"\r{self.label} [{'#' * filled}{'.' * (width - filled)}] {done}/{total}")

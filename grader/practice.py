@@ -16,7 +16,7 @@ from grader.answers.syntax import syntax_help
 from grader.bank import Bank, Question, template_variant
 from grader.bank.rng import Stream
 from grader.grading.grade import grade_part
-from grader.render.terminal import latex_to_text, markdown_to_text
+from grader.render.terminal import latex_to_text, markdown_to_text, worked_steps
 
 __all__ = ["PartOutcome", "PracticeSession", "QuestionOutcome", "choose_questions"]
 
@@ -29,6 +29,9 @@ class PartOutcome:
     points: float
     earned: float
     status: str  # "graded", "skipped", "revealed", "unanswered"
+
+    def to_dict(self) -> dict:
+        return {"key": self.key, "earned": self.earned, "points": self.points, "status": self.status}
 
 
 @dataclass
@@ -45,6 +48,10 @@ class QuestionOutcome:
     @property
     def points(self) -> float:
         return sum(p.points for p in self.parts)
+
+    def to_dict(self) -> dict:
+        return {"template": self.template, "topic": self.topic, "earned": self.earned, "points": self.points,
+                "parts": [p.to_dict() for p in self.parts]}
 
 
 def choose_questions(bank: Bank, *, topic: str | None = None, template: str | None = None,
@@ -169,9 +176,8 @@ class PracticeSession:
     def solution(self, q: Question) -> None:
         self.say("")
         self.say("Worked solution:")
-        for i, s in enumerate(q.steps, start=1):
-            math = latex_to_text(f"{s.formula} {s.result}".strip())
-            self.say(f"  {i}. {markdown_to_text(s.title)}: {math}" + (f"  ({s.note})" if s.note else ""))
+        for line in worked_steps(q.steps, "  "):
+            self.say(line)
         for p in q.parts:
             self.say(f"  {p.label}) {expected_plain(p.kind, p.expected, p.unit, p.options)}")
 
@@ -181,3 +187,9 @@ class PracticeSession:
             earned, points = totals.setdefault(o.topic, [0.0, 0.0])
             totals[o.topic] = [earned + o.earned, points + o.points]
         return {k: (round(v[0], 4), round(v[1], 4)) for k, v in sorted(totals.items())}
+
+    def to_dict(self) -> dict:
+        """The session so far (``rob1 quiz --json``): each question's parts with their
+        points and status, and the score by topic."""
+        return {"questions": [o.to_dict() for o in self.outcomes],
+                "topics": {k: {"earned": e, "points": p} for k, (e, p) in self.by_topic().items()}}

@@ -10,7 +10,7 @@ exam: its templates exist and a variant builds and renders.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -20,7 +20,7 @@ from grader.bank import Bank
 from grader.bank.schema import Template
 from grader.bank.variants import template_variant
 
-__all__ = ["TemplateReport", "ValidationReport", "validate_bank", "validate_template"]
+__all__ = ["TemplateReport", "ValidationReport", "validate_bank", "validate_banks", "validate_template"]
 
 
 @dataclass
@@ -130,4 +130,23 @@ def validate_bank(bank: Bank, samples: int = 200,
             render_key(v, "2000-01-01")
         except Exception as exc:  # noqa: BLE001
             report.errors.append(f"{exam.source}: exam {exam.id} does not build or render: {type(exc).__name__}: {exc}")
+    return report
+
+
+def validate_banks(banks: Sequence[Bank], samples: int = 200,
+                   progress: Callable[[Bank], Callable[[int, int], None] | None] | None = None) -> ValidationReport:
+    """Validate several banks as one (``rob1 validate A B``): each as :func:`validate_bank`
+    does, and a template id found in two of them is an error, since a class drawing
+    from both could not tell them apart. ``progress(bank)`` gives the progress callback
+    of each bank's validation."""
+    report = ValidationReport()
+    for bank in banks:
+        part = validate_bank(bank, samples, progress=progress(bank) if progress else None)
+        report.templates += part.templates
+        report.errors += part.errors
+    ids: dict[str, str] = {}
+    for t in report.templates:
+        if t.id in ids:
+            report.errors.append(f"{t.source}: the id '{t.id}' is also used by {ids[t.id]}")
+        ids[t.id] = t.source
     return report

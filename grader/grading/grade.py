@@ -55,6 +55,13 @@ class PartResult:
             return self.override.accept or self.earned >= self.points
         return self.verdict.correct
 
+    def to_dict(self) -> dict:
+        """The part as ``rob1 grade --json`` reports it: the answer as typed, points, the
+        verdict's fields, and the instructor's decision (with the automatic points)."""
+        decision = None if self.override is None else {**self.override.to_dict(), "automatic": self.automatic}
+        return {"key": self.key, "answer": self.answer, "points": self.points, "earned": self.earned,
+                "mistake": self.mistake, **self.verdict.to_dict(), "override": decision}
+
 
 @dataclass(frozen=True)
 class GradedSubmission:
@@ -81,6 +88,12 @@ class GradedSubmission:
     def percent(self) -> float:
         return round(100.0 * self.total / self.max_points, 2) if self.max_points else 0.0
 
+    def to_dict(self) -> dict:
+        """The graded submission as ``rob1 grade --json`` reports it."""
+        return {"student": self.student, "variant": self.seed, "file": None if self.path is None else str(self.path),
+                "total": self.total, "max": self.max_points, "percent": self.percent,
+                "parts": [p.to_dict() for p in self.parts]}
+
 
 @dataclass(frozen=True)
 class Problem:
@@ -93,6 +106,12 @@ class Problem:
     def __str__(self) -> str:
         who = f" ({self.student})" if self.student else ""
         return f"{self.path or '<submission>'}{who}: {self.message}"
+
+    def to_dict(self) -> dict:
+        """``{"file", "student", "message"}``; the file is null for a problem of the whole
+        batch (such as a secret that fits no submission)."""
+        return {"file": None if self.path is None else str(self.path), "student": self.student,
+                "message": self.message}
 
 
 @dataclass

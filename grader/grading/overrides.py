@@ -89,6 +89,12 @@ class OverrideOutcome:
     unmatched: list[Problem] = field(default_factory=list)
     """decisions that matched no graded student, or no part of the student's variant"""
 
+    def to_dict(self, file: str | Path | None = None) -> dict:
+        """The decisions applied and those that matched nothing, with the overrides file
+        they came from (``"overrides"`` in ``rob1 grade --json``)."""
+        return {"file": str(file) if file else None, "applied": [a.to_dict() for a in self.applied],
+                "unmatched": [p.to_dict() for p in self.unmatched]}
+
 
 # -- reading -------------------------------------------------------------------------
 

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import json
 import re
+import shutil
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -27,9 +28,36 @@ from grader.bank.roster import Student
 from grader.files import write_atomic, write_bytes_atomic
 
 from . import render_key, render_sheet
+from .data import jsonable
 from .pdf import compile_pdf
 
-__all__ = ["GeneratedVariant", "blank_submission", "manifest_entry", "write_exam_folder"]
+__all__ = ["MANIFEST", "SHEET_FORMATS", "ExamFolderError", "FolderNotEmpty", "GeneratedVariant", "ManifestError",
+           "blank_submission", "manifest_entry", "manifest_students", "prepare_exam_folder", "read_manifest",
+           "write_exam_folder"]
+
+MANIFEST = "manifest.json"
+"""the manifest's name in an exam folder"""
+SHEET_FORMATS = ("md", "tex", "pdf")
+"""the formats sheets and keys can be written in (pdf: LaTeX compiled by pdflatex)"""
+HANDED_OUT = ("sheets", "keys", "submissions")
+"""the folders a generation writes (and ``force`` replaces)"""
+
+
+class ExamFolderError(ValueError):
+    """The exam folder cannot be written where it was asked for."""
+
+
+class FolderNotEmpty(ExamFolderError):
+    """The exam folder exists with files in it, and replacing them was not asked for."""
+
+    def __init__(self, path: Path):
+        super().__init__(f"{path} exists and is not empty; choose another folder, or replace its sheets, keys and "
+                         "submissions (force)")
+        self.path = path
+
+
+class ManifestError(ValueError):
+    """A manifest that cannot be read; the message names the file."""
 
 
 @dataclass(frozen=True)
@@ -41,18 +69,6 @@ class GeneratedVariant:
 
 def _filename(text: str) -> str:
     return re.sub(r"[^A-Za-z0-9._-]+", "_", text).strip("._") or "student"
-
-
-def _jsonable(value: Any) -> Any:
-    if hasattr(value, "tolist"):  # numpy arrays and sympy matrices (whose entries are sympy)
-        return _jsonable(value.tolist())
-    if isinstance(value, float | int | str | bool) or value is None:
-        return value
-    if isinstance(value, (list, tuple)):
-        return [_jsonable(v) for v in value]
-    if isinstance(value, dict):
-        return {str(k): _jsonable(v) for k, v in value.items()}
-    return str(value)
 
 
 def blank_submission(variant: Variant, student: str | None) -> str:
@@ -86,13 +102,61 @@ def manifest_entry(g: GeneratedVariant, formats: Sequence[str] = ("md",)) -> dic
         "points": v.points,
         "questions": [
             {
-                "number": q.number, "template": q.template.id, "params": _jsonable(q.params),
+                "number": q.number, "template": q.template.id, "params": jsonable(q.params),
                 "parts": [{"key": p.key, "kind": p.kind, "points": p.points, "unit": p.unit,
-                           "expected": _jsonable(p.expected)} for p in q.parts],
+                           "expected": jsonable(p.expected)} for p in q.parts],
             }
             for q in v.questions
         ],
     }
+
+
+def prepare_exam_folder(out: Path, *, force: bool = False) -> None:
+    """Make ``out`` ready for a generation: created if need be; an existing folder must
+    be empty, unless ``force``, which removes the sheets, keys and submissions a
+    previous generation wrote there (the manifest is rewritten; the secret and any
+    other file are kept).
+
+    Raises :class:`FolderNotEmpty`, or :class:`ExamFolderError` when ``out`` is a file.
+    """
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise ExamFolderError(f"{out} is a file; give a folder for the exam")
+    if out.exists() and any(out.iterdir()):
+        if not force:
+            raise FolderNotEmpty(out)
+        for sub in HANDED_OUT:
+            shutil.rmtree(out / sub, ignore_errors=True)
+    out.mkdir(parents=True, exist_ok=True)
+
+
+def read_manifest(path: Path) -> dict[str, Any]:
+    """The manifest :func:`write_exam_folder` wrote (see the module docstring), checked
+    to have its list of variants; :class:`ManifestError` otherwise."""
+    try:
+        data = json.loads(Path(path).read_text(encoding="utf-8"))
+        if not isinstance(data, dict) or not isinstance(data["variants"], list):
+            raise TypeError("expected an object with a list of variants")
+    except (OSError, ValueError, KeyError, TypeError) as exc:
+        raise ManifestError(f"cannot read the manifest {path}: {exc}") from None
+    return data
+
+
+def manifest_students(path: Path) -> set[str] | None:
+    """The students of a generated exam, from its manifest; None for an exam of
+    anonymous variants (no roster to check submissions against).
+
+    >>> import tempfile
+    >>> folder = Path(tempfile.mkdtemp())
+    >>> _ = (folder / MANIFEST).write_text('{"variants": [{"student": "s1"}, {"student": null}]}')
+    >>> manifest_students(folder / MANIFEST)
+    {'s1'}
+    """
+    try:
+        students = {v["student"] for v in read_manifest(path)["variants"] if v.get("student")}
+    except (KeyError, TypeError, AttributeError) as exc:
+        raise ManifestError(f"cannot read the manifest {path}: {exc}") from None
+    return students or None
 
 
 def write_exam_folder(
@@ -107,9 +171,9 @@ def write_exam_folder(
     """
     if (students is None) == (variants is None):
         raise ValueError("Expected either students or a number of variants")
-    unknown = [f for f in formats if f not in ("md", "tex", "pdf")]
+    unknown = [f for f in formats if f not in SHEET_FORMATS]
     if unknown or not formats:
-        raise ValueError(f"Expected formats among md, tex, pdf, got {list(formats)}")
+        raise ValueError(f"Expected formats among {', '.join(SHEET_FORMATS)}, got {list(formats)}")
     people: list[tuple[str, Student | None]]
     if students is not None:
         people = [(s.id, s) for s in students]
@@ -143,5 +207,5 @@ def write_exam_folder(
         "exam": exam.id, "title": exam.title, "date": date,
         "variants": [manifest_entry(g, formats) for g in generated],
     }
-    write_atomic(out / "manifest.json", json.dumps(manifest, indent=2, sort_keys=False) + "\n")
+    write_atomic(out / MANIFEST, json.dumps(manifest, indent=2, sort_keys=False) + "\n")
     return generated

@@ -1,4 +1,5 @@
-"""Statements and worked steps for a terminal: the LaTeX of the course read as text.
+"""Statements, worked steps and whole variants for a terminal: the LaTeX of the course
+read as text.
 
 Only the notation the bank uses is converted (Greek letters, fractions, roots, units,
 sub- and superscripts); anything else is left as it was, which stays readable.
@@ -8,7 +9,7 @@ from __future__ import annotations
 
 import re
 
-__all__ = ["latex_to_text", "markdown_to_text"]
+__all__ = ["latex_to_text", "markdown_to_text", "variant_text", "worked_steps"]
 
 _SYMBOLS = {
     "alpha": "α", "beta": "β", "gamma": "γ", "delta": "δ", "Delta": "Δ", "epsilon": "ε", "eta": "η",
@@ -79,3 +80,36 @@ def markdown_to_text(text: str) -> str:
     out = re.sub(r"\*\*(.+?)\*\*", r"\1", out)
     out = re.sub(r"(?<![*\w])\*(?!\s)(.+?)(?<!\s)\*(?![*\w])", r"\1", out)
     return out
+
+
+def worked_steps(steps, indent: str = "") -> list[str]:
+    """The worked solution, one numbered line per step: its title, the formula and the
+    numbers read as text, and its note in parentheses.
+
+    >>> from grader.exercises import Step
+    >>> worked_steps([Step("Resolution", r"\\Delta = 2\\pi / 2^{N}", "= 1.5", "per turn"), Step("Done")], "  ")
+    ['  1. Resolution: Δ = 2π / 2^N = 1.5  (per turn)', '  2. Done:']
+    """
+    lines = []
+    for i, s in enumerate(steps, start=1):
+        line = f"{indent}{i}. {markdown_to_text(s.title)}: {latex_to_text(f'{s.formula} {s.result}'.strip())}"
+        lines.append(line.rstrip() + (f"  ({s.note})" if s.note else ""))
+    return lines
+
+
+def variant_text(variant, key: bool = False) -> str:
+    """A variant as plain text (``rob1 show``): each question with its statement and
+    parts, and with ``key`` the expected answers and the worked solutions."""
+    from grader.answers import expected_plain
+
+    lines = [f"{variant.title}  (variant {variant.seed})"]
+    for q in variant.questions:
+        lines += ["", f"Question {q.number}: {q.template.title} ({q.points:g} points)", "", markdown_to_text(q.statement)]
+        for p in q.parts:
+            unit = f" [{p.unit}]" if p.unit else ""
+            lines += ["", f"  {p.key}) ({p.points:g}) {markdown_to_text(p.prompt)}{unit}"]
+            if key:
+                lines.append(f"      answer: {expected_plain(p.kind, p.expected, p.unit, p.options)}")
+        if key:
+            lines += ["", "  Worked solution:", *worked_steps(q.steps, "    ")]
+    return "\n".join(lines)
