@@ -1,8 +1,11 @@
 """The ``rob1`` command: thin wiring of the library, and presentation.
 
-Every command calls into the layers below and turns their exceptions into one clean
-message. Exit codes (DESIGN.md, contract 5): 0 success; 1 the work ran but found
-problems; 2 usage errors (bad flags, missing files, unknown ids).
+Every command parses its arguments, makes one call into the library (most of them in
+:mod:`grader.workflow`), presents the result, and turns the library's exceptions into
+one clean message. Exit codes (DESIGN.md, contract 5): 0 success; 1 the work ran but
+found problems; 2 usage errors (bad flags, missing files, unknown ids). Any other
+exception is a bug of rob1: it is reported as an internal error, with its traceback,
+and exits 1.
 
 Heavy modules (numpy, sympy, jinja2, the bank) are imported inside the commands, so
 ``rob1 --help`` starts at once.
@@ -10,7 +13,6 @@ Heavy modules (numpy, sympy, jinja2, the bank) are imported inside the commands,
 
 from __future__ import annotations
 
-import datetime as _dt
 from pathlib import Path
 from typing import Annotated, Optional
 
@@ -57,16 +59,23 @@ def _fail(code: int, message: str) -> typer.Exit:
 
 def _run(fn, *args, **kwargs):
     """Call a command body, mapping expected failures to exit codes."""
-    from grader.bank import SchemaError
+    from grader.bank import SchemaError, UnknownId
+    from grader.workflow import InputError
 
     try:
         return fn(*args, **kwargs)
-    except UsageError as exc:
+    except (UsageError, InputError, UnknownId) as exc:
         raise _fail(2, str(exc)) from None
-    except KeyError as exc:  # unknown template / exam ids
-        raise _fail(2, str(exc.args[0]) if exc.args else str(exc)) from None
     except SchemaError as exc:
         raise _fail(1, str(exc)) from None
+    except (typer.Exit, typer.Abort, typer.TyperException):  # exit codes and messages already decided
+        raise
+    except Exception as exc:  # noqa: BLE001 -- a bug: say so, never as a usage error
+        import traceback
+
+        traceback.print_exc()
+        raise _fail(1, f"internal error ({type(exc).__name__}: {exc}); this is a bug in rob1, please report it "
+                       "with the command that raised it") from None
 
 
 def _report_bank_errors(bank) -> None:
@@ -93,22 +102,14 @@ def list_templates(
 
 def _list(topic, bank_path, json_):
     from grader.output import emit_json, table
+    from grader.render.data import template_data
+    from grader.workflow import templates_of
 
     bank = _bank(bank_path)
-    templates = sorted(bank.templates.values(), key=lambda t: (t.topic, t.section, t.id))
-    if topic:
-        from grader.bank import TOPICS
-
-        if topic not in TOPICS:
-            raise UsageError(f"unknown topic '{topic}'; topics: {', '.join(TOPICS)}")
-        templates = [t for t in templates if t.topic == topic]
+    templates = templates_of(bank, topic)
     _report_bank_errors(bank)
     if json_:
-        emit_json([{
-            "id": t.id, "title": t.title, "topic": t.topic, "section": t.section, "difficulty": t.difficulty,
-            "points": t.points, "parts": [p.key for p in t.parts],
-            "params": {p.name: p.describe() for p in t.params},
-        } for t in templates])
+        emit_json([template_data(t) for t in templates])
     else:
         table(["topic", "section", "id", "title", "parts", "parameters"],
               [(t.topic, t.section, t.id, t.title, len(t.parts), ", ".join(p.name for p in t.params))
@@ -134,46 +135,31 @@ def solve(
     _run(_solve, template, set_, seed, bank, json_)
 
 
-def _parse_sets(template, items: list[str]) -> dict:
+def _parse_sets(items: list[str]) -> dict[str, str]:
+    """``--set name=value`` options as {name: value text}."""
     fixed = {}
     for item in items:
         name, sep, value = item.partition("=")
         name = name.strip()
         if not sep or not name:
             raise UsageError(f"--set expects name=value, got {item!r}")
-        try:
-            spec = template.param(name)
-        except KeyError as exc:
-            raise UsageError(exc.args[0]) from None
-        try:
-            fixed[name] = spec.coerce(value.strip())
-        except ValueError as exc:
-            raise UsageError(str(exc)) from None
+        fixed[name] = value.strip()
     return fixed
 
 
 def _solve(template_id, sets, seed, bank_path, json_):
-    from grader.bank import template_variant
     from grader.output import emit_json, table
     from grader.render import expected_plain
-    from grader.render.terminal import latex_to_text, markdown_to_text
+    from grader.render.data import question_data
+    from grader.render.terminal import markdown_to_text, worked_steps
+    from grader.workflow import solve_template
 
-    bank = _bank(bank_path)
-    template = bank.template(template_id)
-    fixed = _parse_sets(template, sets)
-    try:
-        q = template_variant(template, seed, fixed)
-    except (ValueError, ArithmeticError) as exc:
-        raise UsageError(f"these parameters have no answer: {exc}") from None
+    fixed = _parse_sets(sets)
+    q = solve_template(_bank(bank_path), template_id, seed, fixed)
     if json_:
-        emit_json({
-            "template": template.id, "seed": seed, "params": q.params, "statement": q.statement,
-            "parts": [{"key": p.label, "prompt": p.prompt, "kind": p.kind, "expected": p.expected, "unit": p.unit,
-                       "points": p.points} for p in q.parts],
-            "steps": [{"title": s.title, "formula": s.formula, "result": s.result, "note": s.note} for s in q.steps],
-        })
+        emit_json(question_data(q, seed))
         return
-    print(f"{template.title}  [{template.id}, seed {seed}]\n")
+    print(f"{q.template.title}  [{q.template.id}, seed {seed}]\n")
     print(markdown_to_text(q.statement) + "\n")
     table(["parameter", "value"], [(k, v) for k, v in q.params.items()])
     print()
@@ -181,9 +167,8 @@ def _solve(template_id, sets, seed, bank_path, json_):
                                             markdown_to_text(p.prompt))
                                            for p in q.parts], title="Answers")
     print("\nWorked solution")
-    for i, s in enumerate(q.steps, 1):
-        line = f"{i}. {markdown_to_text(s.title)}: {latex_to_text((s.formula + ' ' + s.result).strip())}".rstrip()
-        print(line + (f"  ({s.note})" if s.note else ""))
+    for line in worked_steps(q.steps):
+        print(line)
 
 
 # -- generate ------------------------------------------------------------------------
@@ -211,66 +196,30 @@ def generate(
 
 
 def _generate(exam_ref, out, n_variants, roster, secret_file, date, force, format_, bank_path, json_):
-    import shutil
-
-    from grader.bank import load_secret, new_secret
-    from grader.bank.roster import RosterError, read_roster
     from grader.output import Progress, emit_json
-    from grader.render.folder import write_exam_folder
+    from grader.render.folder import SHEET_FORMATS, FolderNotEmpty
+    from grader.workflow import InputError, generate_exam
 
     if (n_variants is None) == (roster is None):
         raise UsageError("give either --variants N or --roster FILE")
     formats = [f.strip() for f in format_.split(",") if f.strip()]
-    if not formats or any(f not in ("md", "tex", "pdf") for f in formats):
+    if not formats or any(f not in SHEET_FORMATS for f in formats):
         raise UsageError(f"--format takes md, tex and/or pdf, comma-separated; got {format_!r}")
-    if "pdf" in formats:
-        from grader.render.pdf import have_pdflatex
-
-        if not have_pdflatex():
-            raise UsageError("--format pdf needs pdflatex (Debian: apt-get install texlive-latex-base "
-                             "texlive-latex-recommended lmodern)")
-    bank = _bank(bank_path)
-    exam = bank.exam(exam_ref)
-    students = None
-    if roster is not None:
-        if not roster.is_file():
-            raise UsageError(f"no roster file at {roster}")
-        try:
-            students = read_roster(roster)
-        except RosterError as exc:
-            raise UsageError(str(exc)) from None
-    if out.exists() and not out.is_dir():
-        raise UsageError(f"--out {out} is a file; give a folder")
-    if secret_file is not None and secret_file.is_dir():
-        raise UsageError(f"--secret-file {secret_file} is a folder; give a file")
-    if out.exists() and any(out.iterdir()):
-        if not force:
-            raise UsageError(f"{out} exists and is not empty; choose another --out or add --force")
-        for sub in ("sheets", "keys", "submissions"):
-            shutil.rmtree(out / sub, ignore_errors=True)
-    out.mkdir(parents=True, exist_ok=True)
-    secret_path = secret_file or out / "exam.secret"
-    created = not secret_path.exists()
-    if created:
-        secret_path.parent.mkdir(parents=True, exist_ok=True)
-        secret_path.write_text(new_secret() + "\n", encoding="utf-8")
-        secret_path.chmod(0o600)
     try:
-        secret = load_secret(secret_path)
-    except ValueError as exc:
-        raise UsageError(str(exc)) from None
-    date = date or _dt.date.today().isoformat()
-    total = len(students) if students is not None else n_variants
-    generated = write_exam_folder(bank, exam, out, secret=secret, students=students, variants=n_variants,
-                                  date=date, progress=Progress("generating", total), formats=formats)
-    summary = {"exam": exam.id, "out": str(out), "variants": len(generated), "secret": str(secret_path),
-               "secret_created": created, "manifest": str(out / "manifest.json"),
-               "seeds": {g.name: g.variant.seed for g in generated}}
+        generated = generate_exam(_bank(bank_path), exam_ref, out, roster=roster, variants=n_variants,
+                                  secret_file=secret_file, date=date, force=force, formats=formats,
+                                  progress=Progress("generating"))
+    except InputError as exc:
+        if isinstance(exc.__cause__, FolderNotEmpty):
+            raise UsageError(f"{out} exists and is not empty; choose another --out or add --force") from None
+        raise
     if json_:
-        emit_json(summary)
+        emit_json(generated.to_dict())
         return
-    print(f"{len(generated)} variants of {exam.id} written to {out}/ (sheets/, keys/, submissions/, manifest.json)")
-    print(f"exam secret: {secret_path}{' (new: keep it private, grading needs it)' if created else ''}")
+    print(f"{len(generated.variants)} variants of {generated.exam.id} written to {out}/ (sheets/, keys/, submissions/, "
+          "manifest.json)")
+    new = " (new: keep it private, grading needs it)" if generated.secret_created else ""
+    print(f"exam secret: {generated.secret_file}{new}")
 
 
 # -- grade ---------------------------------------------------------------------------
@@ -312,150 +261,28 @@ def grade(
     _run(_grade, exam, paths, secret_file, out, feedback, jobs, manifest, overrides, bank, json_)
 
 
-def _writable_file(path: Path, option: str) -> None:
-    """Fail early (exit 2) on an output path that cannot be written, not after grading."""
-    if path.is_dir():
-        raise UsageError(f"{option} {path} is a folder; give a file name")
-    for parent in path.parents:
-        if parent.exists():
-            if not parent.is_dir():
-                raise UsageError(f"{option} {path}: {parent} is a file, not a folder")
-            break
-
-
-def _writable_folder(path: Path, option: str) -> None:
-    if path.exists() and not path.is_dir():
-        raise UsageError(f"{option} {path} is a file; give a folder")
-    _writable_file(path / "x", option)
-
-
-def _manifest_of(manifest: Path | None, secret_file: Path | None) -> Path | None:
-    """The manifest to check students against: given, or the one beside the secret."""
-    if manifest is None and secret_file is not None and (secret_file.parent / "manifest.json").is_file():
-        return secret_file.parent / "manifest.json"
-    return manifest
-
-
-def _roster_of(manifest: Path | None) -> set[str] | None:
-    """The students of a generated exam, from its manifest."""
-    import json
-
-    if manifest is None:
-        return None
-    try:
-        data = json.loads(manifest.read_text(encoding="utf-8"))
-        students = {v["student"] for v in data["variants"] if v.get("student")}
-    except (OSError, ValueError, KeyError, TypeError) as exc:
-        raise UsageError(f"cannot read the manifest {manifest}: {exc}") from None
-    return students or None  # anonymous variants: no roster to check against
-
-
-def _read_overrides(path: Path | None) -> list:
-    """The instructor's decisions (none without a file); a malformed file is a usage error."""
-    from grader.grading import OverridesError, load_overrides
-
-    if path is None:
-        return []
-    try:
-        return load_overrides(path)
-    except OverridesError as exc:
-        raise UsageError(f"overrides: {exc}") from None
-
-
-def _decide(graded, decisions):
-    """The decisions applied to the graded submissions; more points than a part is
-    worth is a usage error (nothing is written)."""
-    from grader.grading import OverridesError, apply_overrides
-
-    try:
-        return apply_overrides(graded, decisions)
-    except OverridesError as exc:
-        raise UsageError(f"overrides: {exc}") from None
-
-
 def _grade(exam_ref, paths, secret_file, out, feedback, jobs, manifest, overrides_path, bank_path, json_):
-    import os
+    from grader.output import Progress, emit_json
+    from grader.workflow import grade_exam
 
-    from grader.bank import load_secret
-    from grader.grading import grade_batch, record_run, run_path, submission_files, summarise, write_outputs
-    from grader.output import Progress
-
-    decisions = _read_overrides(overrides_path)  # first: a malformed file fails at once
-    bank = _bank(bank_path)
-    exam = bank.exam(exam_ref)
-    missing = [str(p) for p in paths if not p.exists()]
-    if missing:
-        raise UsageError(f"no such file or folder: {', '.join(missing)}")
-    secret = None
-    if secret_file is not None:
-        if not secret_file.is_file():
-            raise UsageError(f"no secret file at {secret_file}")
-        try:
-            secret = load_secret(secret_file)
-        except ValueError as exc:
-            raise UsageError(str(exc)) from None
-    feedback = feedback or out.with_name(out.stem + "-feedback")
-    _writable_file(out, "--out")
-    _writable_file(run_path(out), "--out")
-    _writable_folder(feedback, "--feedback")
-    manifest = _manifest_of(manifest, secret_file)
-    roster = _roster_of(manifest)
-    files = submission_files(paths)
-    jobs = jobs or os.cpu_count() or 1
-    result = grade_batch(bank, exam, files, secret, jobs=jobs, progress=Progress("grading", len(files)),
-                         roster=roster)
-    decided = _decide(result.graded, decisions)
-    problems = result.problems + decided.unmatched
-    run = record_run(decided.graded, exam=exam, exam_ref=exam_ref, bank=bank, gradebook=out, feedback=feedback,
-                     secret_file=secret_file, manifest=manifest, overrides=overrides_path)
-    run_file = run_path(out)
-    write_outputs(decided.graded, title=exam.title, reference=bank.variant(exam, 0), gradebook=out,
-                  feedback=feedback, run=run, run_file=run_file)
-    summary = summarise(decided.graded)
+    report = grade_exam(_bank(bank_path), exam_ref, paths, gradebook=out, feedback=feedback, secret_file=secret_file,
+                        manifest=manifest, overrides=overrides_path, jobs=jobs, progress=Progress("grading"))
     if json_:
-        _emit_grade_json(exam, out, feedback, run_file, files, decided, problems, overrides_path, summary)
+        emit_json(report.to_dict())
     else:
-        _print_grade(exam, out, feedback, files, decided, problems, overrides_path, summary)
-    if problems:
+        _print_grade(report)
+    if report.problems:
         raise typer.Exit(1)
 
 
-def _part_json(p) -> dict:
-    decision = None if p.override is None else {**p.override.to_dict(), "automatic": p.automatic}
-    return {"key": p.key, "answer": p.answer, "points": p.points, "earned": p.earned, "mistake": p.mistake,
-            **p.verdict.to_dict(), "override": decision}
-
-
-def _overrides_json(decided, overrides_path) -> dict:
-    return {"file": str(overrides_path) if overrides_path else None,
-            "applied": [a.to_dict() for a in decided.applied],
-            "unmatched": [{"file": str(p.path), "student": p.student, "message": p.message} for p in decided.unmatched]}
-
-
-def _emit_grade_json(exam, out, feedback, run_file, files, decided, problems, overrides_path, summary) -> None:
-    from grader.grading import unreadable_answers
-    from grader.output import emit_json
-
-    emit_json({
-        "exam": exam.id, "gradebook": str(out), "feedback": str(feedback), "run": str(run_file), "files": len(files),
-        "graded": [{
-            "student": g.student, "variant": g.seed, "file": str(g.path), "total": g.total,
-            "max": g.max_points, "percent": g.percent, "parts": [_part_json(p) for p in g.parts],
-        } for g in decided.graded],
-        "problems": [{"file": str(p.path), "student": p.student, "message": p.message} for p in problems],
-        "unreadable": [u.to_dict() for u in unreadable_answers(decided.graded)],
-        "overrides": _overrides_json(decided, overrides_path),
-        "summary": summary.to_dict(),
-    })
-
-
-def _print_grade(exam, out, feedback, files, decided, problems, overrides_path, summary) -> None:
+def _print_grade(report) -> None:
     from grader.output import table, warn
 
-    graded = decided.graded
+    graded, summary = report.graded, report.summary
     table(["student", "variant", "total", "max", "percent"],
           [(g.student, g.seed, g.total, g.max_points, f"{g.percent:.1f}") for g in graded],
-          title=f"{exam.id}: {len(graded)} graded of {len(files)} files -> {out}, {feedback}/")
+          title=f"{report.exam.id}: {len(graded)} graded of {len(report.files)} files -> {report.paths.gradebook}, "
+                f"{report.paths.feedback}/")
     if graded:
         print()
         table(["part", "points", "mean", "spread", "right", "answered", "students"],
@@ -468,8 +295,8 @@ def _print_grade(exam, out, feedback, files, decided, problems, overrides_path, 
         for key, fb, n in summary.mistakes[:5]:
             print(f"predicted mistake in {key}, made by {n}: {fb}")
     _print_unreadable(graded)
-    _print_applied(decided, overrides_path)
-    for p in problems:
+    _print_applied(report.outcome, report.overrides)
+    for p in report.problems:
         warn(f"problem: {p}")
 
 
@@ -550,87 +377,50 @@ def regrade(
 
 
 def _regrade(run_file, overrides_path, out, bank_path, json_):
-    from grader.grading import RunFileError, load_run, record_run, regrade, run_path, score_changes, write_outputs
-    from grader.output import warn
+    from grader.grading import RunFileError, load_run
+    from grader.output import emit_json, warn
+    from grader.workflow import regrade_run
 
     try:
         run = load_run(run_file)
     except RunFileError as exc:
         raise UsageError(str(exc)) from None
-    if overrides_path is None and run.overrides is not None:
-        overrides_path = Path(run.overrides)
-    decisions = _read_overrides(overrides_path)
-    bank = _bank(bank_path or Path(run.bank))
-    exam = bank.exam(run.exam_ref)
-    if out is not None:
-        gradebook, feedback, new_run_file = out, out.with_name(out.stem + "-feedback"), run_path(out)
-    else:
-        gradebook, feedback, new_run_file = Path(run.gradebook), Path(run.feedback), run_file
-    _writable_file(gradebook, "--out")
-    _writable_file(new_run_file, "--out")
-    _writable_folder(feedback, "--out")
-    try:
-        result = regrade(run, bank, exam)
-    except RunFileError as exc:
-        raise UsageError(str(exc)) from None
-    if result.failures:
-        for p in result.failures:
+    report = regrade_run(run, _bank(bank_path or Path(run.bank)), run_file=run_file, overrides=overrides_path,
+                         out=out)
+    if report.failures:
+        for p in report.failures:
             warn(f"problem: {p}")
-        warn(f"nothing written: {len(result.failures)} stored submission(s) could not be graded again")
+        warn(f"nothing written: {len(report.failures)} stored submission(s) could not be graded again")
         raise typer.Exit(1)
-    decided = _decide(result.graded, decisions)
-    problems = result.notes + decided.unmatched
-    new_run = record_run(decided.graded, exam=exam, exam_ref=run.exam_ref, bank=bank, gradebook=gradebook,
-                         feedback=feedback, secret_file=run.secret_file, manifest=run.manifest,
-                         overrides=overrides_path)
-    changes, totals = score_changes(run, decided.graded)
-    write_outputs(decided.graded, title=exam.title, reference=bank.variant(exam, 0), gradebook=gradebook,
-                  feedback=feedback, run=new_run, run_file=new_run_file)
     if json_:
-        _emit_regrade_json(exam, bank, gradebook, feedback, new_run_file, decided, changes, totals, problems,
-                           overrides_path)
+        emit_json(report.to_dict())
     else:
-        _print_regrade(bank, gradebook, decided, changes, totals, problems, overrides_path)
-
-
-def _emit_regrade_json(exam, bank, gradebook, feedback, run_file, decided, changes, totals, problems,
-                       overrides_path) -> None:
-    from grader.grading import unreadable_answers
-    from grader.output import emit_json
-
-    emit_json({
-        "exam": exam.id, "bank": str(bank.root), "gradebook": str(gradebook), "feedback": str(feedback),
-        "run": str(run_file), "students": len(decided.graded),
-        "changes": [c.to_dict() for c in changes], "totals": [t.to_dict() for t in totals],
-        "problems": [{"file": str(p.path), "student": p.student, "message": p.message} for p in problems],
-        "unreadable": [u.to_dict() for u in unreadable_answers(decided.graded)],
-        "overrides": _overrides_json(decided, overrides_path),
-    })
+        _print_regrade(report)
 
 
 def _points_text(x: float | None) -> str:
     return "-" if x is None else f"{x:g}"
 
 
-def _print_regrade(bank, gradebook, decided, changes, totals, problems, overrides_path) -> None:
+def _print_regrade(report) -> None:
     from grader.output import table, warn
 
-    n = len(decided.graded)
+    n, changes, totals = len(report.graded), report.changes, report.totals
+    where = f"{report.bank.root} -> {report.paths.gradebook}"
     if not changes and not totals:
-        print(f"no scores changed: {n} submission(s) graded again against {bank.root} -> {gradebook}")
+        print(f"no scores changed: {n} submission(s) graded again against {where}")
     else:
         table(["student", "part", "old", "new", "why"],
               [(_shown(c.student), c.part, _points_text(c.old), _points_text(c.new), c.why) for c in changes],
-              title=f"{len(changes)} part score(s) changed, {n} submission(s) graded again against {bank.root} "
-                    f"-> {gradebook}")
+              title=f"{len(changes)} part score(s) changed, {n} submission(s) graded again against {where}")
         print()
         table(["student", "old total", "new total", "max"],
               [(_shown(t.student), f"{t.old:g}", f"{t.new:g}",
                 f"{t.new_max:g}" if t.new_max == t.old_max else f"{t.old_max:g} -> {t.new_max:g}") for t in totals],
               title=f"{len(totals)} total(s) changed")
-    _print_unreadable(decided.graded)
-    _print_applied(decided, overrides_path)
-    for p in problems:
+    _print_unreadable(report.graded)
+    _print_applied(report.outcome, report.overrides)
+    for p in report.problems:
         warn(f"problem: {p}")
 
 
@@ -667,13 +457,11 @@ def _quiz(topic, template, difficulty, count, seed, decimal_comma, bank_path, js
 
     from grader.output import emit_json, table
     from grader.practice import PracticeSession, choose_questions
+    from grader.workflow import templates_of
 
     bank = _bank(bank_path)
     if topic:
-        from grader.bank import TOPICS
-
-        if topic not in TOPICS:
-            raise UsageError(f"unknown topic '{topic}'; topics: {', '.join(TOPICS)}")
+        templates_of(bank, topic)  # an unknown topic is a usage error
     seed = secrets.randbelow(10**6) if seed is None else seed
     try:
         questions = choose_questions(bank, topic=topic, template=template, difficulty=difficulty, count=count,
@@ -705,14 +493,11 @@ def _quiz(topic, template, difficulty, count, seed, decimal_comma, bank_path, js
     panel = _rich_panel() if interactive and not json_ and sys.stdout.isatty() else None
     say(f"Practice session, seed {seed} (repeat it with --seed {seed}).")
     session = PracticeSession(questions, ask, say, panel, decimal_comma=decimal_comma)
-    outcomes = session.run()
-    totals = session.by_topic()
+    session.run()
     if json_:
-        emit_json({"seed": seed, "questions": [{
-            "template": o.template, "topic": o.topic, "earned": o.earned, "points": o.points,
-            "parts": [{"key": p.key, "earned": p.earned, "points": p.points, "status": p.status} for p in o.parts],
-        } for o in outcomes], "topics": {k: {"earned": e, "points": p} for k, (e, p) in totals.items()}})
+        emit_json({"seed": seed, **session.to_dict()})
         return
+    totals = session.by_topic()
     table(["topic", "score", "points", "percent"],
           [(k, f"{e:g}", f"{p:g}", f"{100 * e / p:.0f}%" if p else "-") for k, (e, p) in totals.items()],
           title="Summary")
@@ -747,43 +532,21 @@ def show(
 
 
 def _show(ref, seed, key, fmt, bank_path, json_):
-    from grader.bank import Variant, template_variant
     from grader.output import emit_json
-    from grader.render import expected_plain, render_key, render_sheet
-    from grader.render.terminal import latex_to_text, markdown_to_text
+    from grader.render import render_key, render_sheet
+    from grader.render.data import variant_data
+    from grader.render.terminal import variant_text
+    from grader.workflow import variant_of
 
     if fmt not in ("text", "md", "tex"):
         raise UsageError(f"--format takes text, md or tex, got {fmt!r}")
-    bank = _bank(bank_path)
-    if ref in bank.templates:
-        q = template_variant(bank.template(ref), seed)
-        variant = Variant(ref, q.template.title, seed, (q,))
-    else:
-        variant = bank.variant(bank.exam(ref), seed)
+    variant = variant_of(_bank(bank_path), ref, seed)
     if json_:
-        emit_json({"id": variant.exam_id, "seed": seed, "questions": [{
-            "number": q.number, "template": q.template.id, "statement": q.statement, "params": q.params,
-            "parts": [{"key": p.key, "prompt": p.prompt, "kind": p.kind, "unit": p.unit, "points": p.points,
-                       **({"expected": p.expected} if key else {})} for p in q.parts],
-        } for q in variant.questions]})
-        return
-    if fmt in ("md", "tex"):
-        render = render_key if key else render_sheet
-        print(render(variant, fmt=fmt), end="")
-        return
-    print(f"{variant.title}  (variant {seed})")
-    for q in variant.questions:
-        print(f"\nQuestion {q.number}: {q.template.title} ({q.points:g} points)\n")
-        print(markdown_to_text(q.statement))
-        for p in q.parts:
-            unit = f" [{p.unit}]" if p.unit else ""
-            print(f"\n  {p.key}) ({p.points:g}) {markdown_to_text(p.prompt)}{unit}")
-            if key:
-                print(f"      answer: {expected_plain(p.kind, p.expected, p.unit, p.options)}")
-        if key:
-            print("\n  Worked solution:")
-            for i, s in enumerate(q.steps, 1):
-                print(f"    {i}. {markdown_to_text(s.title)}: {latex_to_text((s.formula + ' ' + s.result).strip())}")
+        emit_json(variant_data(variant, key))
+    elif fmt in ("md", "tex"):
+        print((render_key if key else render_sheet)(variant, fmt=fmt), end="")
+    else:
+        print(variant_text(variant, key))
 
 
 # -- validate --------------------------------------------------------------------------
@@ -808,22 +571,12 @@ def validate(
 
 def _validate(paths, samples, bank_path, json_):
     from grader.bank import Bank
-    from grader.validation import ValidationReport, validate_bank
     from grader.output import Progress, emit_json, table, warn
+    from grader.validation import validate_banks
 
     roots = list(paths or []) or [bank_path]
-    report = ValidationReport()
-    for root in roots:
-        b = _bank(root) if root is not None else Bank.bundled()
-        n = len(b.templates)
-        part = validate_bank(b, samples, progress=Progress(f"validating {b.root}", n))
-        report.templates += part.templates
-        report.errors += part.errors
-    ids: dict[str, str] = {}
-    for t in report.templates:
-        if t.id in ids:
-            report.errors.append(f"{t.source}: the id '{t.id}' is also used by {ids[t.id]}")
-        ids[t.id] = t.source
+    banks = [_bank(root) if root is not None else Bank.bundled() for root in roots]
+    report = validate_banks(banks, samples, progress=lambda b: Progress(f"validating {b.root}"))
     if json_:
         emit_json(report.to_dict())
     else:

@@ -1,0 +1,335 @@
+"""What each ``rob1`` command does, as one library call: solve a template, generate an
+exam folder, grade submissions into a gradebook, regrade a stored run, show a variant.
+
+Each call checks its inputs before it writes anything, and raises :class:`InputError`
+for an input it cannot use (a missing file, a malformed overrides file, a folder where
+a file goes; its ``__cause__`` is the error of the module that found it), or
+:class:`grader.bank.UnknownId` for an id the bank does not have. The pieces are the
+modules that own the files: the exam secret (:mod:`grader.bank.seeds`), the exam
+folder and its manifest (:mod:`grader.render.folder`), the gradebook, feedback folder
+and run file (:mod:`grader.grading`). The command line parses arguments, calls one of
+these, and presents the result (the reports' ``to_dict`` is its ``--json``).
+
+>>> from grader.bank import Bank
+>>> q = solve_template(Bank.bundled(), "absolute-encoder-reduction", fixed={"bits": "12", "eta": "100", "L": "0.5"})
+>>> q.parts[-1].expected
+19
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import os
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from grader.bank import TOPICS, Bank, Exam, Question, Template, Variant, template_variant
+from grader.bank.roster import RosterError, read_roster
+from grader.bank.seeds import ensure_secret, load_secret
+from grader.grading import (AppliedOverride, GradedSubmission, OutputPathError, OutputPaths, OverrideOutcome,
+                            OverridesError, PartChange, Problem, RunFileError, RunRecord, Summary, TotalChange,
+                            apply_overrides, check_output_paths, grade_batch, load_overrides, output_paths,
+                            record_run, regrade, score_changes, submission_files, summarise, unreadable_answers,
+                            write_outputs)
+from grader.render.folder import (MANIFEST, SHEET_FORMATS, GeneratedVariant, ManifestError, manifest_students,
+                                  prepare_exam_folder, write_exam_folder)
+
+__all__ = ["GeneratedExam", "GradingReport", "InputError", "RegradingReport", "generate_exam", "grade_exam",
+           "regrade_run", "solve_template", "templates_of", "variant_of"]
+
+Progress = Callable[[int, int], None]
+
+
+class InputError(ValueError):
+    """An input of a command that cannot be used; nothing was written."""
+
+
+# -- list, solve, show ----------------------------------------------------------------
+
+def templates_of(bank: Bank, topic: str | None = None) -> list[Template]:
+    """The templates of the bank (of one topic), by topic, section and id."""
+    if topic is not None and topic not in TOPICS:
+        raise InputError(f"unknown topic '{topic}'; topics: {', '.join(TOPICS)}")
+    return sorted((t for t in bank.templates.values() if topic is None or t.topic == topic),
+                  key=lambda t: (t.topic, t.section, t.id))
+
+
+def solve_template(bank: Bank, template_id: str, seed: int = 0, fixed: Mapping[str, str] | None = None) -> Question:
+    """A template solved: the parameters ``fixed`` (as text, ``{"bits": "12"}``), the
+    others drawn from ``seed``."""
+    template = bank.template(template_id)
+    values = {}
+    for name, text in (fixed or {}).items():
+        try:
+            spec = template.param(name)
+        except KeyError as exc:
+            raise InputError(exc.args[0]) from exc
+        try:
+            values[name] = spec.coerce(text)
+        except ValueError as exc:
+            raise InputError(str(exc)) from exc
+    try:
+        return template_variant(template, seed, values)
+    except (ValueError, ArithmeticError) as exc:
+        raise InputError(f"these parameters have no answer: {exc}") from exc
+
+
+def variant_of(bank: Bank, ref: str, seed: int = 0) -> Variant:
+    """The variant ``seed`` of a template (as a one-question variant) or of an exam (by
+    id, or the path of an exam file)."""
+    if ref in bank.templates:
+        q = template_variant(bank.template(ref), seed)
+        return Variant(ref, q.template.title, seed, (q,))
+    return bank.variant(bank.exam(ref), seed)
+
+
+# -- generate -------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class GeneratedExam:
+    exam: Exam
+    out: Path
+    variants: list[GeneratedVariant]
+    secret_file: Path
+    secret_created: bool
+    """the secret was created by this generation (keep it: grading needs it)"""
+
+    @property
+    def manifest(self) -> Path:
+        return self.out / MANIFEST
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"exam": self.exam.id, "out": str(self.out), "variants": len(self.variants),
+                "secret": str(self.secret_file), "secret_created": self.secret_created,
+                "manifest": str(self.manifest), "seeds": {g.name: g.variant.seed for g in self.variants}}
+
+
+def generate_exam(bank: Bank, exam_ref: str | Path, out: str | Path, *, roster: str | Path | None = None,
+                  variants: int | None = None, secret_file: str | Path | None = None, date: str | None = None,
+                  force: bool = False, formats: Sequence[str] = ("md",),
+                  progress: Progress | None = None) -> GeneratedExam:
+    """Generate one variant per student of ``roster`` (a CSV file), or ``variants``
+    anonymous ones, into the exam folder ``out`` (:mod:`grader.render.folder`).
+
+    The secret is read from ``secret_file`` (default ``out/exam.secret``), or created
+    there. An existing folder must be empty unless ``force``. ``date`` (default today)
+    is printed on the sheets.
+    """
+    out = Path(out)
+    if (variants is None) == (roster is None):
+        raise InputError("give either a roster or a number of variants")
+    unknown = [f for f in formats if f not in SHEET_FORMATS]
+    if unknown or not formats:
+        raise InputError(f"sheet formats are {', '.join(SHEET_FORMATS)}; got {', '.join(formats) or 'none'}")
+    if "pdf" in formats:
+        from grader.render.pdf import have_pdflatex
+
+        if not have_pdflatex():
+            raise InputError("pdf sheets need pdflatex (Debian: apt-get install texlive-latex-base "
+                             "texlive-latex-recommended lmodern)")
+    exam = bank.exam(exam_ref)
+    students = None
+    if roster is not None:
+        if not Path(roster).is_file():
+            raise InputError(f"no roster file at {roster}")
+        try:
+            students = read_roster(roster)
+        except RosterError as exc:
+            raise InputError(str(exc)) from exc
+    secret_path = Path(secret_file) if secret_file is not None else out / "exam.secret"
+    if out.exists() and not out.is_dir():
+        raise InputError(f"{out} is a file; give a folder for the exam")
+    if secret_path.is_dir():
+        raise InputError(f"the secret file {secret_path} is a folder; give a file")
+    try:
+        if secret_path.exists():
+            load_secret(secret_path)  # a secret that cannot be used fails before the folder is touched
+        prepare_exam_folder(out, force=force)
+        secret, created = ensure_secret(secret_path)
+    except ValueError as exc:  # FolderNotEmpty, ExamFolderError, a secret too short
+        raise InputError(str(exc)) from exc
+    generated = write_exam_folder(bank, exam, out, secret=secret, students=students, variants=variants,
+                                  date=date or _dt.date.today().isoformat(), progress=progress, formats=formats)
+    return GeneratedExam(exam, out, generated, secret_path, created)
+
+
+# -- grade ----------------------------------------------------------------------------
+
+def _read_overrides(path: str | Path | None) -> list:
+    if path is None:
+        return []
+    try:
+        return load_overrides(path)
+    except OverridesError as exc:
+        raise InputError(f"overrides: {exc}") from exc
+
+
+def _decide(graded: Sequence[GradedSubmission], decisions: list) -> OverrideOutcome:
+    try:
+        return apply_overrides(graded, decisions)
+    except OverridesError as exc:  # more points than a part is worth: nothing is written
+        raise InputError(f"overrides: {exc}") from exc
+
+
+def _checked(paths: OutputPaths) -> OutputPaths:
+    try:
+        check_output_paths(paths)
+    except OutputPathError as exc:
+        raise InputError(str(exc)) from exc
+    return paths
+
+
+def _problems_data(problems: Sequence[Problem]) -> list[dict]:
+    return [p.to_dict() for p in problems]
+
+
+@dataclass(frozen=True)
+class GradingReport:
+    """What :func:`grade_exam` graded and wrote."""
+
+    exam: Exam
+    files: list[Path]
+    paths: OutputPaths
+    outcome: OverrideOutcome
+    """the graded submissions (after the instructor's decisions), the decisions applied and unmatched"""
+    problems: list[Problem]
+    """every file that could not be graded or had problems, and every decision that matched nothing"""
+    summary: Summary
+    overrides: Path | None = None
+
+    @property
+    def graded(self) -> list[GradedSubmission]:
+        return self.outcome.graded
+
+    @property
+    def applied(self) -> list[AppliedOverride]:
+        return self.outcome.applied
+
+    def to_dict(self) -> dict[str, Any]:
+        """``rob1 grade --json``."""
+        return {
+            "exam": self.exam.id, "gradebook": str(self.paths.gradebook), "feedback": str(self.paths.feedback),
+            "run": str(self.paths.run_file), "files": len(self.files),
+            "graded": [g.to_dict() for g in self.graded], "problems": _problems_data(self.problems),
+            "unreadable": [u.to_dict() for u in unreadable_answers(self.graded)],
+            "overrides": self.outcome.to_dict(self.overrides), "summary": self.summary.to_dict(),
+        }
+
+
+def grade_exam(bank: Bank, exam_ref: str | Path, paths: Sequence[str | Path], *, gradebook: str | Path,
+               feedback: str | Path | None = None, secret_file: str | Path | None = None,
+               manifest: str | Path | None = None, overrides: str | Path | None = None, jobs: int | None = None,
+               progress: Progress | None = None) -> GradingReport:
+    """Grade the submission files among ``paths`` (folders searched recursively) and
+    write the gradebook, a feedback file per student (default folder beside the
+    gradebook) and the run file (for :func:`regrade_run`).
+
+    With ``secret_file`` each student's variant is derived from the secret; with the
+    exam's ``manifest`` (default: the one beside the secret file, if any) a student not
+    on it is a problem and is not graded. ``overrides`` is the instructor's decisions
+    file. A bad submission never stops the batch: it is one of the report's problems.
+    ``jobs`` worker processes grade (default: one per core); the result is the same.
+    """
+    decisions = _read_overrides(overrides)  # first: a malformed file fails at once
+    exam = bank.exam(exam_ref)
+    missing = [str(p) for p in paths if not Path(p).exists()]
+    if missing:
+        raise InputError(f"no such file or folder: {', '.join(missing)}")
+    secret = None
+    if secret_file is not None:
+        secret_file = Path(secret_file)
+        if not secret_file.is_file():
+            raise InputError(f"no secret file at {secret_file}")
+        try:
+            secret = load_secret(secret_file)
+        except ValueError as exc:
+            raise InputError(str(exc)) from exc
+    outputs = _checked(output_paths(gradebook, feedback))
+    if manifest is None and secret_file is not None and (secret_file.parent / MANIFEST).is_file():
+        manifest = secret_file.parent / MANIFEST
+    try:
+        roster = manifest_students(Path(manifest)) if manifest is not None else None
+    except ManifestError as exc:
+        raise InputError(str(exc)) from exc
+    files = submission_files(paths)
+    result = grade_batch(bank, exam, files, secret, jobs=jobs or os.cpu_count() or 1, progress=progress,
+                         roster=roster)
+    decided = _decide(result.graded, decisions)
+    run = record_run(decided.graded, exam=exam, exam_ref=exam_ref, bank=bank, gradebook=outputs.gradebook,
+                     feedback=outputs.feedback, secret_file=secret_file, manifest=manifest, overrides=overrides)
+    write_outputs(decided.graded, title=exam.title, reference=bank.variant(exam, 0), gradebook=outputs.gradebook,
+                  feedback=outputs.feedback, run=run, run_file=outputs.run_file)
+    return GradingReport(exam, files, outputs, decided, result.problems + decided.unmatched,
+                         summarise(decided.graded), Path(overrides) if overrides is not None else None)
+
+
+# -- regrade --------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class RegradingReport:
+    """What :func:`regrade_run` graded again, and what changed. When ``failures`` is not
+    empty nothing was written (and nothing was compared)."""
+
+    exam: Exam
+    bank: Bank
+    paths: OutputPaths
+    outcome: OverrideOutcome
+    changes: list[PartChange] = field(default_factory=list)
+    totals: list[TotalChange] = field(default_factory=list)
+    problems: list[Problem] = field(default_factory=list)
+    failures: list[Problem] = field(default_factory=list)
+    """stored submissions that could not be graded again"""
+    overrides: Path | None = None
+
+    @property
+    def graded(self) -> list[GradedSubmission]:
+        return self.outcome.graded
+
+    def to_dict(self) -> dict[str, Any]:
+        """``rob1 regrade --json``."""
+        return {
+            "exam": self.exam.id, "bank": str(self.bank.root), "gradebook": str(self.paths.gradebook),
+            "feedback": str(self.paths.feedback), "run": str(self.paths.run_file), "students": len(self.graded),
+            "changes": [c.to_dict() for c in self.changes], "totals": [t.to_dict() for t in self.totals],
+            "problems": _problems_data(self.problems),
+            "unreadable": [u.to_dict() for u in unreadable_answers(self.graded)],
+            "overrides": self.outcome.to_dict(self.overrides),
+            **({"failures": _problems_data(self.failures)} if self.failures else {}),
+        }
+
+
+def regrade_run(run: RunRecord, bank: Bank, *, run_file: str | Path, overrides: str | Path | None = None,
+                out: str | Path | None = None) -> RegradingReport:
+    """Grade the stored ``run`` (read from ``run_file``) again against ``bank``, apply the
+    instructor's decisions (``overrides``, default: the run's own overrides file, read
+    again), and rewrite the gradebook, feedback and run file; or write new ones beside
+    the gradebook ``out``."""
+    if overrides is None and run.overrides is not None:
+        overrides = Path(run.overrides)
+    decisions = _read_overrides(overrides)
+    exam = bank.exam(run.exam_ref)
+    if out is not None:
+        outputs = output_paths(out)
+    else:
+        outputs = output_paths(run.gradebook, run.feedback, run_file)
+    _checked(outputs)
+    try:
+        result = regrade(run, bank, exam)
+    except RunFileError as exc:
+        raise InputError(str(exc)) from exc
+    overrides = Path(overrides) if overrides is not None else None
+    if result.failures:
+        return RegradingReport(exam, bank, outputs, OverrideOutcome(result.graded), failures=result.failures,
+                               overrides=overrides)
+    decided = _decide(result.graded, decisions)
+    new_run = record_run(decided.graded, exam=exam, exam_ref=run.exam_ref, bank=bank, gradebook=outputs.gradebook,
+                         feedback=outputs.feedback, secret_file=run.secret_file, manifest=run.manifest,
+                         overrides=overrides)
+    changes, totals = score_changes(run, decided.graded)
+    write_outputs(decided.graded, title=exam.title, reference=bank.variant(exam, 0), gradebook=outputs.gradebook,
+                  feedback=outputs.feedback, run=new_run, run_file=outputs.run_file)
+    return RegradingReport(exam, bank, outputs, decided, changes, totals, result.notes + decided.unmatched,
+                           overrides=overrides)
+
