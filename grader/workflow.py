@@ -8,12 +8,14 @@ a file goes; its ``__cause__`` is the error of the module that found it), or
 modules that own the files: the exam secret (:mod:`grader.bank.seeds`), the exam
 folder and its manifest (:mod:`grader.render.folder`), the gradebook, feedback folder
 and run file (:mod:`grader.grading`). The command line parses arguments, calls one of
-these, and presents the result (the reports' ``to_dict`` is its ``--json``).
+these, and presents the result (the reports' ``to_dict`` is its ``--json``). For
+example (run in ``tests/test_workflow.py``, which shares one bank across tests)::
 
->>> from grader.bank import Bank
->>> q = solve_template(Bank.bundled(), "absolute-encoder-reduction", fixed={"bits": "12", "eta": "100", "L": "0.5"})
->>> q.parts[-1].expected
-19
+    bank = Bank.bundled()
+    q = solve_template(bank, "absolute-encoder-reduction", fixed={"bits": "12", "eta": "100", "L": "0.5"})
+    report = grade_exam(bank, "sample-midterm", ["midterm/submissions"], gradebook="midterm/gradebook.csv",
+                        secret_file="midterm/exam.secret")
+    print(report.summary.mean_percent, [str(p) for p in report.problems])
 """
 
 from __future__ import annotations

@@ -89,6 +89,7 @@ def test_a_problem_of_the_whole_batch_has_no_file():
 
 def test_worked_steps_are_one_numbered_line_each_with_the_note(bank):
     q = solve_template(bank, "absolute-encoder-reduction", fixed={"bits": "12", "eta": "100", "L": "0.5"})
+    assert q.params == {"bits": 12, "eta": 100, "L": 0.5} and q.parts[-1].expected == 19
     lines = worked_steps(q.steps, "  ")
     assert len(lines) == len(q.steps) and lines[0].startswith("  1. ")
     noted = [s for s in q.steps if s.note]
