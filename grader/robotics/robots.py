@@ -1,14 +1,26 @@
 """DH tables of textbook robots (Siciliano, Sciavicco, Villani, Oriolo, *Robotics:
-Modelling, Planning and Control*, Springer 2009, sec. 2.9 and 3.1-3.3).
+Modelling, Planning and Control*, Springer 2009, sec. 2.9 and 3.1-3.3), and the one
+registry of them, :data:`FAMILIES`.
 
 Each factory takes the robot's constant lengths; an omitted length becomes a positive
 sympy symbol of the same name, a given one (number or expression) is used as is.
 Joint variables are ``q1 .. qn`` (real symbols, :func:`.dh.joint_variables`); the
 shorthand ``c1 = cos(q1)``, ``s23 = sin(q2 + q3)`` is used in the docstrings.
-Closed forms quoted here are checked against the tables in the tests.
+Closed forms quoted here are checked against the tables in the tests;
+:func:`planar_position` and :func:`planar_jacobian` are the numeric closed forms of
+the planar arms.
+
+:data:`FAMILIES` maps each robot's name (``"planar-2r"``, ``"anthropomorphic"``, ...:
+the names exercise templates and their manifests use) to a :class:`RobotFamily`: its
+title, factory and the lengths a template draws.
 """
 
 from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import sympy as sp
@@ -16,13 +28,16 @@ import sympy as sp
 from .dh import DHTable, joint_variables
 
 __all__ = [
-    "ROBOTS",
+    "FAMILIES",
+    "RobotFamily",
     "anthropomorphic_arm",
     "anthropomorphic_with_wrist",
     "cartesian_ppp",
     "cylindrical_rpp",
     "planar_2r",
     "planar_3r",
+    "planar_jacobian",
+    "planar_position",
     "prr_arm",
     "random_table",
     "scara",
@@ -108,15 +123,20 @@ def scara(a1=None, a2=None, d1=None, d4=None) -> DHTable:
                     (0, 0, q3, 0), (0, 0, _len("d4", d4), q4)])
 
 
-def anthropomorphic_arm(a2=None, a3=None) -> DHTable:
-    """Anthropomorphic arm RRR (Siciliano sec. 2.9.4, Table 2.3, eq. 2.66).
+def anthropomorphic_arm(a2=None, a3=None, d1=0) -> DHTable:
+    """Anthropomorphic arm RRR (Siciliano sec. 2.9.4, Table 2.3, eq. 2.66), optionally on
+    a column: ``d1`` is the height of the shoulder above the base frame (0 as in the
+    textbook; ``None`` for a symbol).
 
-    ``p = (c1 (a2 c2 + a3 c23), s1 (a2 c2 + a3 c23), a2 s2 + a3 s23)``;
+    ``p = (c1 (a2 c2 + a3 c23), s1 (a2 c2 + a3 c23), d1 + a2 s2 + a3 s23)``;
     ``det J_P = -a2 a3 s3 (a2 c2 + a3 c23)`` (elbow singularity s3 = 0, shoulder
     singularity a2 c2 + a3 c23 = 0: the tip on the z0 axis; cf. Siciliano sec. 3.3).
+
+    >>> anthropomorphic_arm(d1=None).rows[0]
+    (pi/2, 0, d1, q1)
     """
     q1, q2, q3 = joint_variables(3)
-    return DHTable([(_PI / 2, 0, 0, q1), (0, _len("a2", a2), 0, q2), (0, _len("a3", a3), 0, q3)])
+    return DHTable([(_PI / 2, 0, _len("d1", d1), q1), (0, _len("a2", a2), 0, q2), (0, _len("a3", a3), 0, q3)])
 
 
 def spherical_arm(d2=None) -> DHTable:
@@ -203,17 +223,123 @@ def random_table(rng: np.random.Generator, n: int | None = None, joint_types: st
     return DHTable.from_numbers(rows, joint_types)
 
 
-ROBOTS = {
-    "planar_2r": planar_2r,
-    "planar_3r": planar_3r,
-    "prr_arm": prr_arm,
-    "cartesian_ppp": cartesian_ppp,
-    "cylindrical_rpp": cylindrical_rpp,
-    "scara": scara,
-    "anthropomorphic_arm": anthropomorphic_arm,
-    "spherical_arm": spherical_arm,
-    "spherical_wrist": spherical_wrist,
-    "stanford_arm": stanford_arm,
-    "anthropomorphic_with_wrist": anthropomorphic_with_wrist,
-}
-"""Factories by name, all callable without arguments (symbolic lengths)."""
+# ----------------------------------------------------------------------------- closed forms
+
+
+def _planar_angles(q, lengths) -> tuple[list[float], list[float]]:
+    ls = [float(x) for x in lengths]
+    qs = [float(x) for x in np.asarray(q, dtype=float).reshape(-1)]
+    if len(qs) != len(ls) or not ls:
+        raise ValueError(f"Expected as many joint values as link lengths, got {len(qs)} and {len(ls)}")
+    if not all(math.isfinite(x) for x in qs + ls):
+        raise ValueError(f"Expected finite joint values and lengths, got q = {qs}, lengths = {ls}")
+    angles = [qs[0]]
+    for x in qs[1:]:
+        angles.append(angles[-1] + x)  # q1, q1 + q2, q1 + q2 + q3, ...
+    return angles, ls
+
+
+def planar_position(q, lengths) -> np.ndarray:
+    """Tip position ``(x, y)`` [m] of a planar nR arm (:func:`planar_2r`, :func:`planar_3r`)::
+
+        x = l1 c1 + l2 c12 + ... ,   y = l1 s1 + l2 s12 + ...
+
+    numeric, in closed form (the same point as ``end_effector_position`` of the table).
+
+    >>> planar_position([0.0, math.pi / 2], [1.0, 0.5]).round(12) + 0.0
+    array([1. , 0.5])
+    """
+    angles, ls = _planar_angles(q, lengths)
+    x, y = ls[0] * math.cos(angles[0]), ls[0] * math.sin(angles[0])
+    for length, a in zip(ls[1:], angles[1:]):
+        x, y = x + length * math.cos(a), y + length * math.sin(a)
+    return np.array([x, y])
+
+
+def planar_jacobian(q, lengths) -> np.ndarray:
+    """Positional Jacobian (2 x n) [m] of :func:`planar_position`: column j is
+    ``sum_{k >= j} l_k (-s_{1..k}, c_{1..k})``; for the 2R arm::
+
+        J = [[-l1 s1 - l2 s12, -l2 s12], [l1 c1 + l2 c12, l2 c12]]
+
+    >>> planar_jacobian([0.0, 0.0], [1.0, 0.5]).round(12) + 0.0
+    array([[0. , 0. ],
+           [1.5, 0.5]])
+    """
+    angles, ls = _planar_angles(q, lengths)
+    n = len(ls)
+    J = np.empty((2, n))
+    for j in range(n):
+        x, y = -ls[j] * math.sin(angles[j]), ls[j] * math.cos(angles[j])
+        for k in range(j + 1, n):
+            x, y = x - ls[k] * math.sin(angles[k]), y + ls[k] * math.cos(angles[k])
+        J[0, j], J[1, j] = x, y
+    return J
+
+
+# ----------------------------------------------------------------------------- the registry
+
+
+@dataclass(frozen=True)
+class RobotFamily:
+    """A textbook robot in the registry :data:`FAMILIES`.
+
+    Attributes
+    ----------
+    name : str
+        Its name in templates, manifests and :data:`FAMILIES` (``"planar-2r"``).
+    title : str
+        How a sheet names it (``"planar 2R arm"``).
+    factory : callable
+        The function of this module that builds its DH table (:func:`planar_2r`).
+    lengths : tuple of str
+        The factory's constant lengths that define a robot of the family, in the order
+        a template draws them; :meth:`table` gives a symbol to each one not given
+        (also to an optional one, such as the anthropomorphic arm's ``d1``).
+    """
+
+    name: str
+    title: str
+    factory: Callable[..., DHTable]
+    lengths: tuple[str, ...]
+
+    def table(self, lengths: Mapping[str, Any] | Sequence | None = None) -> DHTable:
+        """The DH table with ``lengths``: a mapping by name, or values in the order of
+        :attr:`lengths`; each length not given is a positive symbol of its name.
+
+        >>> FAMILIES["planar-2r"].table({"l1": 1}).rows
+        ((0, 1, 0, q1), (0, l2, 0, q2))
+        >>> FAMILIES["anthropomorphic"].table([0.4, 0.5, 0.3]).rows[0]
+        (pi/2, 0, 0.4, q1)
+        """
+        if lengths is None:
+            given = {}
+        elif isinstance(lengths, Mapping):
+            given = {str(k): v for k, v in lengths.items()}
+            unknown = sorted(set(given) - set(self.lengths))
+            if unknown:
+                raise ValueError(f"Expected lengths among {list(self.lengths)} for {self.name}, got {unknown}")
+        else:
+            values = tuple(lengths)
+            if len(values) != len(self.lengths):
+                raise ValueError(f"Expected {len(self.lengths)} lengths {list(self.lengths)} for {self.name}, "
+                                 f"got {values!r}")
+            given = dict(zip(self.lengths, values))
+        return self.factory(**{k: given[k] if k in given else sp.Symbol(k, positive=True) for k in self.lengths})
+
+
+FAMILIES: dict[str, RobotFamily] = {f.name: f for f in (
+    RobotFamily("planar-2r", "planar 2R arm", planar_2r, ("l1", "l2")),
+    RobotFamily("planar-3r", "planar 3R arm", planar_3r, ("l1", "l2", "l3")),
+    RobotFamily("prr", "PRR arm (a vertical column carrying a planar 2R arm)", prr_arm, ("a2", "a3")),
+    RobotFamily("cartesian", "Cartesian PPP arm", cartesian_ppp, ()),
+    RobotFamily("cylindrical", "cylindrical RPP arm", cylindrical_rpp, ("d1",)),
+    RobotFamily("scara", "SCARA RRPR arm", scara, ("a1", "a2", "d1", "d4")),
+    RobotFamily("anthropomorphic", "anthropomorphic RRR arm on a column", anthropomorphic_arm, ("d1", "a2", "a3")),
+    RobotFamily("spherical-arm", "spherical RRP arm", spherical_arm, ("d2",)),
+    RobotFamily("spherical-wrist", "spherical wrist", spherical_wrist, ("d6",)),
+    RobotFamily("stanford", "Stanford arm (RRP + spherical wrist)", stanford_arm, ("d2", "d6")),
+    RobotFamily("anthropomorphic-wrist", "anthropomorphic arm with a spherical wrist", anthropomorphic_with_wrist,
+                ("a2", "d4", "d6")),
+)}
+"""Every robot of this module by name: the one registry (templates draw from it)."""

@@ -22,9 +22,10 @@ from grader.robotics.jacobians import (
     shorthand,
     shorthand_latex,
 )
-from grader.robotics.robots import ROBOTS, anthropomorphic_arm, planar_2r, random_table, spherical_arm
+from grader.robotics.robots import FAMILIES, anthropomorphic_arm, planar_2r, random_table, spherical_arm
 
 PI = np.pi
+ROBOTS = {family.factory.__name__: family.factory for family in FAMILIES.values()}  # by factory name
 
 
 def elementary_fk(table):

@@ -24,7 +24,7 @@ from grader.robotics.mobility import (
     zero_task_acceleration,
 )
 from grader.robotics.robots import (
-    ROBOTS,
+    FAMILIES,
     anthropomorphic_with_wrist,
     planar_2r,
     planar_3r,
@@ -35,6 +35,7 @@ c, s = sp.cos, sp.sin
 q1, q2, q3, q4, q5, q6 = joint_variables(6)
 P = {n: sp.Symbol(n, positive=True) for n in "l1 l2 l3 a1 a2 a3 d1 d2 d4 d6".split()}
 TWO_PI = 2 * np.pi
+ROBOTS = {family.factory.__name__: family.factory for family in FAMILIES.values()}  # by factory name
 
 # robot, task rows of the geometric Jacobian, determinant derived by hand
 DETERMINANTS = {

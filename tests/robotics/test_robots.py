@@ -6,14 +6,18 @@ import pytest
 import sympy as sp
 
 from grader.robotics.dh import DHTable, forward_kinematics, joint_variables
+from grader.robotics import robots
+from grader.robotics.jacobians import finite_difference_jacobian, geometric_jacobian
 from grader.robotics.robots import (
-    ROBOTS,
+    FAMILIES,
     anthropomorphic_arm,
     anthropomorphic_with_wrist,
     cartesian_ppp,
     cylindrical_rpp,
     planar_2r,
     planar_3r,
+    planar_jacobian,
+    planar_position,
     prr_arm,
     random_table,
     scara,
@@ -128,9 +132,9 @@ def test_factories_accept_numbers_and_symbols():
     assert spherical_wrist(first=1).joint_symbols == joint_variables(3)
     with pytest.raises(ValueError, match="number or a sympy expression for l1"):
         planar_2r("1")
-    for name, factory in ROBOTS.items():
-        table = factory()
-        assert isinstance(table, DHTable) and all(p.is_positive for p in table.parameters), name
+    for name, family in FAMILIES.items():
+        for table in (family.factory(), family.table()):
+            assert isinstance(table, DHTable) and all(p.is_positive for p in table.parameters), name
 
 
 def test_random_table_properties():
@@ -145,3 +149,50 @@ def test_random_table_properties():
     assert random_table(np.random.default_rng(3), 3, "PPP").joint_types == ("P", "P", "P")
     with pytest.raises(ValueError, match="3 joint types"):
         random_table(rng, 3, "RR")
+
+
+# ----------------------------------------------------------------------------- the registry
+
+
+def test_one_registry_entry_per_factory_with_exactly_its_lengths():
+    factories = [f for name, f in vars(robots).items() if name in robots.__all__ and callable(f)
+                 and f not in (robots.random_table, robots.planar_position, robots.planar_jacobian,
+                               robots.RobotFamily)]
+    assert sorted(f.factory.__name__ for f in FAMILIES.values()) == sorted(f.__name__ for f in factories)
+    for name, family in FAMILIES.items():
+        assert family.name == name and family.title
+        assert sorted(s.name for s in family.table().parameters) == sorted(family.lengths), name
+        numeric = family.table([0.25 + 0.1 * k for k in range(len(family.lengths))])
+        assert not numeric.parameters and numeric.n == family.factory().n
+
+
+def test_anthropomorphic_arm_on_a_column_of_height_d1():
+    # Siciliano eq. 2.66 raised by d1: only the height changes
+    table = FAMILIES["anthropomorphic"].table({"d1": P["d1"]})
+    expected = CASES["anthropomorphic_arm"][1][:2] + [P["d1"] + P["a2"] * s(q2) + P["a3"] * s(q2 + q3)]
+    assert exactly_equal(forward_kinematics(table)[:3, 3], sp.Matrix(expected))
+    assert anthropomorphic_arm(0.5, 0.4, d1=0.3) == FAMILIES["anthropomorphic"].table([0.3, 0.5, 0.4])
+    assert anthropomorphic_arm() == anthropomorphic_arm(d1=0)
+
+
+def test_registry_errors():
+    with pytest.raises(ValueError, match=r"lengths among \['l1', 'l2'\] for planar-2r, got \['l3'\]"):
+        FAMILIES["planar-2r"].table({"l3": 1})
+    with pytest.raises(ValueError, match="Expected 3 lengths"):
+        FAMILIES["anthropomorphic"].table([0.5, 0.4])
+
+
+def test_planar_closed_forms_against_the_tables_and_finite_differences():
+    rng = np.random.default_rng(51)
+    for factory in (planar_2r, planar_3r):
+        for _ in range(40):
+            n = factory().n
+            lengths, q = rng.uniform(0.2, 1.5, n), rng.uniform(-np.pi, np.pi, n)
+            table = factory(*lengths)
+            np.testing.assert_allclose(planar_position(q, lengths), forward_kinematics(table, q)[:2, 3], atol=1e-12)
+            np.testing.assert_allclose(planar_jacobian(q, lengths), geometric_jacobian(table, q)[:2], atol=1e-12)
+            fd = finite_difference_jacobian(lambda x: planar_position(x, lengths), q)
+            np.testing.assert_allclose(planar_jacobian(q, lengths), fd, atol=1e-7)
+    with pytest.raises(ValueError, match="as many joint values as link lengths, got 3 and 2"):
+        planar_position([0, 0, 0], [1, 1])
+
