@@ -18,7 +18,7 @@ import numpy as np
 
 from grader.robotics import cartesian as ct
 from grader.robotics import paths
-from grader.robotics.rotations import axis_angle_to_rot, euler_rate_matrix, euler_to_rot
+from grader.robotics.rotations import euler_rate_matrix, matrix_from_axis_angle, matrix_from_euler
 from grader.robotics.trajectories import cubic, quintic, trapezoidal
 
 from .base import Solution, Step, solver
@@ -278,7 +278,7 @@ def axis_angle_orientation(p):
         p(t) = p_A + sigma (p_B - p_A),               max ||p_dot|| = 1.5 ||p_B - p_A|| / T
     """
     pA, pB = _point(p, "pA"), _point(p, "pB")
-    RA, RB = euler_to_rot("RPY", _rpy(p, "A")), euler_to_rot("RPY", _rpy(p, "B"))
+    RA, RB = matrix_from_euler("RPY", _rpy(p, "A")), matrix_from_euler("RPY", _rpy(p, "B"))
     T, frac = float(p["T"]), float(p["frac"])
     if not 0 < frac < 1:
         raise ValueError(f"Expected the time fraction frac in (0, 1), got {frac!r}")
@@ -313,7 +313,7 @@ def axis_angle_orientation(p):
                "peak_speed": traj.peak_speed, "omega_t1_frame_A": _clean(orient.angular_velocity(t1, frame="A"))}
     checks = {
         "R(T) = R_B": bool(np.allclose(orient.rotation(T), RB, atol=1e-12)),
-        "Rot(r, theta) = R_A^T R_B": bool(np.allclose(axis_angle_to_rot(r, theta), RAB, atol=1e-12)),
+        "Rot(r, theta) = R_A^T R_B": bool(np.allclose(matrix_from_axis_angle(r, theta), RAB, atol=1e-12)),
     }
     return Solution(answers, steps, values={"t1": t1, "pA_tex": _tuple(pA), "pB_tex": _tuple(pB)}, checks=checks)
 
@@ -369,6 +369,6 @@ def euler_orientation(p):
     ]
     answers = {"angles_t1": _clean(phi1 / DEG), "rates_t1": rates, "omega_t1": w1, "R_t1": R1}
     values = {"t1": t1, "names_tex": names, "formula_tex": formula, "seq_text": EULER_TEXT[seq][2]}
-    checks = {"R(T) = R(phi_B)": bool(np.allclose(orient.rotation(T), euler_to_rot(seq, phiB), atol=1e-12)),
-              "R(t1) = R(phi(t1))": bool(np.allclose(R1, euler_to_rot(seq, phi1), atol=1e-12))}
+    checks = {"R(T) = R(phi_B)": bool(np.allclose(orient.rotation(T), matrix_from_euler(seq, phiB), atol=1e-12)),
+              "R(t1) = R(phi(t1))": bool(np.allclose(R1, matrix_from_euler(seq, phi1), atol=1e-12))}
     return Solution(answers, steps, values=values, checks=checks)

@@ -122,9 +122,9 @@ def gray_reading(p):
     if not (0 <= turns < 2**nt and 0 <= pos < 2**ns):
         raise ValueError(f"Expected turns < 2^{nt} and position < 2^{ns}, got {turns}, {pos}")
     value = (turns << ns) | pos
-    word = format(enc.binary_to_gray(value), f"0{ns + nt}b")
+    word = format(enc.gray_from_binary(value), f"0{ns + nt}b")
     binary = format(value, f"0{ns + nt}b")
-    angle = enc.gray_word_to_angle(word, single_turn_bits=ns)
+    angle = enc.angle_from_gray_word(word, single_turn_bits=ns)
     link_deg = angle / eta * DEG
     steps = [
         Step("Gray to binary", r"b_{MSB} = g_{MSB},\quad b_i = b_{i+1} \oplus g_i",

@@ -71,23 +71,23 @@ def rpy_conversions(p):
     (``R = Rz(yaw -+ roll) Ry(+-pi/2)``).
     """
     roll, pitch, yaw = _rad(p, "roll_deg", "pitch_deg", "yaw_deg")
-    R = rt.rpy_to_rot(roll, pitch, yaw)
+    R = rt.matrix_from_rpy(roll, pitch, yaw)
     rpy2 = _rad(p, "roll2_deg", "pitch2_deg", "yaw2_deg")
-    R2 = rt.rpy_to_rot(*rpy2)
-    sol2 = rt.rot_to_rpy(R2)
+    R2 = rt.matrix_from_rpy(*rpy2)
+    sol2 = rt.rpy_from_matrix(R2)
     if sol2.singular:
         raise ValueError(f"Expected a regular second orientation (|pitch2| < 90 deg), got pitch2 = {p['pitch2_deg']}")
     sign3 = int(p["pitch3_sign"])
     if sign3 not in (1, -1):
         raise ValueError(f"Expected pitch3_sign = 1 or -1, got {p['pitch3_sign']!r}")
     roll3, yaw3 = _rad(p, "roll3_deg", "yaw3_deg")
-    R3 = rt.rpy_to_rot(roll3, sign3 * math.pi / 2, yaw3)
-    sol3 = rt.rot_to_rpy(R3)
+    R3 = rt.matrix_from_rpy(roll3, sign3 * math.pi / 2, yaw3)
+    sol3 = rt.rpy_from_matrix(R3)
     if not sol3.singular:
         raise RuntimeError("the third orientation should be singular")
     combination = "a" if sol3.sign == 1 else "b"  # a) roll + yaw, b) roll - yaw
     value = float(sol3.value)
-    other = rt.euler_to_rot("XYZ", [roll, pitch, yaw])  # Rx Ry Rz: the product in the wrong order
+    other = rt.matrix_from_euler("XYZ", [roll, pitch, yaw])  # Rx Ry Rz: the product in the wrong order
 
     sols = [np.asarray(s, dtype=float) for s in sol2.solutions]
     c_first = math.cos(sols[0][1])
@@ -118,9 +118,9 @@ def rpy_conversions(p):
                # predicted mistakes
                "R_xyz_order": other, "singular_negated_value": -value}
     checks = {
-        "both solutions give R2": all(np.allclose(rt.rpy_to_rot(*s), R2, atol=1e-9) for s in sols),
+        "both solutions give R2": all(np.allclose(rt.matrix_from_rpy(*s), R2, atol=1e-9) for s in sols),
         "the combination gives R3": bool(np.allclose(
-            rt.rpy_to_rot(value - sol3.sign * 0.3, sign3 * math.pi / 2, 0.3), R3, atol=1e-9)),
+            rt.matrix_from_rpy(value - sol3.sign * 0.3, sign3 * math.pi / 2, 0.3), R3, atol=1e-9)),
     }
     values = {"R2_tex": _shown(R2), "R3_tex": _shown(R3)}
     return Solution(answers, _tidy(steps), values, checks)
@@ -204,7 +204,7 @@ def rpy_angular_velocity(p):
     w_star = np.array([float(p[k]) for k in ("w1", "w2", "w3")])
     T = ar.euler_rate_matrix("RPY", angles)
     omega = ar.omega_from_euler_rates("RPY", angles, rates)
-    R = rt.rpy_to_rot(*angles)
+    R = rt.matrix_from_rpy(*angles)
     R_dot = rt.skew(omega) @ R
     back = ar.euler_rates_from_omega("RPY", angles, w_star)
     det = float(ar.euler_rate_determinant("RPY", angles))
@@ -245,19 +245,19 @@ def axis_angle_motion(p):
     ``R(t) = R_A R(r, theta t / T)`` the angular velocity is ``omega = (theta / T) R_A r``
     in the base frame (``(theta / T) r`` in frame A).
     """
-    RA = rt.rpy_to_rot(*_rad(p, "rollA_deg", "pitchA_deg", "yawA_deg"))
+    RA = rt.matrix_from_rpy(*_rad(p, "rollA_deg", "pitchA_deg", "yawA_deg"))
     az, el, theta_in = _rad(p, "azimuth_deg", "elevation_deg", "theta_deg")
     T = float(p["T"])
     if not 0 < theta_in < math.pi or T <= 0:
         raise ValueError(f"Expected 0 < theta < 180 deg and T > 0, got theta = {p['theta_deg']} deg, T = {T}")
     r_in = np.array([math.cos(el) * math.cos(az), math.cos(el) * math.sin(az), math.sin(el)])
-    RB = RA @ rt.axis_angle_to_rot(r_in, theta_in)
+    RB = RA @ rt.matrix_from_axis_angle(r_in, theta_in)
     RAB = RA.T @ RB
-    aa = rt.rot_to_axis_angle(RAB)
+    aa = rt.axis_angle_from_matrix(RAB)
     theta, r = float(aa.angle), np.asarray(aa.axis, dtype=float)
     omega_A = theta / T * r
     omega = RA @ omega_A
-    R_half = RA @ rt.axis_angle_to_rot(r, theta / 2)
+    R_half = RA @ rt.matrix_from_axis_angle(r, theta / 2)
     steps = [
         Step("Relative rotation", r"R_{AB} = R_A^T R_B", rf"= {_shown(RAB, 6)}"),
         Step("Angle", r"\theta = \arccos\frac{\mathrm{tr}\,R_{AB} - 1}{2} \in (0, \pi)",
@@ -274,7 +274,7 @@ def axis_angle_motion(p):
     answers = {"theta": theta, "axis": r, "omega": omega, "R_half": R_half,
                # predicted mistake: omega left in frame A (erratum 42)
                "omega_frame_A": omega_A}
-    checks = {"R(r, theta) = R_AB": bool(np.allclose(rt.axis_angle_to_rot(r, theta), RAB, atol=1e-9)),
+    checks = {"R(r, theta) = R_AB": bool(np.allclose(rt.matrix_from_axis_angle(r, theta), RAB, atol=1e-9)),
               "theta as drawn": abs(theta - theta_in) < 1e-9}
     values = {"RA_tex": _shown(RA), "RB_tex": _shown(RB)}
     return Solution(answers, _tidy(steps), values, checks)

@@ -17,11 +17,11 @@ import math
 
 __all__ = [
     "absolute_resolution",
-    "binary_to_gray",
+    "angle_from_gray_word",
+    "binary_from_gray",
     "bits_for_resolution",
     "counts_per_turn",
-    "gray_to_binary",
-    "gray_word_to_angle",
+    "gray_from_binary",
     "incremental_resolution",
     "link_resolution",
     "motor_turns",
@@ -177,10 +177,10 @@ def turn_bits(turns: int) -> int:
     return (int(turns) - 1).bit_length()
 
 
-def binary_to_gray(value: int) -> int:
+def gray_from_binary(value: int) -> int:
     """Gray code of a non-negative integer, ``g = b XOR (b >> 1)``.
 
-    >>> format(binary_to_gray(0b1011), "04b")
+    >>> format(gray_from_binary(0b1011), "04b")
     '1110'
     """
     if value < 0:
@@ -188,14 +188,14 @@ def binary_to_gray(value: int) -> int:
     return value ^ (value >> 1)
 
 
-def gray_to_binary(gray: int | str) -> int:
+def binary_from_gray(gray: int | str) -> int:
     """Integer whose Gray code is ``gray`` (an int, or a string of 0s and 1s, MSB first).
 
     ``b_MSB = g_MSB`` and ``b_i = b_(i+1) XOR g_i`` (erratum 10).
 
-    >>> gray_to_binary("1110")
+    >>> binary_from_gray("1110")
     11
-    >>> gray_to_binary(0b0110)
+    >>> binary_from_gray(0b0110)
     4
     """
     g = _bits(gray) if isinstance(gray, str) else gray
@@ -215,7 +215,7 @@ def _bits(word: str) -> int:
     return int(text, 2)
 
 
-def gray_word_to_angle(word: str, single_turn_bits: int | None = None) -> float:
+def angle_from_gray_word(word: str, single_turn_bits: int | None = None) -> float:
     """Angle [rad] of the encoder shaft read from a Gray-coded word (erratum 10).
 
     The whole word (MSB first) is converted to binary; its top bits count whole turns
@@ -224,9 +224,9 @@ def gray_word_to_angle(word: str, single_turn_bits: int | None = None) -> float:
 
         angle = 2 pi * turns + value * 2 pi / 2^N_single
 
-    >>> gray_word_to_angle("0110")                          # 4 / 16 of a turn
+    >>> angle_from_gray_word("0110")                          # 4 / 16 of a turn
     1.5707963267948966
-    >>> round(gray_word_to_angle("011" "0110", single_turn_bits=4), 6)  # binary 010 0100: 2 turns + 4/16
+    >>> round(angle_from_gray_word("011" "0110", single_turn_bits=4), 6)  # binary 010 0100: 2 turns + 4/16
     14.137167
     """
     text = word.replace(" ", "").replace("_", "")
@@ -234,6 +234,6 @@ def gray_word_to_angle(word: str, single_turn_bits: int | None = None) -> float:
     ns = n if single_turn_bits is None else int(single_turn_bits)
     if not 0 < ns <= n:
         raise ValueError(f"Expected 1 to {n} single-turn bits for a {n}-bit word, got {single_turn_bits!r}")
-    b = gray_to_binary(text)
+    b = binary_from_gray(text)
     turns, value = b >> ns, b & ((1 << ns) - 1)
     return TWO_PI * turns + value * TWO_PI / 2**ns

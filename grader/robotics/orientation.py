@@ -15,7 +15,7 @@ from functools import cached_property
 import numpy as np
 
 from .peaks import check_time, check_timing, peak_value, timing_knots
-from .rotations import check_rotation, euler_rate_matrix, euler_to_rot, rot_to_axis_angle, rot_to_euler, skew
+from .rotations import axis_angle_from_matrix, check_rotation, euler_from_matrix, euler_rate_matrix, matrix_from_euler, skew
 
 __all__ = ["AxisAngleOrientation", "EulerOrientation"]
 
@@ -57,7 +57,7 @@ class AxisAngleOrientation:
         self.timing = timing
         self.T = check_timing(timing)
         self.length = _normaliser(timing, length)
-        aa = rot_to_axis_angle(self.R_A.T @ self.R_B)
+        aa = axis_angle_from_matrix(self.R_A.T @ self.R_B)
         self.axis, self.angle = np.array(aa.axis), float(aa.angle)
         self._K = skew(self.axis)
 
@@ -115,7 +115,7 @@ class EulerOrientation:
     with ``a_k`` the columns of the base-frame ``T(phi)`` taken in the order the rotations
     are applied (``a_k = R_1 ... R_{k-1} e_k``, whose derivative is ``omega_{<k} x a_k``).
     ``frame="body"`` gives ``R^T omega`` and ``R^T omega_dot``. Use :meth:`from_rotations`
-    to start from two matrices (solution 0 of :func:`.rotations.rot_to_euler` by default).
+    to start from two matrices (solution 0 of :func:`.rotations.euler_from_matrix` by default).
 
     >>> from grader.robotics.trajectories import quintic
     >>> o = EulerOrientation("ZYZ", [0, 0, 0], [np.pi / 2, 0, 0], quintic(0, 1, 1.0))
@@ -129,7 +129,7 @@ class EulerOrientation:
         self.angles_B = np.asarray(angles_B, dtype=float).reshape(-1)
         if self.angles_A.shape != (3,) or self.angles_B.shape != (3,):
             raise ValueError(f"Expected two sets of 3 Euler angles, got {angles_A!r} and {angles_B!r}")
-        euler_to_rot(seq, self.angles_A)  # validates the sequence name
+        matrix_from_euler(seq, self.angles_A)  # validates the sequence name
         self.timing = timing
         self.T = check_timing(timing)
         self.length = _normaliser(timing, length)
@@ -138,8 +138,8 @@ class EulerOrientation:
 
     @classmethod
     def from_rotations(cls, seq: str, R_A, R_B, timing, length=None, solution: int = 0):
-        """Angles of ``R_A`` and ``R_B`` by :func:`.rotations.rot_to_euler` (``solution`` index)."""
-        sa, sb = rot_to_euler(seq, R_A), rot_to_euler(seq, R_B)
+        """Angles of ``R_A`` and ``R_B`` by :func:`.rotations.euler_from_matrix` (``solution`` index)."""
+        sa, sb = euler_from_matrix(seq, R_A), euler_from_matrix(seq, R_B)
         try:
             return cls(seq, sa.solutions[solution], sb.solutions[solution], timing, length)
         except IndexError:
@@ -170,7 +170,7 @@ class EulerOrientation:
 
     def rotation(self, t) -> np.ndarray:
         """``R(phi(t))``, shape ``S + (3, 3)``."""
-        return self._each(t, lambda phi, _d, _dd: euler_to_rot(self.seq, phi))
+        return self._each(t, lambda phi, _d, _dd: matrix_from_euler(self.seq, phi))
 
     def _omega_pair(self, phi, d, dd, frame):
         Tm = euler_rate_matrix(self.seq, phi)
@@ -181,7 +181,7 @@ class EulerOrientation:
             acc = acc + d[k] * np.cross(sum((d[j] * Tm[:, j] for j in self._order[:pos]), np.zeros(3)), Tm[:, k])
         wd = wd + acc
         if frame == "body":
-            R = euler_to_rot(self.seq, phi)
+            R = matrix_from_euler(self.seq, phi)
             return R.T @ w, R.T @ wd
         if frame != "base":
             raise ValueError(f"Expected frame 'base' or 'body', got {frame!r}")

@@ -14,7 +14,7 @@ Conventions (``docs/design.md``), angles in radians:
   ``R = Rz(yaw) Ry(pitch) Rx(roll)``, i.e. moving ``"ZYX"`` with angles (yaw, pitch, roll).
 - Numeric inputs give numpy arrays; any sympy input gives a sympy ``Matrix``.
 
-Inverse conversions (:func:`rot_to_euler`, :func:`rot_to_axis_angle`) return *all*
+Inverse conversions (:func:`euler_from_matrix`, :func:`axis_angle_from_matrix`) return *all*
 solutions with a flag for the singular cases, see :class:`EulerSolutions` and
 :class:`AxisAngleSolutions`. Elementary rotations and sequence names come from
 :mod:`.elementary_rotations`; the angular-velocity maps ``omega = T(phi) phi_dot`` live
@@ -57,20 +57,20 @@ __all__ = [
     "EULER_SEQUENCES",
     "AxisAngleSolutions",
     "EulerSolutions",
-    "axis_angle_to_rot",
+    "axis_angle_from_matrix",
     "check_euler_sequence",
     "check_rotation",
-    "euler_to_rot",
+    "euler_from_matrix",
     "is_rotation",
+    "matrix_from_axis_angle",
+    "matrix_from_euler",
+    "matrix_from_rpy",
     "rot",
     "rot_angle_between",
-    "rot_to_axis_angle",
-    "rot_to_euler",
-    "rot_to_rpy",
     "rot_x",
     "rot_y",
     "rot_z",
-    "rpy_to_rot",
+    "rpy_from_matrix",
     "skew",
     "unskew",
 ]
@@ -214,17 +214,17 @@ def _wrap(a: float) -> float:
 
 
 # ------------------------------------------------------------------------ Euler / RPY
-def euler_to_rot(seq: str, angles):
+def matrix_from_euler(seq: str, angles):
     """Rotation matrix of Euler angles ``(phi1, phi2, phi3)`` of a moving-axis sequence.
 
     ``R = R_a1(phi1) R_a2(phi2) R_a3(phi3)`` for ``seq = "a1a2a3"`` (e.g. ``"ZYZ"``); for
     ``seq = "RPY"`` the angles are ``(roll, pitch, yaw)`` and ``R = Rz(yaw) Ry(pitch) Rx(roll)``.
     Numeric angles give a (3, 3) array; any sympy angle gives a sympy ``Matrix``.
 
-    >>> R = euler_to_rot("ZYZ", [0.1, 0.2, 0.3])
+    >>> R = matrix_from_euler("ZYZ", [0.1, 0.2, 0.3])
     >>> bool(np.allclose(R, rot_z(0.1) @ rot_y(0.2) @ rot_z(0.3)))
     True
-    >>> bool(np.allclose(euler_to_rot("RPY", [0.1, 0.2, 0.3]), euler_to_rot("ZYX", [0.3, 0.2, 0.1])))
+    >>> bool(np.allclose(matrix_from_euler("RPY", [0.1, 0.2, 0.3]), matrix_from_euler("ZYX", [0.3, 0.2, 0.1])))
     True
     """
     seq = check_euler_sequence(seq)
@@ -233,26 +233,26 @@ def euler_to_rot(seq: str, angles):
     return R1 * R2 * R3 if isinstance(R1, sp.MatrixBase) else R1 @ R2 @ R3
 
 
-def rpy_to_rot(roll, pitch, yaw):
+def matrix_from_rpy(roll, pitch, yaw):
     """``R = Rz(yaw) Ry(pitch) Rx(roll)``: roll, pitch, yaw [rad] about the fixed x, y, z axes.
 
-    >>> print(rpy_to_rot(0.0, 0.0, math.pi / 2).round(6) + 0.0)
+    >>> print(matrix_from_rpy(0.0, 0.0, math.pi / 2).round(6) + 0.0)
     [[ 0. -1.  0.]
      [ 1.  0.  0.]
      [ 0.  0.  1.]]
     """
-    return euler_to_rot("RPY", [roll, pitch, yaw])
+    return matrix_from_euler("RPY", [roll, pitch, yaw])
 
 
 class EulerSolutions(Solutions):
-    """All Euler (or RPY) angles of one rotation matrix, as returned by :func:`rot_to_euler`:
+    """All Euler (or RPY) angles of one rotation matrix, as returned by :func:`euler_from_matrix`:
     a :class:`~.solutions.Solutions` (a tuple of the solutions) with the attributes below.
 
     Attributes
     ----------
     seq : str
         The sequence, e.g. ``"ZYZ"`` or ``"RPY"``; angles are in the order of
-        :func:`euler_to_rot` (``(roll, pitch, yaw)`` for ``"RPY"``), radians in (-pi, pi].
+        :func:`matrix_from_euler` (``(roll, pitch, yaw)`` for ``"RPY"``), radians in (-pi, pi].
     solutions : tuple of (3,) arrays
         Regular case: two distinct solutions. The first has the middle angle in [0, pi]
         (proper sequences) or [-pi/2, pi/2] (Tait-Bryan, RPY); the second is
@@ -287,20 +287,20 @@ class EulerSolutions(Solutions):
                 f"sign={self.sign!r}, value={self.value!r})")
 
 
-def rot_to_euler(seq: str, R, tol: float = 1e-9, rot_tol: float = 1e-6) -> EulerSolutions:
+def euler_from_matrix(seq: str, R, tol: float = 1e-9, rot_tol: float = 1e-6) -> EulerSolutions:
     """Euler (or RPY) angles of a rotation matrix: both solutions, singularity detected.
 
-    Inverse of :func:`euler_to_rot`. The middle angle comes from row ``a1`` of ``R``
+    Inverse of :func:`matrix_from_euler`. The middle angle comes from row ``a1`` of ``R``
     (``phi2 = atan2(+-R[a1,a3], hypot(...))`` for Tait-Bryan, ``atan2(hypot(...), R[a1,a1])``
     for proper sequences), the first from column ``a3``, the last from
     ``R_a2(phi2)^T R_a1(phi1)^T R``. Singular when ``|cos phi2|`` (Tait-Bryan) or
     ``|sin phi2|`` (proper) is below ``tol``; then phi2 is snapped to the singular value.
     ``R`` must be a rotation within ``rot_tol`` (see :func:`check_rotation`).
 
-    >>> sol = rot_to_euler("ZYZ", euler_to_rot("ZYZ", [0.1, 0.2, 0.3]))
+    >>> sol = euler_from_matrix("ZYZ", matrix_from_euler("ZYZ", [0.1, 0.2, 0.3]))
     >>> [s.round(6).tolist() for s in sol.solutions], sol.singular
     ([[0.1, 0.2, 0.3], [-3.041593, -0.2, -2.841593]], False)
-    >>> sol = rot_to_rpy(rpy_to_rot(0.4, math.pi / 2, 0.1))   # roll - yaw is determined
+    >>> sol = rpy_from_matrix(matrix_from_rpy(0.4, math.pi / 2, 0.1))   # roll - yaw is determined
     >>> sol.singular, sol.sign, round(sol.value, 6), sol.first.round(6).tolist()
     (True, -1, 0.3, [0.3, 1.570796, 0.0])
     """
@@ -346,30 +346,30 @@ def _solutions(seq, sols, singular, sign, value) -> EulerSolutions:
     return EulerSolutions(seq, sols, singular, sign, value)
 
 
-def rot_to_rpy(R, tol: float = 1e-9, rot_tol: float = 1e-6) -> EulerSolutions:
+def rpy_from_matrix(R, tol: float = 1e-9, rot_tol: float = 1e-6) -> EulerSolutions:
     """RPY angles ``(roll, pitch, yaw)`` of ``R = Rz(yaw) Ry(pitch) Rx(roll)``, both solutions.
 
-    Same as ``rot_to_euler("RPY", R)``. At ``pitch = +-pi/2`` only ``roll -+ yaw`` is
+    Same as ``euler_from_matrix("RPY", R)``. At ``pitch = +-pi/2`` only ``roll -+ yaw`` is
     determined (``sign = -+1``); the representative has ``yaw = 0``.
 
-    >>> [s.round(6).tolist() for s in rot_to_rpy(rpy_to_rot(0.1, 0.2, 0.3)).solutions]
+    >>> [s.round(6).tolist() for s in rpy_from_matrix(matrix_from_rpy(0.1, 0.2, 0.3)).solutions]
     [[0.1, 0.2, 0.3], [-3.041593, 2.941593, -2.841593]]
     """
-    return rot_to_euler("RPY", R, tol=tol, rot_tol=rot_tol)
+    return euler_from_matrix("RPY", R, tol=tol, rot_tol=rot_tol)
 
 
 # -------------------------------------------------------------------------- axis-angle
-def axis_angle_to_rot(axis, angle):
+def matrix_from_axis_angle(axis, angle):
     """Rodrigues' formula: rotation by ``angle`` [rad] about the unit vector ``r = axis/|axis|``.
 
     ``R = cos(t) I + (1 - cos(t)) r r^T + sin(t) S(r)`` ``= I + sin(t) S(r) + (1 - cos(t)) S(r)^2``.
     The axis is normalised; a zero axis is refused. Any sympy input gives a sympy ``Matrix``.
 
-    >>> print(axis_angle_to_rot([0, 0, 2], math.pi / 2).round(6) + 0.0)
+    >>> print(matrix_from_axis_angle([0, 0, 2], math.pi / 2).round(6) + 0.0)
     [[ 0. -1.  0.]
      [ 1.  0.  0.]
      [ 0.  0.  1.]]
-    >>> axis_angle_to_rot([1, 1, 0], sp.pi)
+    >>> matrix_from_axis_angle([1, 1, 0], sp.pi)
     Matrix([
     [0, 1,  0],
     [1, 0,  0],
@@ -397,7 +397,7 @@ def axis_angle_to_rot(axis, angle):
 
 class AxisAngleSolutions(Solutions):
     """All axis-angle pairs ``(r, theta)`` of one rotation, as returned by
-    :func:`rot_to_axis_angle`: a :class:`~.solutions.Solutions` (a tuple of the pairs)
+    :func:`axis_angle_from_matrix`: a :class:`~.solutions.Solutions` (a tuple of the pairs)
     with the attributes below.
 
     Attributes
@@ -451,8 +451,8 @@ def _rotation_angle(A: np.ndarray) -> float:
     return math.atan2(0.5 * float(np.linalg.norm(v)), 0.5 * (np.trace(A) - 1.0))
 
 
-def rot_to_axis_angle(R, tol: float = 1e-9, rot_tol: float = 1e-6) -> AxisAngleSolutions:
-    """Axis-angle pairs of a rotation matrix (inverse of :func:`axis_angle_to_rot`).
+def axis_angle_from_matrix(R, tol: float = 1e-9, rot_tol: float = 1e-6) -> AxisAngleSolutions:
+    """Axis-angle pairs of a rotation matrix (inverse of :func:`matrix_from_axis_angle`).
 
     ``theta = atan2(|v|/2, (tr R - 1)/2)`` with ``v = vee(R - R^T) = 2 sin(theta) r``.
     For ``theta <= pi/2`` the axis is ``v/|v|``; beyond, it is a column of
@@ -460,10 +460,10 @@ def rot_to_axis_angle(R, tol: float = 1e-9, rot_tol: float = 1e-6) -> AxisAngleS
     theta = pi), with the sign of ``v``. ``theta < tol`` is the identity (axis undefined),
     ``pi - theta < tol`` a half turn (theta snapped to pi). See :class:`AxisAngleSolutions`.
 
-    >>> aa = rot_to_axis_angle(axis_angle_to_rot([1, 2, 2], 0.5))
+    >>> aa = axis_angle_from_matrix(matrix_from_axis_angle([1, 2, 2], 0.5))
     >>> (aa.axis * 3).round(6).tolist(), round(aa.angle, 6), aa.solutions[1][1]
     ([1.0, 2.0, 2.0], 0.5, -0.5)
-    >>> aa = rot_to_axis_angle(np.diag([-1.0, -1.0, 1.0]))
+    >>> aa = axis_angle_from_matrix(np.diag([-1.0, -1.0, 1.0]))
     >>> aa.half_turn, [(r.tolist(), t) for r, t in aa.solutions]
     (True, [([0.0, 0.0, 1.0], 3.141592653589793), ([0.0, 0.0, -1.0], 3.141592653589793)])
     """

@@ -12,7 +12,7 @@ import pytest
 from grader.robotics import cartesian as CT
 from grader.robotics.cartesian import AxisAngleOrientation, CartesianTrajectory, EulerOrientation, minimum_time
 from grader.robotics.paths import Circle, CircularArc, Ellipse, Helix, Line
-from grader.robotics.rotations import EULER_SEQUENCES, axis_angle_to_rot, euler_to_rot, unskew
+from grader.robotics.rotations import EULER_SEQUENCES, matrix_from_axis_angle, matrix_from_euler, unskew
 from grader.robotics.trajectories import cubic, quintic, trapezoidal
 from helpers import cases
 
@@ -235,7 +235,7 @@ def test_minimum_time_trapezoidal_general_paths(case):
 
 
 def random_rotation(rng):
-    return axis_angle_to_rot(rng.normal(size=3), rng.uniform(-np.pi, np.pi))
+    return matrix_from_axis_angle(rng.normal(size=3), rng.uniform(-np.pi, np.pi))
 
 
 def zoomed_max(f, T, knots=(), n=401, levels=3):
@@ -268,7 +268,7 @@ def test_axis_angle_orientation():
     for i in range(150):
         R_A = random_rotation(rng)
         if i % 10 == 0:  # half turn: theta = pi
-            R_B = R_A @ axis_angle_to_rot(rng.normal(size=3), np.pi)
+            R_B = R_A @ matrix_from_axis_angle(rng.normal(size=3), np.pi)
         else:
             R_B = random_rotation(rng)
         L = rng.uniform(0.5, 3)
@@ -293,7 +293,7 @@ def test_axis_angle_orientation():
             np.testing.assert_allclose(o.peak_angular_velocity_components("A"),
                                        np.abs(o.angular_velocity(tt, "A")).max(axis=0), rtol=1e-6, atol=1e-12)
     # textbook: identity to Rz(pi/2) with a rest-to-rest cubic in T = 2: peak |omega| = 1.5 (pi/2) / 2
-    o = AxisAngleOrientation(np.eye(3), axis_angle_to_rot([0, 0, 1], np.pi / 2), cubic(0, 1, 2.0))
+    o = AxisAngleOrientation(np.eye(3), matrix_from_axis_angle([0, 0, 1], np.pi / 2), cubic(0, 1, 2.0))
     assert o.peak_angular_velocity == pytest.approx(1.5 * (np.pi / 2) / 2)
     assert o.peak_angular_acceleration == pytest.approx(6 * (np.pi / 2) / 4)
 
@@ -312,7 +312,7 @@ def test_euler_orientation():
         o = EulerOrientation(seq, A, B, timing)
         np.testing.assert_allclose(o.angles(0.0), A, atol=1e-14)
         np.testing.assert_allclose(o.angles(o.T), B, atol=1e-9)
-        np.testing.assert_allclose(o.rotation(o.T), euler_to_rot(seq, B), atol=1e-9)
+        np.testing.assert_allclose(o.rotation(o.T), matrix_from_euler(seq, B), atol=1e-9)
         t = rng.uniform(1e-3, o.T - 1e-3, 3)
         t = t[np.all(np.abs(t[:, None] - np.array(CT.timing_knots(timing) + [-1.0])) > 1e-4, axis=1)]
         w = o.angular_velocity(t)
@@ -328,7 +328,7 @@ def test_euler_orientation():
                               (o.peak_angular_acceleration, o.angular_acceleration)]:
                 samp = zoomed_max(lambda x: np.linalg.norm(fun(x), axis=-1), o.T, CT.timing_knots(timing))
                 assert samp * (1 - 1e-12) <= ours <= samp * (1 + 1e-9)
-    # from_rotations: solution 0 of rot_to_euler reproduces the matrices
+    # from_rotations: solution 0 of euler_from_matrix reproduces the matrices
     R_A, R_B = random_rotation(rng), random_rotation(rng)
     o = EulerOrientation.from_rotations("ZYX", R_A, R_B, quintic(0, 1, 2.0))
     np.testing.assert_allclose(o.rotation(0.0), R_A, atol=1e-12)
@@ -354,7 +354,7 @@ def test_orientation_errors():
     timing = cubic(0, 1, 1.0)
     with pytest.raises(ValueError, match="rotation matrix"):
         AxisAngleOrientation(2 * np.eye(3), np.eye(3), timing)
-    o = AxisAngleOrientation(np.eye(3), axis_angle_to_rot([1, 0, 0], 0.4), timing)
+    o = AxisAngleOrientation(np.eye(3), matrix_from_axis_angle([1, 0, 0], 0.4), timing)
     with pytest.raises(ValueError, match="frame 'base' or 'A'"):
         o.angular_velocity(0.5, frame="body")
     with pytest.raises(ValueError, match="times in \\[0, T=1\\]"):

@@ -90,16 +90,16 @@ def test_turn_bits_minimal_for_many_turns():
 
 def test_gray_round_trip_all_words_up_to_16_bits():
     for b in range(2**16):
-        g = enc.binary_to_gray(b)
-        assert enc.gray_to_binary(g) == b
+        g = enc.gray_from_binary(b)
+        assert enc.binary_from_gray(g) == b
 
 
 def test_gray_neighbours_differ_in_one_bit():
     for b in range(2**12 - 1):
-        assert bin(enc.binary_to_gray(b) ^ enc.binary_to_gray(b + 1)).count("1") == 1
+        assert bin(enc.gray_from_binary(b) ^ enc.gray_from_binary(b + 1)).count("1") == 1
 
 
-def _gray_to_binary_bitwise(word: str) -> int:
+def _binary_from_gray_bitwise(word: str) -> int:
     """Independent route: b_MSB = g_MSB, b_i = b_(i+1) XOR g_i, bit by bit (erratum 10)."""
     bits = [int(word[0])]
     for ch in word[1:]:
@@ -108,20 +108,20 @@ def _gray_to_binary_bitwise(word: str) -> int:
 
 
 @random_cases(200, seed=SEED + 3)
-def test_gray_word_to_angle_against_bitwise_decoding(rng):
+def test_angle_from_gray_word_against_bitwise_decoding(rng):
     ns, nt = int(rng.integers(4, 14)), int(rng.integers(0, 7))
     word = "".join(rng.choice(["0", "1"], ns + nt))
-    value = _gray_to_binary_bitwise(word)
+    value = _binary_from_gray_bitwise(word)
     turns, pos = value >> ns, value % 2**ns
-    assert enc.gray_to_binary(word) == value
-    assert enc.gray_word_to_angle(word, ns) == pytest.approx(TWO_PI * turns + pos * TWO_PI / 2**ns)
+    assert enc.binary_from_gray(word) == value
+    assert enc.angle_from_gray_word(word, ns) == pytest.approx(TWO_PI * turns + pos * TWO_PI / 2**ns)
 
 
 def test_gray_word_read_directly_as_binary_is_wrong():
     # the notes' recipe (read the Gray word as binary) gives another angle: erratum 10
     word = "0110"
-    assert enc.gray_word_to_angle(word) == pytest.approx(4 / 16 * TWO_PI)
-    assert enc.gray_word_to_angle(word) != pytest.approx(int(word, 2) / 16 * TWO_PI)
+    assert enc.angle_from_gray_word(word) == pytest.approx(4 / 16 * TWO_PI)
+    assert enc.angle_from_gray_word(word) != pytest.approx(int(word, 2) / 16 * TWO_PI)
 
 
 # -- errors --------------------------------------------------------------------------------
@@ -133,8 +133,8 @@ def test_gray_word_read_directly_as_binary_is_wrong():
     (lambda: enc.bits_for_resolution(0), "positive required resolution"),
     (lambda: enc.pulses_for_resolution(1e-3, eta=-2), "positive reduction ratio"),
     (lambda: enc.turn_bits(0), "whole number of turns"),
-    (lambda: enc.gray_to_binary("0120"), "0s and 1s"),
-    (lambda: enc.gray_word_to_angle("0110", 5), "1 to 4 single-turn bits"),
+    (lambda: enc.binary_from_gray("0120"), "0s and 1s"),
+    (lambda: enc.angle_from_gray_word("0110", 5), "1 to 4 single-turn bits"),
 ])
 def test_errors_say_what_was_expected(call, match):
     with pytest.raises(ValueError, match=match):

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from grader.robotics.paths import Circle, CircularArc, Ellipse, Helix, Line, Path
-from grader.robotics.rotations import axis_angle_to_rot, skew
+from grader.robotics.rotations import matrix_from_axis_angle, skew
 from helpers import cases
 
 RNG_SEED = 20240610
@@ -121,7 +121,7 @@ def test_circles_geometry_against_rodrigues():
         np.testing.assert_allclose(p[0], start, atol=1e-12)
         assert arc.L == pytest.approx(R * abs(angle), rel=1e-14)
         for si, pi in zip(s, p):  # p(s) = c + Rot(n, +-s/R) (start - c)
-            expected = c + axis_angle_to_rot(n, math.copysign(si / R, angle)) @ (start - c)
+            expected = c + matrix_from_axis_angle(n, math.copysign(si / R, angle)) @ (start - c)
             np.testing.assert_allclose(pi, expected, atol=1e-12 * max(R, 1))
         # right-hand rule: (p - c) x p' is along +n for a positive sweep
         assert np.sign(np.cross(p[5] - c, arc.tangent(s[5])) @ n) == np.sign(angle)

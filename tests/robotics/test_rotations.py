@@ -17,20 +17,20 @@ import sympy as sp
 from grader.robotics import rotations as ro
 from grader.robotics.rotations import (
     EULER_SEQUENCES,
-    axis_angle_to_rot,
+    axis_angle_from_matrix,
     check_euler_sequence,
     check_rotation,
-    euler_to_rot,
+    euler_from_matrix,
     is_rotation,
+    matrix_from_axis_angle,
+    matrix_from_euler,
+    matrix_from_rpy,
     rot,
     rot_angle_between,
-    rot_to_axis_angle,
-    rot_to_euler,
-    rot_to_rpy,
     rot_x,
     rot_y,
     rot_z,
-    rpy_to_rot,
+    rpy_from_matrix,
     skew,
     unskew,
 )
@@ -96,23 +96,23 @@ def test_zyz_and_rpy_closed_forms():
             [sf * ct * cp + cf * sp_, -sf * ct * sp_ + cf * cp, sf * st],
             [-st * cp, st * sp_, ct],
         ])
-        np.testing.assert_allclose(euler_to_rot("ZYZ", [f, t, p]), zyz, atol=1e-13)
+        np.testing.assert_allclose(matrix_from_euler("ZYZ", [f, t, p]), zyz, atol=1e-13)
         rpy = np.array([
             [cf * ct, cf * st * sp_ - sf * cp, cf * st * cp + sf * sp_],
             [sf * ct, sf * st * sp_ + cf * cp, sf * st * cp - cf * sp_],
             [-st, ct * sp_, ct * cp],
         ])
-        np.testing.assert_allclose(rpy_to_rot(p, t, f), rpy, atol=1e-13)
+        np.testing.assert_allclose(matrix_from_rpy(p, t, f), rpy, atol=1e-13)
 
 
 def test_axis_angle_textbook():
     # 2pi/3 about (1,1,1)/sqrt(3) permutes the axes cyclically: x -> y -> z -> x
     P = np.array([[0, 0, 1], [1, 0, 0], [0, 1, 0]], dtype=float)
-    np.testing.assert_allclose(axis_angle_to_rot([1, 1, 1], 2 * PI / 3), P, atol=1e-15)
-    aa = rot_to_axis_angle(P)
+    np.testing.assert_allclose(matrix_from_axis_angle([1, 1, 1], 2 * PI / 3), P, atol=1e-15)
+    aa = axis_angle_from_matrix(P)
     np.testing.assert_allclose(aa.axis, np.ones(3) / math.sqrt(3), atol=1e-15)
     assert aa.angle == pytest.approx(2 * PI / 3, abs=1e-15)
-    assert axis_angle_to_rot([1, 1, 1], 2 * sp.pi / 3) == sp.Matrix(P.astype(int).tolist())
+    assert matrix_from_axis_angle([1, 1, 1], 2 * sp.pi / 3) == sp.Matrix(P.astype(int).tolist())
 
 
 # ------------------------------------------------------------- elementary & skew
@@ -167,11 +167,11 @@ def test_rotation_errors():
     with pytest.raises(ValueError, match=r"Expected a rotation matrix .* det R = 8"):
         check_rotation(2 * np.eye(3))
     with pytest.raises(ValueError, match="a reflection: det R = -1"):
-        rot_to_euler("ZYZ", np.diag([1.0, 1.0, -1.0]))
+        euler_from_matrix("ZYZ", np.diag([1.0, 1.0, -1.0]))
     with pytest.raises(ValueError, match=r"Expected a 3x3 rotation matrix, got shape \(2, 2\)"):
-        rot_to_axis_angle(np.eye(2))
+        axis_angle_from_matrix(np.eye(2))
     with pytest.raises(ValueError, match="symbolic one .symbols q"):
-        rot_to_rpy(rot_z(sp.Symbol("q")))
+        rpy_from_matrix(rot_z(sp.Symbol("q")))
     with pytest.raises(ValueError, match="finite entries"):
         check_rotation(np.full((3, 3), np.nan))
     with pytest.raises(ValueError, match="numeric 3x3 rotation matrix"):
@@ -200,10 +200,10 @@ def test_rotation_errors():
 ])
 def test_unknown_sequences(bad, why):
     with pytest.raises(ValueError, match="Expected an Euler sequence among ZYZ") as err:
-        euler_to_rot(bad, [0.1, 0.2, 0.3])
+        matrix_from_euler(bad, [0.1, 0.2, 0.3])
     assert why in str(err.value)
     with pytest.raises(ValueError, match=why):
-        rot_to_euler(bad, np.eye(3))
+        euler_from_matrix(bad, np.eye(3))
     with pytest.raises(ValueError, match=why):
         check_euler_sequence(bad)
 
@@ -214,10 +214,10 @@ def test_sequence_list():
 
 
 @pytest.mark.parametrize("seq", ALL)
-def test_euler_to_rot_is_the_explicit_product(seq):
+def test_matrix_from_euler_is_the_explicit_product(seq):
     rng = np.random.default_rng(5)
     for phi in rng.uniform(-2 * PI, 2 * PI, size=(200, 3)):
-        R = euler_to_rot(seq, phi)
+        R = matrix_from_euler(seq, phi)
         assert_rotation(R)
         np.testing.assert_allclose(R, explicit(seq, phi), atol=1e-13)
 
@@ -226,22 +226,22 @@ def test_euler_to_rot_is_the_explicit_product(seq):
 def test_symbolic_euler_matches_numeric(seq):
     rng = np.random.default_rng(6)
     q = sp.symbols("q1:4")
-    S = euler_to_rot(seq, q)
+    S = matrix_from_euler(seq, q)
     assert isinstance(S, sp.MatrixBase)
     for phi in rng.uniform(-PI, PI, size=(3, 3)):
         num = np.array(S.subs(dict(zip(q, phi))), dtype=float)
         np.testing.assert_allclose(num, explicit(seq, phi), atol=1e-13)
-    mixed = euler_to_rot(seq, [q[0], 0, sp.pi / 2])  # exact numbers stay exact
+    mixed = matrix_from_euler(seq, [q[0], 0, sp.pi / 2])  # exact numbers stay exact
     assert all(not e.atoms(sp.Float) for e in mixed)
 
 
 def test_rpy_relations():
     rng = np.random.default_rng(7)
     for roll, pitch, yaw in rng.uniform(-PI, PI, size=(200, 3)):
-        R = rpy_to_rot(roll, pitch, yaw)
-        np.testing.assert_allclose(R, euler_to_rot("ZYX", [yaw, pitch, roll]), atol=1e-15)
+        R = matrix_from_rpy(roll, pitch, yaw)
+        np.testing.assert_allclose(R, matrix_from_euler("ZYX", [yaw, pitch, roll]), atol=1e-15)
         np.testing.assert_allclose(R, Rz(yaw) @ Ry(pitch) @ Rx(roll), atol=1e-13)
-        rpy, zyx = rot_to_rpy(R), rot_to_euler("ZYX", R)
+        rpy, zyx = rpy_from_matrix(R), euler_from_matrix("ZYX", R)
         for a, b in zip(rpy.solutions, zyx.solutions):
             np.testing.assert_allclose(a, b[::-1], atol=1e-12)
 
@@ -266,37 +266,37 @@ def _check_regular(seq, sol, R, atol=1e-10):
 
 
 @pytest.mark.parametrize("seq", ALL)
-def test_rot_to_euler_round_trip_random(seq):
+def test_euler_from_matrix_round_trip_random(seq):
     rng = np.random.default_rng(8)
     for phi in rng.uniform(-PI, PI, size=(300, 3)):
         R = explicit(seq, phi)
-        sol = rot_to_euler(seq, R)
+        sol = euler_from_matrix(seq, R)
         _check_regular(seq, sol, R)
         assert any(np.allclose([math.remainder(a - b, 2 * PI) for a, b in zip(s, phi)], 0,
                                atol=1e-9) for s in sol.solutions)
     for _ in range(100):  # rotations that do not come from angles
         R = random_rotation(rng)
-        _check_regular(seq, rot_to_euler(seq, R), R)
+        _check_regular(seq, euler_from_matrix(seq, R), R)
 
 
 @pytest.mark.parametrize("seq", ALL)
-def test_rot_to_euler_near_singular(seq):
+def test_euler_from_matrix_near_singular(seq):
     rng = np.random.default_rng(9)
     for mid in singular_middles(seq):
         for offset in (1e-7, -1e-7, 1e-5, -3e-4, 1e-2):
             for a, c in rng.uniform(-PI, PI, size=(20, 2)):
                 phi = [a, mid + offset, c]
                 R = explicit(seq, phi)
-                _check_regular(seq, rot_to_euler(seq, R), R, atol=1e-12)
+                _check_regular(seq, euler_from_matrix(seq, R), R, atol=1e-12)
 
 
 @pytest.mark.parametrize("seq", ALL)
-def test_rot_to_euler_exactly_singular(seq):
+def test_euler_from_matrix_exactly_singular(seq):
     rng = np.random.default_rng(10)
     for mid in singular_middles(seq):
         for a, c in rng.uniform(-PI, PI, size=(50, 2)):
             R = explicit(seq, [a, mid, c])
-            sol = rot_to_euler(seq, R)
+            sol = euler_from_matrix(seq, R)
             assert sol.singular and len(sol.solutions) == 1 and sol.sign in (1, -1)
             rep = sol.first
             assert rep[2] == 0.0 and same_angle(rep[1], mid, 1e-15)
@@ -306,20 +306,20 @@ def test_rot_to_euler_exactly_singular(seq):
                 np.testing.assert_allclose(
                     explicit(seq, [sol.value - sol.sign * t, rep[1], t]), R, atol=1e-12)
     # exam case: pitch = pi/2, only roll - yaw is determined
-    sol = rot_to_rpy(rpy_to_rot(0.7, PI / 2, 0.2))
+    sol = rpy_from_matrix(matrix_from_rpy(0.7, PI / 2, 0.2))
     assert sol.singular and sol.sign == -1 and sol.value == pytest.approx(0.5)
-    sol = rot_to_rpy(rpy_to_rot(0.7, -PI / 2, 0.2))
+    sol = rpy_from_matrix(matrix_from_rpy(0.7, -PI / 2, 0.2))
     assert sol.singular and sol.sign == 1 and sol.value == pytest.approx(0.9)
 
 
-def test_rot_to_euler_accepts_nearly_orthonormal_and_sympy():
-    R = euler_to_rot("ZYZ", [0.3, 1.1, -0.4])
-    sol = rot_to_euler("ZYZ", np.round(R, 7), rot_tol=1e-6)
+def test_euler_from_matrix_accepts_nearly_orthonormal_and_sympy():
+    R = matrix_from_euler("ZYZ", [0.3, 1.1, -0.4])
+    sol = euler_from_matrix("ZYZ", np.round(R, 7), rot_tol=1e-6)
     np.testing.assert_allclose(sol.first, [0.3, 1.1, -0.4], atol=1e-6)
-    sol = rot_to_euler("ZYX", rot_z(sp.pi / 4))
+    sol = euler_from_matrix("ZYX", rot_z(sp.pi / 4))
     np.testing.assert_allclose(sol.first, [PI / 4, 0, 0], atol=1e-15)
     with pytest.raises(ValueError, match="Expected a rotation matrix"):
-        rot_to_euler("ZYZ", np.round(R, 2))
+        euler_from_matrix("ZYZ", np.round(R, 2))
     with pytest.raises(AttributeError):
         sol.singular = True  # frozen
     with pytest.raises(ValueError):
@@ -332,7 +332,7 @@ def test_rodrigues_vs_matrix_exponential():
     for _ in range(300):
         axis = rng.normal(size=3) * rng.uniform(0.1, 5)
         theta = rng.uniform(-2 * PI, 2 * PI)
-        R = axis_angle_to_rot(axis, theta)
+        R = matrix_from_axis_angle(axis, theta)
         assert_rotation(R)
         K = skew(axis / np.linalg.norm(axis) * theta)
         np.testing.assert_allclose(R, expm_taylor(K), atol=1e-12)
@@ -347,8 +347,8 @@ def test_axis_angle_round_trip_random():
         r = rng.normal(size=3)
         r /= np.linalg.norm(r)
         theta = rng.uniform(1e-3, PI - 1e-3)
-        R = axis_angle_to_rot(r, theta)
-        aa = rot_to_axis_angle(R)
+        R = matrix_from_axis_angle(r, theta)
+        aa = axis_angle_from_matrix(R)
         assert aa.axis_defined and not aa.half_turn and len(aa.solutions) == 2
         np.testing.assert_allclose(aa.axis, r, atol=1e-12)
         assert aa.angle == pytest.approx(theta, abs=1e-12)
@@ -360,9 +360,9 @@ def test_axis_angle_round_trip_random():
         np.testing.assert_allclose(aa.rotation_vector, theta * r, atol=1e-12)
     for _ in range(100):
         R = random_rotation(rng)
-        aa = rot_to_axis_angle(R)
+        aa = axis_angle_from_matrix(R)
         for axis, t in aa.solutions:
-            np.testing.assert_allclose(axis_angle_to_rot(axis, t), R, atol=1e-12)
+            np.testing.assert_allclose(matrix_from_axis_angle(axis, t), R, atol=1e-12)
 
 
 def test_axis_angle_small_and_zero():
@@ -371,14 +371,14 @@ def test_axis_angle_small_and_zero():
         for _ in range(20):
             r = rng.normal(size=3)
             r /= np.linalg.norm(r)
-            R = axis_angle_to_rot(r, theta)
-            aa = rot_to_axis_angle(R)
+            R = matrix_from_axis_angle(r, theta)
+            aa = axis_angle_from_matrix(R)
             assert aa.axis_defined and aa.angle == pytest.approx(theta, rel=1e-6)
             np.testing.assert_allclose(aa.axis, r, atol=1e-16 / theta + 1e-12)
-            np.testing.assert_allclose(axis_angle_to_rot(aa.axis, aa.angle), R, atol=1e-14)
-    aa = rot_to_axis_angle(np.eye(3))
+            np.testing.assert_allclose(matrix_from_axis_angle(aa.axis, aa.angle), R, atol=1e-14)
+    aa = axis_angle_from_matrix(np.eye(3))
     assert not aa.axis_defined and aa.angle == 0.0 and len(aa.solutions) == 1
-    np.testing.assert_allclose(axis_angle_to_rot(aa.axis, aa.angle), np.eye(3))
+    np.testing.assert_allclose(matrix_from_axis_angle(aa.axis, aa.angle), np.eye(3))
 
 
 def test_axis_angle_half_turn():
@@ -387,7 +387,7 @@ def test_axis_angle_half_turn():
         r = rng.normal(size=3)
         r /= np.linalg.norm(r)
         R = 2 * np.outer(r, r) - np.eye(3)  # half turn, written independently
-        aa = rot_to_axis_angle(R)
+        aa = axis_angle_from_matrix(R)
         assert aa.half_turn and aa.angle == PI and len(aa.solutions) == 2
         (r1, t1), (r2, t2) = aa.solutions
         assert t1 == t2 == PI
@@ -395,33 +395,33 @@ def test_axis_angle_half_turn():
         np.testing.assert_allclose(r2, -r1)
         assert r1[np.flatnonzero(np.abs(r1) > 1e-9)[0]] > 0  # documented sign convention
         for axis, t in aa.solutions:
-            np.testing.assert_allclose(axis_angle_to_rot(axis, t), R, atol=1e-13)
+            np.testing.assert_allclose(matrix_from_axis_angle(axis, t), R, atol=1e-13)
         for eps in (1e-8, 1e-6, 1e-3):  # just below pi: regular, axis sign matters
-            Rn = axis_angle_to_rot(r, PI - eps)
-            an = rot_to_axis_angle(Rn)
+            Rn = matrix_from_axis_angle(r, PI - eps)
+            an = axis_angle_from_matrix(Rn)
             assert not an.half_turn and an.angle == pytest.approx(PI - eps, abs=1e-12)
             np.testing.assert_allclose(an.axis, r, atol=1e-12)  # needs the R + R^T route
     for axis in np.eye(3):  # coordinate half turns
-        aa = rot_to_axis_angle(rot("xyz"[int(np.argmax(axis))], PI))
+        aa = axis_angle_from_matrix(rot("xyz"[int(np.argmax(axis))], PI))
         np.testing.assert_allclose(aa.axis, axis, atol=1e-15)
 
 
 def test_axis_angle_symbolic_and_errors():
     t = sp.Symbol("t")
-    S = axis_angle_to_rot([0, 0, 5], t)
+    S = matrix_from_axis_angle([0, 0, 5], t)
     assert sp.simplify(S - rot_z(t)) == sp.zeros(3, 3)
-    S = axis_angle_to_rot([1, 2, 2], t)
+    S = matrix_from_axis_angle([1, 2, 2], t)
     num = np.array(S.subs(t, 0.7), dtype=float)
-    np.testing.assert_allclose(num, axis_angle_to_rot([1, 2, 2], 0.7), atol=1e-14)
+    np.testing.assert_allclose(num, matrix_from_axis_angle([1, 2, 2], 0.7), atol=1e-14)
     for zero in ([0, 0, 0], np.zeros(3)):
         with pytest.raises(ValueError, match="Expected a non-zero rotation axis"):
-            axis_angle_to_rot(zero, 0.3)
+            matrix_from_axis_angle(zero, 0.3)
     with pytest.raises(ValueError, match="non-zero rotation axis"):
-        axis_angle_to_rot([0, 0, 0], t)
+        matrix_from_axis_angle([0, 0, 0], t)
     with pytest.raises(ValueError, match="3 components"):
-        axis_angle_to_rot([1, 0], 0.3)
+        matrix_from_axis_angle([1, 0], 0.3)
     with pytest.raises(ValueError, match="Expected a rotation matrix"):
-        rot_to_axis_angle(np.ones((3, 3)))
+        axis_angle_from_matrix(np.ones((3, 3)))
 
 
 def test_rot_angle_between():

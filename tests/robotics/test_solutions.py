@@ -20,9 +20,9 @@ def all_solution_results():
         "ik_anthropomorphic": ik.ik_anthropomorphic([1.0, 0.0, 1.0], a2=1.0, a3=1.0),
         "solve_sin_cos": trig_equations.solve_sin_cos(1.0, 1.0, 1.0),
         "solve_sin_cos_symbolic": trig_equations.solve_sin_cos_symbolic(1, 1, 1),
-        "rot_to_euler": rotations.rot_to_euler("ZYZ", R),
-        "rot_to_rpy": rotations.rot_to_rpy(R),
-        "rot_to_axis_angle": rotations.rot_to_axis_angle(R),
+        "euler_from_matrix": rotations.euler_from_matrix("ZYZ", R),
+        "rpy_from_matrix": rotations.rpy_from_matrix(R),
+        "axis_angle_from_matrix": rotations.axis_angle_from_matrix(R),
     }
 
 
@@ -45,9 +45,9 @@ def test_continuum_families_give_solutions_too():
 
 
 def test_flags_survive_copies_and_pickles():
-    R = rotations.rpy_to_rot(0.4, math.pi / 2, 0.1)  # singular: only roll - yaw is determined
-    sol = rotations.rot_to_rpy(R)
-    aa = rotations.rot_to_axis_angle(np.diag([-1.0, -1.0, 1.0]))
+    R = rotations.matrix_from_rpy(0.4, math.pi / 2, 0.1)  # singular: only roll - yaw is determined
+    sol = rotations.rpy_from_matrix(R)
+    aa = rotations.axis_angle_from_matrix(np.diag([-1.0, -1.0, 1.0]))
     for original in (sol, aa):
         for twin in (copy.copy(original), copy.deepcopy(original), pickle.loads(pickle.dumps(original))):
             assert type(twin) is type(original) and len(twin) == len(original)
