@@ -4,6 +4,7 @@ by hand, finite differences of R(phi(t)) for omega = vee(R_dot R^T), dense sampl
 det T for the singular angles, perturbation of the singular RPY case, and a matrix
 exponential by its power series for the axis-angle motion."""
 
+import functools
 import math
 
 import numpy as np
@@ -55,6 +56,22 @@ def skew(w):
     return np.array([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
 
 
+@functools.lru_cache(maxsize=None)
+def singular_phi2(seq):
+    """The zeros of det T(0.3, phi2, -0.2) of a sequence, by dense sampling of phi2 (det T
+    depends on phi2 only, so on the sequence alone: sampled once per sequence)."""
+    R_of = lambda f: euler(seq, f)  # noqa: E731
+    grid = np.linspace(-math.pi, math.pi, 721)[1:]
+    dets = np.array([np.linalg.det(T_fd(R_of, [0.3, g, -0.2])) for g in grid])
+    return tuple(grid[np.abs(dets) < 1e-6])
+
+
+@functools.lru_cache(maxsize=None)
+def compiled(expr):
+    """A sympy answer of the phi symbols as a numpy function (the same formula recurs per sequence)."""
+    return sp.lambdify(sp.symbols("phi1 phi2 phi3"), expr, "numpy")
+
+
 def same_angle(a, b, tol=1e-7):
     return abs(math.remainder(a - b, TWO_PI)) < tol
 
@@ -102,18 +119,15 @@ def test_euler_rate_mapping(seed):
     seq = p["seq"]
     phi = np.array(deg(p, "phi1_deg", "phi2_deg", "phi3_deg"))
     R_of = lambda f: euler(seq, f)  # noqa: E731
-    names = sp.symbols("phi1 phi2 phi3")
-    T_expected = sp.lambdify(names, a["a"], "numpy")
-    det_expected = sp.lambdify(names, a["b"], "numpy")
+    T_expected = compiled(sp.ImmutableMatrix(a["a"]) if isinstance(a["a"], sp.MatrixBase) else a["a"])
+    det_expected = compiled(a["b"])
     rng = np.random.default_rng(seed)
     for point in [phi, *rng.uniform(-math.pi, math.pi, (2, 3))]:
         T = T_fd(R_of, point)
         assert np.allclose(np.asarray(T_expected(*point), float), T, atol=1e-6)
         assert float(det_expected(*point)) == pytest.approx(np.linalg.det(T), abs=1e-6)
     # singular phi2: zeros of det T found by dense sampling (det depends on phi2 only)
-    grid = np.linspace(-math.pi, math.pi, 721)[1:]
-    dets = np.array([np.linalg.det(T_fd(R_of, [0.3, g, -0.2])) for g in grid])
-    zeros = grid[np.abs(dets) < 1e-6]
+    zeros = singular_phi2(seq)
     assert len(zeros) == 2 == len(a["c"])
     for z in zeros:
         assert any(same_angle(z, v) for v in a["c"])
