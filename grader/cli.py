@@ -300,13 +300,14 @@ def _print_grade(report) -> None:
         warn(f"problem: {p}")
 
 
-def _shown(text: str, limit: int = 60) -> str:
+def _shown(text: str, limit: int = 60, keep_end: bool = False) -> str:
     """Text a student typed, fit for one table cell: whitespace runs as one space,
     non-printable characters as '?', cut at ``limit`` (tables never read markup in
-    cells). The JSON output keeps the exact text."""
+    cells), or with ``keep_end`` cut at the start (a path keeps its file name). The
+    JSON output keeps the exact text."""
     flat = "".join(c if c.isprintable() else "?" for c in " ".join(text.split()))
     if len(flat) > limit:
-        flat = flat[:limit - 1] + "…"
+        flat = "…" + flat[1 - limit:] if keep_end else flat[:limit - 1] + "…"
     return flat
 
 
@@ -320,7 +321,7 @@ def _print_unreadable(graded) -> None:
         return
     print()
     table(["file", "student", "part", "answer", "reason"],
-          [(_shown(str(u.file or "-"), 80), _shown(u.student), u.part, _shown(u.answer), _shown(u.reason, 120))
+          [(_shown(str(u.file or "-"), 80, keep_end=True), _shown(u.student), u.part, _shown(u.answer), _shown(u.reason, 120))
            for u in rows],
           title=f"{len(rows)} unreadable answer(s), scored 0: read them, and decide with --overrides if need be")
 
