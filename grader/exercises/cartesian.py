@@ -25,9 +25,7 @@ from .base import Solution, Step, solver
 from .format import latex_matrix as mat
 from .format import latex_number as n
 from .format import latex_vector as vec
-from .format import plain_number
-
-DEG = math.pi / 180.0
+from .helpers import DEG, row_text, without_residue
 
 # Rest-to-rest normalised laws sigma(tau), tau = t / T: (profile constructor, peak
 # velocity coefficient c_v, peak acceleration coefficient c_a) with
@@ -36,18 +34,6 @@ LAWS = {"cubic": (cubic, 1.5, 6.0), "quintic": (quintic, 15.0 / 8.0, 10.0 / math
 LAW_TEX = {"cubic": r"3\tau^2 - 2\tau^3", "quintic": r"6\tau^5 - 15\tau^4 + 10\tau^3"}
 _CV_TEX = {"cubic": r"\frac{3}{2}", "quintic": r"\frac{15}{8}"}
 _CA_TEX = {"cubic": "6", "quintic": r"\frac{10}{\sqrt 3}"}
-
-
-def _clean(v) -> np.ndarray:
-    """An array with round-off noise (``|x| < 1e-12``) set to an exact zero."""
-    arr = np.array(v, dtype=float)
-    arr[np.abs(arr) < 1e-12] = 0.0
-    return arr + 0.0
-
-
-def _tuple(v, sig: int = 4) -> str:
-    """A vector as a LaTeX row ``(a,\\ b,\\ c)`` for statements."""
-    return "(" + r",\ ".join(plain_number(float(x), sig) for x in _clean(v)) + ")"
 
 
 def _point(p, name: str) -> np.ndarray:
@@ -84,7 +70,7 @@ def line_minimum_time(p):
     T = res.T
     traj = res.trajectory
     t1 = frac * T
-    p1, v1 = _clean(traj.position(t1)), _clean(traj.velocity(t1))
+    p1, v1 = without_residue(traj.position(t1)), without_residue(traj.velocity(t1))
     tau = frac
     sig = float(make(0.0, 1.0, 1.0).position(tau))
     sig_d = float(make(0.0, 1.0, 1.0).velocity(tau))  # d sigma / d tau
@@ -111,7 +97,7 @@ def line_minimum_time(p):
              rf"= \frac{{{n(sig_d)}}}{{{n(T)}}}\,{vec(pB - pA)} = {vec(v1)}\ \mathrm{{m/s}}"),
     ]
     answers = {"T_min": T, "peak_speed": traj.peak_speed, "peak_acc": traj.peak_acceleration,
-               "p_t1": p1, "v_t1": v1, "T_velocity_only": T_v, "v_t1_per_tau": _clean(sig_d * (pB - pA))}
+               "p_t1": p1, "v_t1": v1, "T_velocity_only": T_v, "v_t1_per_tau": without_residue(sig_d * (pB - pA))}
     slack = 1 + 1e-9
     checks = {
         "the peaks meet both bounds": traj.peak_speed <= V * slack and traj.peak_acceleration <= A * slack,
@@ -123,7 +109,7 @@ def line_minimum_time(p):
 
 def _circle_axis(beta_deg: float) -> np.ndarray:
     b = beta_deg * DEG
-    return _clean([0.0, math.sin(b), math.cos(b)])
+    return without_residue([0.0, math.sin(b), math.cos(b)])
 
 
 @solver(
@@ -161,13 +147,13 @@ def circle_trapezoidal(p):
     if not Ts < t1 < T - Ts:
         raise ValueError(f"Expected t1 in the coast phase ({Ts!r}, {T - Ts!r}), got {t1!r}")
     s1 = float(timing.position(t1))
-    p1, v1 = _clean(traj.position(t1)), _clean(traj.velocity(t1))
+    p1, v1 = without_residue(traj.position(t1)), without_residue(traj.velocity(t1))
     peak = traj.peak_acceleration
     kv = v * v / R
     if not A > kv:
         raise ValueError(f"Expected A_max > v^2/R = {kv!r} (else no acceleration is possible), got {A!r}")
     a_new = math.sqrt(A * A - kv * kv)
-    w = _clean(np.cross(nvec, u))
+    w = without_residue(np.cross(nvec, u))
     steps = [
         Step("Path by arc length (erratum 39)",
              r"p(s) = c + R\left(\cos\tfrac{s}{R}\,u + \sin\tfrac{s}{R}\,(n \times u)\right),\quad L = R\,\Delta\varphi",
@@ -189,9 +175,9 @@ def circle_trapezoidal(p):
              rf"= \sqrt{{{n(A)}^2 - {n(kv)}^2}} = {n(a_new)}\ \mathrm{{m/s^2}}"),
     ]
     # the notes' coast branch s = v t (erratum 40) puts the point v^2/(2a) further along
-    p_notes = _clean(arc.position(min(v * t1, L)))
+    p_notes = without_residue(arc.position(min(v * t1, L)))
     answers = {"T": T, "p_t1": p1, "v_t1": v1, "peak_acc": peak, "a_new": a_new, "p_t1_notes_coast": p_notes}
-    values = {"n_tex": _tuple(nvec), "start_tex": _tuple(start), "c_tex": _tuple(c), "t1": t1, "L": L}
+    values = {"n_tex": row_text(nvec), "start_tex": row_text(start), "c_tex": row_text(c), "t1": t1, "L": L}
     retimed = ct.CartesianTrajectory(arc, trapezoidal(L, v, a_new))
     checks = {
         "peak = sqrt(a^2 + v^4/R^2)": math.isclose(peak, math.hypot(a, kv), rel_tol=1e-9),
@@ -227,7 +213,7 @@ def helix_quintic(p):
     traj = ct.CartesianTrajectory(helix, timing)
     t1 = frac * T
     s1 = float(timing.position(t1))
-    p1, v1 = _clean(traj.position(t1)), _clean(traj.velocity(t1))
+    p1, v1 = without_residue(traj.position(t1)), without_residue(traj.velocity(t1))
     acc_mid = float(traj.acceleration_norm(T / 2))
     T_min = ct.minimum_time(helix, "quintic", v_max=V).T
     kappa = R / rho**2
@@ -255,7 +241,7 @@ def helix_quintic(p):
         "||p_ddot(T/2)|| = kappa s_dot^2": math.isclose(acc_mid, kappa * (15 * L / (8 * T)) ** 2, rel_tol=1e-9),
         "T_min = 15 L / (8 v_max)": math.isclose(T_min, 15 * L / (8 * V), rel_tol=1e-12),
     }
-    return Solution(answers, steps, values={"c_tex": _tuple(c), "start_tex": _tuple(c + [R, 0, 0]), "t1": t1},
+    return Solution(answers, steps, values={"c_tex": row_text(c), "start_tex": row_text(c + [R, 0, 0]), "t1": t1},
                     checks=checks)
 
 
@@ -284,11 +270,11 @@ def axis_angle_orientation(p):
         raise ValueError(f"Expected the time fraction frac in (0, 1), got {frac!r}")
     timing = cubic(0.0, 1.0, T)
     orient = ct.AxisAngleOrientation(RA, RB, timing)
-    theta, r = orient.angle, _clean(orient.axis)
+    theta, r = orient.angle, without_residue(orient.axis)
     if not 5 * DEG < theta < 175 * DEG:
         raise ValueError(f"Expected a relative rotation angle away from 0 and pi, got {math.degrees(theta)!r} deg")
     t1 = frac * T
-    w1 = _clean(orient.angular_velocity(t1))
+    w1 = without_residue(orient.angular_velocity(t1))
     line = paths.Line(pA, pB)
     traj = ct.CartesianTrajectory(line, cubic(0.0, line.L, T))
     RAB = RA.T @ RB
@@ -303,19 +289,19 @@ def axis_angle_orientation(p):
              rf"= {vec(r)}"),
         Step(rf"Angular velocity at $t_1 = {n(t1)}\ \mathrm{{s}}$ in the base frame (erratum 42)",
              r"\omega = \theta\,\dot\sigma\,R_A r,\quad \dot\sigma = \frac{6}{T}\tau(1-\tau)",
-             rf"\quad\Rightarrow\quad \dot\sigma = {n(sd)}\ \mathrm{{s^{{-1}}}},\quad R_A r = {vec(_clean(RA @ r))},\quad \omega = {vec(w1)}\ \mathrm{{rad/s}}"),
+             rf"\quad\Rightarrow\quad \dot\sigma = {n(sd)}\ \mathrm{{s^{{-1}}}},\quad R_A r = {vec(without_residue(RA @ r))},\quad \omega = {vec(w1)}\ \mathrm{{rad/s}}"),
         Step("Peak angular speed", r"\max\|\omega\| = \theta \max\dot\sigma = \frac{3\theta}{2T}",
              rf"= {n(orient.peak_angular_velocity)}\ \mathrm{{rad/s}}"),
         Step("Peak linear speed", r"\max\|\dot p\| = \frac{3\,\|p_B - p_A\|}{2T}",
              rf"= \frac{{3 \cdot {n(line.L)}}}{{2 \cdot {n(T)}}} = {n(traj.peak_speed)}\ \mathrm{{m/s}}"),
     ]
     answers = {"theta": theta, "axis": r, "omega_t1": w1, "peak_omega": orient.peak_angular_velocity,
-               "peak_speed": traj.peak_speed, "omega_t1_frame_A": _clean(orient.angular_velocity(t1, frame="A"))}
+               "peak_speed": traj.peak_speed, "omega_t1_frame_A": without_residue(orient.angular_velocity(t1, frame="A"))}
     checks = {
         "R(T) = R_B": bool(np.allclose(orient.rotation(T), RB, atol=1e-12)),
         "Rot(r, theta) = R_A^T R_B": bool(np.allclose(matrix_from_axis_angle(r, theta), RAB, atol=1e-12)),
     }
-    return Solution(answers, steps, values={"t1": t1, "pA_tex": _tuple(pA), "pB_tex": _tuple(pB)}, checks=checks)
+    return Solution(answers, steps, values={"t1": t1, "pA_tex": row_text(pA), "pB_tex": row_text(pB)}, checks=checks)
 
 
 EULER_TEXT = {
@@ -350,10 +336,10 @@ def euler_orientation(p):
     orient = ct.EulerOrientation(seq, phiA, phiB, timing)
     t1 = frac * T
     phi1 = orient.angles(t1)
-    rates = _clean(orient.angle_rates(t1))
-    w1 = _clean(orient.angular_velocity(t1))
-    R1 = _clean(orient.rotation(t1))
-    Tm = _clean(euler_rate_matrix(seq, phi1))
+    rates = without_residue(orient.angle_rates(t1))
+    w1 = without_residue(orient.angular_velocity(t1))
+    R1 = without_residue(orient.rotation(t1))
+    Tm = without_residue(euler_rate_matrix(seq, phi1))
     sig, sd = float(timing.position(t1)), float(timing.velocity(t1))
     names, formula, _ = EULER_TEXT[seq]
     steps = [
@@ -361,13 +347,13 @@ def euler_orientation(p):
              r"\sigma = 6\tau^5 - 15\tau^4 + 10\tau^3,\quad \dot\sigma = \frac{30}{T}\tau^2(1-\tau)^2",
              rf"\quad\Rightarrow\quad \sigma = {n(sig)},\quad \dot\sigma = {n(sd)}\ \mathrm{{s^{{-1}}}}"),
         Step("Angles", r"\phi(t_1) = \phi_A + (\phi_B - \phi_A)\,\sigma",
-             rf"= {vec(_clean(phi1 / DEG))}^\circ"),
+             rf"= {vec(without_residue(phi1 / DEG))}^\circ"),
         Step("Angle rates", r"\dot\phi = (\phi_B - \phi_A)\,\dot\sigma", rf"= {vec(rates)}\ \mathrm{{rad/s}}"),
         Step("Angular velocity (base frame)", r"\omega = T(\phi)\,\dot\phi",
              rf"\quad\Rightarrow\quad T(\phi_1) = {mat(Tm)},\quad \omega = {vec(w1)}\ \mathrm{{rad/s}}"),
         Step(r"Orientation at $t_1$", formula, rf"\quad\Rightarrow\quad R(t_1) = {mat(R1)}"),
     ]
-    answers = {"angles_t1": _clean(phi1 / DEG), "rates_t1": rates, "omega_t1": w1, "R_t1": R1}
+    answers = {"angles_t1": without_residue(phi1 / DEG), "rates_t1": rates, "omega_t1": w1, "R_t1": R1}
     values = {"t1": t1, "names_tex": names, "formula_tex": formula, "seq_text": EULER_TEXT[seq][2]}
     checks = {"R(T) = R(phi_B)": bool(np.allclose(orient.rotation(T), matrix_from_euler(seq, phiB), atol=1e-12)),
               "R(t1) = R(phi(t1))": bool(np.allclose(R1, matrix_from_euler(seq, phi1), atol=1e-12))}

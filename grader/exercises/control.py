@@ -20,6 +20,7 @@ import numpy as np
 
 from grader.robotics import control as kc
 from grader.robotics import paths
+from grader.robotics.robots import planar_jacobian, planar_position
 from grader.robotics.simulation import simulate_kinematic_control
 
 from .base import Solution, Step, solver
@@ -27,34 +28,9 @@ from .format import latex_matrix as mat
 from .format import latex_number as n
 from .format import latex_vector as vec
 from .format import plain_number
+from .helpers import DEG, row_text, without_residue
 
-DEG = math.pi / 180.0
 G0 = 9.81
-
-
-def _clean(v) -> np.ndarray:
-    """An array with round-off noise (``|x| < 1e-12``) set to an exact zero."""
-    arr = np.array(v, dtype=float)
-    arr[np.abs(arr) < 1e-12] = 0.0
-    return arr + 0.0
-
-
-def _tuple(v, sig: int = 6) -> str:
-    """A vector as a LaTeX row ``(a,\\ b)`` for statements."""
-    return "(" + r",\ ".join(plain_number(float(x), sig) for x in _clean(v)) + ")"
-
-
-def _fk_2r(q, l1: float, l2: float) -> np.ndarray:
-    """Planar 2R: ``p = (l1 c1 + l2 c12, l1 s1 + l2 s12)``."""
-    return np.array([l1 * math.cos(q[0]) + l2 * math.cos(q[0] + q[1]),
-                     l1 * math.sin(q[0]) + l2 * math.sin(q[0] + q[1])])
-
-
-def _jac_2r(q, l1: float, l2: float) -> np.ndarray:
-    """Planar 2R: ``J = [[-l1 s1 - l2 s12, -l2 s12], [l1 c1 + l2 c12, l2 c12]]``."""
-    s1, c1 = math.sin(q[0]), math.cos(q[0])
-    s12, c12 = math.sin(q[0] + q[1]), math.cos(q[0] + q[1])
-    return np.array([[-l1 * s1 - l2 * s12, -l2 * s12], [l1 * c1 + l2 * c12, l2 * c12]])
 
 
 @solver(
@@ -78,15 +54,15 @@ def cartesian_2r(p):
         raise ValueError(f"Expected q2 away from 0 and 180 deg (|sin q2| >= 0.3), got {p['q2_deg']!r} deg")
     K = np.array([float(p["k1"]), float(p["k2"])])
     t1, ts = float(p["t1"]), float(p["ts"])
-    pos = _fk_2r(q, l1, l2)
+    pos = planar_position(q, (l1, l2))
     p_d = np.round(pos + [float(p["dx"]), float(p["dy"])], 3)
     v_d = np.array([float(p["vdx"]), float(p["vdy"])])
-    J = _jac_2r(q, l1, l2)
+    J = planar_jacobian(q, (l1, l2))
     e0 = p_d - pos
     q_dot = kc.cartesian_control_velocity(J, pos, p_d, v_d, K)
-    e_t1 = _clean(kc.error_at(e0, K, t1))
+    e_t1 = without_residue(kc.error_at(e0, K, t1))
     try:
-        run = simulate_kinematic_control(lambda x: _fk_2r(x, l1, l2), lambda x: _jac_2r(x, l1, l2),
+        run = simulate_kinematic_control(lambda x: planar_position(x, (l1, l2)), lambda x: planar_jacobian(x, (l1, l2)),
                                          lambda t: p_d + v_d * t, lambda t: v_d, K, q, t1, 0.01)
         simulated = bool(np.abs(np.sin(run.q[:, 1])).min() > 0.2 and np.allclose(run.e[-1], e_t1, atol=1e-7))
     except kc.SingularJacobianError:
@@ -107,11 +83,11 @@ def cartesian_2r(p):
         Step(r"Scalar gain for 1% in $t_s$", r"e^{-k t_s} = 0.01\ \Rightarrow\ k = \frac{\ln 100}{t_s}",
              rf"= \frac{{{n(math.log(100))}}}{{{n(ts)}}} = {n(k_settle)}\ \mathrm{{s^{{-1}}}}"),
     ]
-    answers = {"p": _clean(pos), "J": _clean(J), "q_dot": _clean(q_dot), "e_t1": e_t1, "k_settle": k_settle,
-               "q_dot_no_feedforward": _clean(np.linalg.solve(J, K * e0))}
+    answers = {"p": without_residue(pos), "J": without_residue(J), "q_dot": without_residue(q_dot), "e_t1": e_t1, "k_settle": k_settle,
+               "q_dot_no_feedforward": without_residue(np.linalg.solve(J, K * e0))}
     checks = {"J q_dot = p_dot_d + K e": bool(np.allclose(J @ q_dot, v, atol=1e-12)),
               "the simulated closed loop stays regular and matches exp(-K t) e(0)": simulated}
-    return Solution(answers, steps, values={"pd_tex": _tuple(p_d)}, checks=checks)
+    return Solution(answers, steps, values={"pd_tex": row_text(p_d, 6)}, checks=checks)
 
 
 @solver(
@@ -135,10 +111,10 @@ def joint_decay(p):
     t1 = float(p["t1_frac"]) * ts
     k = kc.gain_for_settling_time(ts, frac)
     tau = kc.time_constant(k)
-    q_dot0 = _clean(kc.joint_control_velocity(q0, qd0, vd, k))
+    q_dot0 = without_residue(kc.joint_control_velocity(q0, qd0, vd, k))
     e0 = qd0 - q0
-    e_t1 = _clean(kc.error_at(e0, k, t1))
-    q_t1 = _clean(qd0 + vd * t1 - e_t1)
+    e_t1 = without_residue(kc.error_at(e0, k, t1))
+    q_t1 = without_residue(qd0 + vd * t1 - e_t1)
     pct = plain_number(float(p["percent"]))
     steps = [
         Step(f"Gain for {pct}% of the initial error after $t_s$",
@@ -152,7 +128,7 @@ def joint_decay(p):
         Step(r"Joint position at $t_1$", r"q(t_1) = q_d(0) + \dot q_d\,t_1 - e(t_1)", rf"= {vec(q_t1)}\ \mathrm{{rad}}"),
     ]
     answers = {"k": k, "tau": tau, "q_dot0": q_dot0, "e_t1": e_t1, "q_t1": q_t1,
-               "q_dot0_no_feedforward": _clean(k * e0)}
+               "q_dot0_no_feedforward": without_residue(k * e0)}
     checks = {"e(t_s) = f e(0)": bool(np.allclose(kc.error_at(e0, k, ts), frac * e0, atol=1e-12))}
     return Solution(answers, steps, values={"t1": t1}, checks=checks)
 
@@ -189,20 +165,20 @@ def rotated_gains(p):
     e = p_d - pos
     R = paths.Line(p0, pf).frame(0.0)
     kt, kn = float(p["kt"]), float(p["kn"])
-    K = _clean(kc.rotated_gain(R, [kt, kn]))
-    e_task = _clean(kc.task_error(R, e))
-    p_dot = _clean(v_d + K @ e)
-    e_after = _clean(kc.error_at(e, K, dt))
+    K = without_residue(kc.rotated_gain(R, [kt, kn]))
+    e_task = without_residue(kc.task_error(R, e))
+    p_dot = without_residue(v_d + K @ e)
+    e_after = without_residue(kc.error_at(e, K, dt))
     t_n = kc.settling_time(kn, 0.01)
     steps = [
         Step("Path frame", r"t = \frac{p_f - p_0}{\|p_f - p_0\|},\quad n = \begin{bmatrix} -t_y \\ t_x \end{bmatrix},\quad R = [t\ \ n]",
-             rf"\quad\Rightarrow\quad R = {mat(_clean(R))}"),
+             rf"\quad\Rightarrow\quad R = {mat(without_residue(R))}"),
         Step("Gain in the base frame (eq. 95)", r"K = R \begin{bmatrix} k_t & 0 \\ 0 & k_n \end{bmatrix} R^T",
              rf"= {mat(K)}\ \mathrm{{s^{{-1}}}}"),
         Step(rf"Desired point at $t_0 = {n(t0)}\ \mathrm{{s}}$ (erratum 46)", r"p_d = p_0 + v\,t_0\,t,\quad \dot p_d = v\,t",
-             rf"\quad\Rightarrow\quad p_d = {vec(_clean(p_d))}\ \mathrm{{m}},\quad \dot p_d = {vec(_clean(v_d))}\ \mathrm{{m/s}}"),
+             rf"\quad\Rightarrow\quad p_d = {vec(without_residue(p_d))}\ \mathrm{{m}},\quad \dot p_d = {vec(without_residue(v_d))}\ \mathrm{{m/s}}"),
         Step("Error and its task components (eq. 94)", r"e = p_d - p,\quad e_{task} = R^T e",
-             rf"\quad\Rightarrow\quad e = {vec(_clean(e))}\ \mathrm{{m}},\quad e_{{task}} = {vec(e_task)}\ \mathrm{{m}}"),
+             rf"\quad\Rightarrow\quad e = {vec(without_residue(e))}\ \mathrm{{m}},\quad e_{{task}} = {vec(e_task)}\ \mathrm{{m}}"),
         Step("Commanded Cartesian velocity", r"\dot p = \dot p_d + K e", rf"= {vec(p_dot)}\ \mathrm{{m/s}}"),
         Step(rf"Error after $\Delta t = {n(dt)}\ \mathrm{{s}}$",
              r"e(\Delta t) = R \begin{bmatrix} e_t e^{-k_t \Delta t} \\ e_n e^{-k_n \Delta t} \end{bmatrix}",
@@ -210,8 +186,8 @@ def rotated_gains(p):
         Step("Normal error down to 1%", r"t = \frac{\ln 100}{k_n}", rf"= {n(t_n)}\ \mathrm{{s}}"),
     ]
     answers = {"K": K, "e_task": e_task, "p_dot_cmd": p_dot, "e_after": e_after, "t_normal": t_n,
-               "K_transposed": _clean(R.T @ np.diag([kt, kn]) @ R), "e_task_transposed": _clean(R @ e)}
-    values = {"p0_tex": _tuple(p0), "pf_tex": _tuple(pf), "p_tex": _tuple(pos)}
+               "K_transposed": without_residue(R.T @ np.diag([kt, kn]) @ R), "e_task_transposed": without_residue(R @ e)}
+    values = {"p0_tex": row_text(p0, 6), "pf_tex": row_text(pf, 6), "p_tex": row_text(pos, 6)}
     et, en = R[:, 0], R[:, 1]
     checks = {"K t = k_t t and K n = k_n n": bool(np.allclose(K @ et, kt * et) and np.allclose(K @ en, kn * en)),
               "R e_task = e": bool(np.allclose(R @ e_task, e, atol=1e-15))}

@@ -2,7 +2,8 @@
 (section 4 of the notes, errata 15-17), closed forms of the planar 2R and 3R arms, and
 the equation ``a sin t + b cos t = c`` (section 13.2, eqs. 121-122).
 
-The planar arms' direct kinematics and Jacobian are the two-line closed forms::
+The planar arms' direct kinematics and Jacobian are the closed forms of
+:func:`grader.robotics.robots.planar_position` and :func:`~grader.robotics.robots.planar_jacobian`::
 
     p = (l1 c1 + l2 c12, l1 s1 + l2 s12),  J = [[-l1 s1 - l2 s12, -l2 s12], [l1 c1 + l2 c12, l2 c12]]
 
@@ -18,29 +19,14 @@ import numpy as np
 
 from grader.robotics import ik
 from grader.robotics import trig_equations as te
+from grader.robotics.robots import planar_jacobian, planar_position
 
 from .base import Solution, Step, solver
 from .format import latex_number as n
-from .format import positive_lengths as _lengths, tex_matrix as _mat, tex_vector as _vec
-
-
-def _tidy(steps) -> list[Step]:
-    """Steps whose result is not a continuation ``= ...`` of the formula get a gap before it."""
-    return [Step(s.title, s.formula, s.result if not s.formula or s.result.lstrip().startswith("=")
-                 else r"\quad " + s.result, s.note) for s in steps]
-
-
-def fk_2r(q, l1: float, l2: float) -> np.ndarray:
-    """Tip position of the planar 2R arm, ``(l1 c1 + l2 c12, l1 s1 + l2 s12)`` [m]."""
-    q1, q12 = q[0], q[0] + q[1]
-    return np.array([l1 * math.cos(q1) + l2 * math.cos(q12), l1 * math.sin(q1) + l2 * math.sin(q12)])
-
-
-def jacobian_2r(q, l1: float, l2: float) -> np.ndarray:
-    """Jacobian of :func:`fk_2r`, ``[[-l1 s1 - l2 s12, -l2 s12], [l1 c1 + l2 c12, l2 c12]]`` [m]."""
-    q1, q12 = q[0], q[0] + q[1]
-    return np.array([[-l1 * math.sin(q1) - l2 * math.sin(q12), -l2 * math.sin(q12)],
-                     [l1 * math.cos(q1) + l2 * math.cos(q12), l2 * math.cos(q12)]])
+from .format import positive_lengths as _lengths
+from .format import tex_matrix as _mat
+from .format import tex_vector as _vec
+from .helpers import tidy_steps
 
 
 def _sq(x: float) -> str:
@@ -72,13 +58,13 @@ def newton_gradient_2r(p):
     qd = np.radians([float(p["qd1_deg"]), float(p["qd2_deg"])])
     q0_deg = np.array([float(p["qd1_deg"]) + float(p["dq1_deg"]), float(p["qd2_deg"]) + float(p["dq2_deg"])])
     q0 = np.radians(q0_deg)
-    pd = np.round(fk_2r(qd, l1, l2), 3)
+    pd = np.round(planar_position(qd, (l1, l2)), 3)
 
     def f(q):
-        return fk_2r(q, l1, l2)
+        return planar_position(q, (l1, l2))
 
     def J(q):
-        return jacobian_2r(q, l1, l2)
+        return planar_jacobian(q, (l1, l2))
 
     newton = ik.newton_raphson(f, J, pd, q0, max_iter=2, tol=0.0)
     if newton.iterations != 2:
@@ -110,7 +96,7 @@ def newton_gradient_2r(p):
     values = {"px": float(pd[0]), "py": float(pd[1]), "q01_deg": float(q0_deg[0]), "q02_deg": float(q0_deg[1])}
     checks = {"Newton approaches the target": it2.error_norm < it0.error_norm,
               "J(q^1) well conditioned": abs(math.sin(it1.q[1])) > 0.2}
-    return Solution(answers, _tidy(steps), values, checks)
+    return Solution(answers, tidy_steps(steps), values, checks)
 
 
 # ----------------------------------------------------------------- closed-form 2R
@@ -128,7 +114,7 @@ def planar_2r(p):
     """
     l1, l2 = _lengths(p, "l1", "l2")
     q = np.radians([float(p["q1_deg"]), float(p["q2_deg"])])
-    x, y = np.round(fk_2r(q, l1, l2), 3)
+    x, y = np.round(planar_position(q, (l1, l2)), 3)
     sols = ik.ik_planar_2r(x, y, l1, l2)
     if len(sols) != 2:
         raise ValueError("Expected a target inside the workspace (two solutions), got one on its boundary")
@@ -155,9 +141,9 @@ def planar_2r(p):
                # predicted mistake: solutions in degrees
                "solutions_deg": [np.degrees(s) for s in sols]}
     values = {"x": float(x), "y": float(y), "x2": x2, "y2": y2}
-    checks = {"solutions reproduce the target": all(np.allclose(fk_2r(s, l1, l2), [x, y], atol=1e-9) for s in sols),
+    checks = {"solutions reproduce the target": all(np.allclose(planar_position(s, (l1, l2)), [x, y], atol=1e-9) for s in sols),
               "second point not on the boundary": min(abs(d2 - (l1 + l2)), abs(d2 - abs(l1 - l2))) > 0.02 * (l1 + l2)}
-    return Solution(answers, _tidy(steps), values, checks)
+    return Solution(answers, tidy_steps(steps), values, checks)
 
 
 # ----------------------------------------------------------------- closed-form 3R
@@ -175,8 +161,9 @@ def planar_3r(p):
     q = np.radians([float(p[k]) for k in ("q1_deg", "q2_deg", "q3_deg")])
     phi_deg = math.remainder(float(p["q1_deg"]) + float(p["q2_deg"]) + float(p["q3_deg"]), 360.0)
     phi = math.radians(phi_deg)
-    x = round(l1 * math.cos(q[0]) + l2 * math.cos(q[0] + q[1]) + l3 * math.cos(phi), 3)
-    y = round(l1 * math.sin(q[0]) + l2 * math.sin(q[0] + q[1]) + l3 * math.sin(phi), 3)
+    link2_end = planar_position(q[:2], (l1, l2))  # the tip is l3 further, along phi
+    x = round(float(link2_end[0]) + l3 * math.cos(phi), 3)
+    y = round(float(link2_end[1]) + l3 * math.sin(phi), 3)
     sols = ik.ik_planar_3r(x, y, phi, l1, l2, l3)
     if len(sols) != 2:
         raise ValueError("Expected a wrist point inside the 2R workspace (two solutions)")
@@ -191,18 +178,13 @@ def planar_3r(p):
              rf"{_set_tex(sols)}\ \mathrm{{rad}}"),
     ]
 
-    def fk3(s):
-        a, b, c = s[0], s[0] + s[1], s[0] + s[1] + s[2]
-        return np.array([l1 * math.cos(a) + l2 * math.cos(b) + l3 * math.cos(c),
-                         l1 * math.sin(a) + l2 * math.sin(b) + l3 * math.sin(c)])
-
     answers = {"wrist": wrist, "c2": c2, "solutions": list(sols),
                # predicted mistake: stepping forward along the last link instead of back
                "wrist_plus": np.array([x + l3 * math.cos(phi), y + l3 * math.sin(phi)])}
     values = {"x": x, "y": y, "phi_deg": phi_deg}
     checks = {"solutions reproduce the pose": all(
-        np.allclose(fk3(s), [x, y], atol=1e-9) and abs(math.remainder(sum(s) - phi, 2 * math.pi)) < 1e-9 for s in sols)}
-    return Solution(answers, _tidy(steps), values, checks)
+        np.allclose(planar_position(s, (l1, l2, l3)), [x, y], atol=1e-9) and abs(math.remainder(sum(s) - phi, 2 * math.pi)) < 1e-9 for s in sols)}
+    return Solution(answers, tidy_steps(steps), values, checks)
 
 
 # -------------------------------------------------------- a sin t + b cos t = c
@@ -257,4 +239,4 @@ def sin_cos_height(p):
                "kappa_no_two": 2 * kappa}
     checks = {"solutions solve the equation": all(abs(a * math.sin(t) + b * math.cos(t) - h) < 1e-9 for t in theta1),
               "tangent solution reaches h": abs(at * math.sin(tangent[0]) + bt * math.cos(tangent[0]) - h) < 1e-6}
-    return Solution(answers, _tidy(steps), {}, checks)
+    return Solution(answers, tidy_steps(steps), {}, checks)

@@ -19,7 +19,7 @@ from grader.robotics import trajectories as tj
 from .base import Solution, Step, solver
 from .format import latex_number as n
 from .format import latex_vector as vec
-from .trajectories import nice
+from .helpers import nice
 
 _LIMIT_CHOICES = ("velocity of joint 1", "acceleration of joint 1", "velocity of joint 2", "acceleration of joint 2")
 

@@ -3,7 +3,8 @@ of the notes, errata 16, 26-28): joint torques for a tip force, the velocity and
 manipulability ellipsoids of a planar 2R arm, and pseudo-inverse and damped
 least-squares joint velocities of a redundant planar 3R arm.
 
-Planar Jacobians are written in closed form (positional rows only, in metres)::
+Planar Jacobians are the closed forms of :func:`grader.robotics.robots.planar_jacobian`
+(positional rows only, in metres)::
 
     2R: J = [[-l1 s1 - l2 s12, -l2 s12], [l1 c1 + l2 c12, l2 c12]]
     3R: J = [[-l1 s1 - l2 s12 - l3 s123, -l2 s12 - l3 s123, -l3 s123],
@@ -18,29 +19,17 @@ import numpy as np
 
 from grader.robotics import ik
 from grader.robotics import statics as st
+from grader.robotics.robots import planar_jacobian
 
 from .base import Solution, Step, solver
 from .format import latex_number as n
-from .format import positive_lengths as _lengths, tex_matrix as _mat, tex_vector as _vec
-from .ik import jacobian_2r
+from .format import positive_lengths as _lengths
+from .format import tex_matrix as _mat
+from .format import tex_vector as _vec
+from .helpers import tidy_steps
 
 G = 9.81
 """Gravity [m/s^2]."""
-
-
-def _tidy(steps) -> list[Step]:
-    """Steps whose result is not a continuation ``= ...`` of the formula get a gap before it."""
-    return [Step(s.title, s.formula, s.result if not s.formula or s.result.lstrip().startswith("=")
-                 else r"\quad " + s.result, s.note) for s in steps]
-
-
-def jacobian_3r(q, l1: float, l2: float, l3: float) -> np.ndarray:
-    """Positional Jacobian (2x3) of the planar 3R arm [m]."""
-    a, b, c = q[0], q[0] + q[1], q[0] + q[1] + q[2]
-    s = (l1 * math.sin(a), l2 * math.sin(b), l3 * math.sin(c))
-    k = (l1 * math.cos(a), l2 * math.cos(b), l3 * math.cos(c))
-    return np.array([[-(s[0] + s[1] + s[2]), -(s[1] + s[2]), -s[2]],
-                     [k[0] + k[1] + k[2], k[1] + k[2], k[2]]])
 
 
 def _unit_direction(v) -> np.ndarray:
@@ -70,14 +59,14 @@ def torques_2r(p):
     q = np.radians([float(p["q1_deg"]), float(p["q2_deg"])])
     F = np.array([float(p["Fx"]), float(p["Fy"])])
     m = float(p["mass"])
-    J = jacobian_2r(q, l1, l2)
+    J = planar_jacobian(q, (l1, l2))
     if abs(np.linalg.det(J)) < 0.05 * l1 * l2:
         raise ValueError(f"Expected a configuration away from the singularity q2 = 0, pi, got q2 = {p['q2_deg']} deg")
     tau = st.joint_torques(J, F)
     F_ext = np.array([0.0, -m * G])
     tau_hold = st.balancing_torques(J, F_ext)
     q1s = math.radians(float(p["q1s_deg"]))
-    Js = jacobian_2r([q1s, 0.0], l1, l2)
+    Js = planar_jacobian([q1s, 0.0], (l1, l2))
     basis = st.null_space_forces(Js, rtol=1e-9)
     if basis.shape[1] != 1:
         raise RuntimeError("the stretched arm should have a one-dimensional N(J^T)")
@@ -100,7 +89,7 @@ def torques_2r(p):
                "tau_hold_wrong_sign": -tau_hold, "JF_not_transposed": J @ F}
     checks = {"virtual work tau.dq = F.J dq": bool(np.isclose(tau @ [0.3, -0.7], F @ (J @ [0.3, -0.7]))),
               "J^T d = 0": bool(np.allclose(Js.T @ d, 0.0, atol=1e-9))}
-    return Solution(answers, _tidy(steps), {"weight": m * G}, checks)
+    return Solution(answers, tidy_steps(steps), {"weight": m * G}, checks)
 
 
 # --------------------------------------------------------------------- ellipsoids
@@ -119,7 +108,7 @@ def ellipsoids_2r(p):
     """
     l1, l2 = _lengths(p, "l1", "l2")
     q = np.radians([float(p["q1_deg"]), float(p["q2_deg"])])
-    J = jacobian_2r(q, l1, l2)
+    J = planar_jacobian(q, (l1, l2))
     w = float(st.manipulability(J))
     vel = st.velocity_ellipsoid(J)
     frc = st.force_ellipsoid(J)
@@ -147,7 +136,7 @@ def ellipsoids_2r(p):
                "lengths_swapped": [s1, s2]}
     checks = {"w = l1 l2 |s2|": abs(w - l1 * l2 * abs(math.sin(q[1]))) < 1e-9,
               "major axes orthogonal": abs(float(u_major @ f_major)) < 1e-9}
-    return Solution(answers, _tidy(steps), {}, checks)
+    return Solution(answers, tidy_steps(steps), {}, checks)
 
 
 # ---------------------------------------------------------- redundant 3R velocity
@@ -169,7 +158,7 @@ def redundant_3r_velocity(p):
     q = np.radians([float(p[k]) for k in ("q1_deg", "q2_deg", "q3_deg")])
     v = np.array([float(p["vx"]), float(p["vy"])])
     lam = float(p["damping"])
-    J = jacobian_3r(q, l1, l2, l3)
+    J = planar_jacobian(q, (l1, l2, l3))
     w = float(st.manipulability(J))
     if w < 0.05:
         raise ValueError(f"Expected a configuration away from singularities, got w = {w:.3g}")
@@ -197,4 +186,4 @@ def redundant_3r_velocity(p):
                "qdot_transpose": J.T @ v}
     checks = {"J qdot_pinv = v": bool(np.allclose(J @ qp, v, atol=1e-9)),
               "DLS normal equations": bool(np.allclose((J.T @ J + lam * np.eye(3)) @ qd, J.T @ v, atol=1e-9))}
-    return Solution(answers, _tidy(steps), {}, checks)
+    return Solution(answers, tidy_steps(steps), {}, checks)

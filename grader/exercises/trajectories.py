@@ -20,21 +20,9 @@ from grader.robotics.splines import cubic_spline
 from .base import Solution, Step, solver
 from .format import latex_number as n
 from .format import latex_vector as vec
+from .helpers import nice
 
 SQRT3 = math.sqrt(3.0)
-
-
-def nice(x: float, sig: int = 2) -> float:
-    """``x`` rounded to ``sig`` significant figures, as a datum a statement can print.
-
-    The relative change is at most ``5 / 10^sig`` (5 % for two figures).
-
-    >>> nice(147.8), nice(0.3649), nice(1.05, 3)
-    (150.0, 0.36, 1.05)
-    """
-    if not math.isfinite(x) or x == 0:
-        raise ValueError(f"Expected a finite non-zero number to round, got {x!r}")
-    return float(f"{x:.{sig - 1}e}")
 
 
 def _par(x: float) -> str:

@@ -279,7 +279,7 @@ def test_trapezoid_coordinated(seed):
 
 
 def test_nice_rounding_and_parameter_errors():
-    from grader.exercises.trajectories import nice
+    from grader.exercises.helpers import nice
 
     assert nice(147.8) == 150 and nice(0.3649) == 0.36 and nice(-2.06) == -2.1
     with pytest.raises(ValueError, match="non-zero"):
