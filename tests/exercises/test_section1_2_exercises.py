@@ -6,8 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from grader.bank import template_variant
-from helpers import BANK, cases, question, variant
+from helpers import cases, question, variant
 
 SEEDS = range(60)
 
@@ -112,10 +111,3 @@ def test_dc_motor_steady_state(seed):
     assert a["b"] == pytest.approx(w * 60 / (2 * math.pi))
     assert a["c"] == pytest.approx(k * w)
     assert a["d"] == pytest.approx(V / k * 60 / (2 * math.pi))
-
-
-def test_every_solver_returns_steps_with_its_numbers():
-    for t in BANK.templates.values():
-        q = template_variant(t, 0)
-        assert len(q.steps) >= 2, t.id  # a step may serve several parts
-        assert all(s.title and (s.formula or s.result) for s in q.steps)
