@@ -71,8 +71,14 @@ def test_harmonic_drive_chain(seed):
     eta = n_fs / (p["n_cs"] - n_fs) * p["r2_mm"] / p["r1_mm"]
     assert a["a"] == pytest.approx(n_fs / 2)
     assert a["b"] == pytest.approx(eta)
-    assert a["c"] == pytest.approx(eta * p["w_link_deg"] / 360 * 60)  # deg/s -> rev/min
-    assert a["d"] == pytest.approx(p["tau_link"] / eta)
+    # speeds stage by stage, from the link back to the motor: the gear pair has one pitch-line
+    # speed (r1 w1 = r2 w2), the harmonic drive turns its wave generator n_fs / 2 times per output turn
+    w_link = math.radians(p["w_link_deg"])
+    w_gear_in = w_link * p["r2_mm"] / p["r1_mm"]
+    w_motor = w_gear_in * n_fs / 2
+    assert a["c"] == pytest.approx(w_motor * 60 / (2 * math.pi))  # rad/s -> rev/min
+    # an ideal transmission loses no power: tau_m w_m = tau_l w_l
+    assert a["d"] == pytest.approx(p["tau_link"] * w_link / w_motor)
 
 
 @cases("seed", SEEDS)
@@ -83,8 +89,21 @@ def test_optimal_reduction_ratio(seed):
     best = etas[np.argmax(etas * tau / (J_l + etas**2 * J_m))]
     assert a["a"] == pytest.approx(best, abs=0.01)
     assert a["b"] == pytest.approx(best * tau / (J_l + best**2 * J_m), rel=1e-6)
-    assert a["c"] == pytest.approx((J_m + J_l / eta**2) * eta * acc)
-    assert a["d"] == pytest.approx(tau / ((J_m + J_l / eta**2) * eta))
+    assert a["b"] == pytest.approx(geared(J_m, J_l, a["a"], tau_m=tau), rel=1e-9)
+    assert a["c"] == pytest.approx(geared(J_m, J_l, eta, acc=acc))
+    assert a["d"] == pytest.approx(geared(J_m, J_l, eta, tau_m=tau))
+
+
+def geared(J_m, J_l, eta, *, tau_m=None, acc=None):
+    """Newton's law body by body for a rotor driving a link through an ideal reduction,
+    solved as a linear system (no reflected inertia): the rotor J_m w_m' = tau_m - F, the
+    link J_l w_l' = eta F (the gear multiplies the contact torque F), and w_m' = eta w_l'.
+    The link acceleration for a motor torque, or the motor torque for a link acceleration."""
+    if acc is None:  # unknowns w_m', w_l', F
+        w_m, w_l, F = np.linalg.solve([[J_m, 0, 1], [0, J_l, -eta], [1, -eta, 0]], [tau_m, 0, 0])
+        return w_l
+    tau, w_m, F = np.linalg.solve([[-1, J_m, 1], [0, 0, -eta], [0, 1, 0]], [0, -J_l * acc, eta * acc])
+    return tau
 
 
 @cases("seed", SEEDS)
