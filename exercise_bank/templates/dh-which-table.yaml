@@ -6,7 +6,7 @@ difficulty: 2
 solver: kinematics.which_dh_table
 tags: [dh-table, direct-kinematics, multiple-choice]
 params:
-  robot: {choice: [cylindrical, prr, spherical, anthropomorphic]}
+  robot: {choice: [cylindrical, prr, spherical-arm, anthropomorphic]}
   La: {real: [0.3, 0.8], step: 0.05}
   Lb: {real: [0.15, 0.5], step: 0.05}
   Lc: {real: [0.3, 0.6], step: 0.05}

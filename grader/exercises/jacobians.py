@@ -31,19 +31,12 @@ from grader.robotics import jacobians as jac
 from grader.robotics import mobility as mob
 
 from .base import Solution, Step, solver
+from .format import clean as _clean
 from .format import latex_number as n
-from .format import clean as _clean, tex_matrix as _mat, tex_vector as _vec
-from .kinematics import (
-    _symbolic_family,
-    at,
-    clean_answers,
-    configuration,
-    dh_markdown,
-    family_table,
-    lengths,
-    symbolic_frames,
-    tex_sym,
-)
+from .format import tex_matrix as _mat
+from .format import tex_vector as _vec
+from .helpers import at, clean_answers, configuration, tex_sym
+from .robot_families import dh_table_markdown, exact_lengths, family_table, symbolic_family, symbolic_frames
 
 __all__ = [
     "anthropomorphic_elbow_singularity",
@@ -80,7 +73,7 @@ def _span_tex(vectors) -> str:
 def _generic(family: str, rows: tuple | None, frame: int = 0):
     """Symbolic (lengths as symbols) geometric Jacobian rows of a family, its
     singularity condition and analysis (the analysis only for square or wide J)."""
-    table, syms, _ = _symbolic_family(family)
+    table, syms, _ = symbolic_family(family)
     J = jac.geometric_jacobian(table, frame=frame or None)
     J = J if rows is None else J[list(rows), :]
     return table, syms, sp.ImmutableMatrix(J)
@@ -99,7 +92,7 @@ def _condition(family: str, rows: tuple):
 
 
 def _with_lengths(expr, family: str, values: tuple):
-    _, syms, _ = _symbolic_family(family)
+    _, syms, _ = symbolic_family(family)
     return expr.xreplace(dict(zip(syms, values)))
 
 
@@ -124,7 +117,7 @@ def _eq_tex(eq: mob.JointEquation) -> str:
 @functools.lru_cache(maxsize=None)
 def _planar_3r_task():
     """r = (p_x, p_y, q1 + q2 + q3) and J = dr/dq with symbolic lengths."""
-    table, _, frames = _symbolic_family("planar3r")
+    table, _, frames = symbolic_family("planar-3r")
     r = sp.Matrix([frames[3][0, 3], frames[3][1, 3], sum(table.joint_symbols)])
     return sp.ImmutableMatrix(r), sp.ImmutableMatrix(jac.analytic_jacobian(r, table.joint_symbols))
 
@@ -142,18 +135,18 @@ def planar_3r_analytic(p):
                      [1, 1, 1]],   det J = l1 l2 s2,
         1J = blockdiag(0R_1^T (2x2), 1) J,   r_dot = J q_dot
     """
-    L = lengths(p, "l1", "l2", "l3")
-    table = family_table("planar3r", L)
+    L = exact_lengths(p, "l1", "l2", "l3")
+    table = family_table("planar-3r", L)
     qs = table.joint_symbols
     q = configuration(p, ("q1_deg", "q2_deg", "q3_deg"), "RRR")
     qdot = np.array([float(p[k]) for k in ("dq1", "dq2", "dq3")])
     r_gen, J_gen = _planar_3r_task()
-    r, J_sym = (sp.Matrix(_with_lengths(M, "planar3r", L)) for M in (r_gen, J_gen))
+    r, J_sym = (sp.Matrix(_with_lengths(M, "planar-3r", L)) for M in (r_gen, J_gen))
     J_num = jac.geometric_jacobian(table, q)[[0, 1, 5], :]
     J1_num = jac.geometric_jacobian(table, q, frame=1)[[0, 1, 5], :]
     R1 = dh.frames(table, q)[1][:3, :3]
     wrong = np.vstack([R1[:2, :2] @ J_num[:2], J_num[2:]])  # 0R_1 J instead of 0R_1^T J (erratum 21)
-    det_J = _with_lengths(_condition("planar3r", (0, 1, 5)), "planar3r", L)
+    det_J = _with_lengths(_condition("planar-3r", (0, 1, 5)), "planar-3r", L)
     r_dot = dif.task_velocity(J_num, qdot)
     steps = [
         Step("Task vector from the direct kinematics",
@@ -174,7 +167,7 @@ def planar_3r_analytic(p):
                "J1_num_wrong_rotation": wrong}
     checks = {"symbolic and numeric Jacobians agree": bool(np.allclose(
         at(J_sym, qs, q), J_num))}
-    return Solution(clean_answers(answers), steps, {"dh_table": dh_markdown(table)}, checks)
+    return Solution(clean_answers(answers), steps, {"dh_table": dh_table_markdown(table)}, checks)
 
 
 # --------------------------------------------------------------------------- anthropomorphic (geometric)
@@ -192,7 +185,7 @@ def anthropomorphic_geometric(p):
                              [-(a2 c2 + a3 c23), 0, 0]],
         det J_L = -a2 a3 s3 (a2 c2 + a3 c23),   v = J_L q_dot
     """
-    L = lengths(p, "d1", "a2", "a3")
+    L = exact_lengths(p, "d1", "a2", "a3")
     table = family_table("anthropomorphic", L)
     qs = table.joint_symbols
     q = configuration(p, ("q1_deg", "q2_deg", "q3_deg"), "RRR")
@@ -228,7 +221,7 @@ def anthropomorphic_geometric(p):
                "JA_shifted": JA_shifted, "JL1_wrong_rotation": JL1_wrong}
     checks = {"frame-1 Jacobian rotates back": bool(np.allclose(
         F[1][:3, :3] @ at(JL1_sym, qs, q), J_num[:3]))}
-    return Solution(clean_answers(answers), steps, {"dh_table": dh_markdown(table)}, checks)
+    return Solution(clean_answers(answers), steps, {"dh_table": dh_table_markdown(table)}, checks)
 
 
 # --------------------------------------------------------------------------- SCARA (geometric, prismatic joint)
@@ -244,7 +237,7 @@ def scara_geometric(p):
              [0, 0, 0, 0], [0, 0, 0, 0], [1, 1, 0, -1]],
         (v, omega) = J q_dot,  det J_(x, y, z, phi) = a1 a2 s2
     """
-    L = lengths(p, "a1", "a2", "d1", "d4")
+    L = exact_lengths(p, "a1", "a2", "d1", "d4")
     table = family_table("scara", L)
     q = configuration(p, ("q1_deg", "q2_deg", "q3", "q4_deg"), "RRPR")
     qdot = np.array([float(p[k]) for k in ("dq1", "dq2", "dq3", "dq4")])
@@ -273,7 +266,7 @@ def scara_geometric(p):
                "J_sym_prismatic_angular": wrong}
     checks = {"symbolic and numeric Jacobians agree": bool(np.allclose(
         at(J_sym, table.joint_symbols, q), J_num))}
-    return Solution(clean_answers(answers), steps, {"dh_table": dh_markdown(table)}, checks)
+    return Solution(clean_answers(answers), steps, {"dh_table": dh_table_markdown(table)}, checks)
 
 
 # --------------------------------------------------------------------------- mobility: anthropomorphic elbow
@@ -292,7 +285,7 @@ def anthropomorphic_elbow_singularity(p):
     The velocity offered is ``v = J_L qdot* (+ v_off * n)`` rounded to the millimetre per
     second; it is feasible iff it lies in R(J_L) = N(J_L^T)^perp (within that rounding).
     """
-    L = lengths(p, "d1", "a2", "a3")
+    L = exact_lengths(p, "d1", "a2", "a3")
     table = family_table("anthropomorphic", L)
     elbow = float(p["elbow_deg"])
     if elbow not in (0.0, 180.0):
@@ -329,7 +322,7 @@ def anthropomorphic_elbow_singularity(p):
         Step("Is v in the range?", r"v \in R(J_L) \iff n^T v = 0,\ n \in N(J_L^T)",
              rf"v = {_vec(v)},\ \frac{{|n^T v|}}{{\|v\|}} = {n(residual)}:\ \text{{{'yes' if feasible else 'no'}}}"),
     ]
-    values = {"dh_table": dh_markdown(table), "v1": float(v[0]), "v2": float(v[1]), "v3": float(v[2]),
+    values = {"dh_table": dh_table_markdown(table), "v1": float(v[0]), "v2": float(v[1]), "v3": float(v[2]),
               "pose_word": "fully stretched" if elbow == 0.0 else "folded back onto the upper arm"}
     checks = {"configuration singular with rank 2": rank == 2,
               "feasibility clear-cut": residual < 0.02 or residual > 0.1}
@@ -372,21 +365,21 @@ def planar_3r_position_mobility(p):
     At a regular configuration N(J) is one-dimensional: with q_dot = 0,
     ``r_ddot = J q_ddot``, so any q_ddot in N(J) gives zero task acceleration.
     """
-    L = lengths(p, "l1", "l2", "l3")
-    table = family_table("planar3r", L)
+    L = exact_lengths(p, "l1", "l2", "l3")
+    table = family_table("planar-3r", L)
     qs = table.joint_symbols
     q = configuration(p, ("q1_deg", "q2_deg", "q3_deg"), "RRR")
     qs_bar = configuration(p, ("qs1_deg", "qs2_deg", "qs3_deg"), "RRR")
-    analysis = _analysis("planar3r", (0, 1))
+    analysis = _analysis("planar-3r", (0, 1))
     pairs = _singular_pairs(analysis, qs)
     J = jac.geometric_jacobian(table, q)[:2]
     Js = jac.geometric_jacobian(table, qs_bar)[:2]
     rank_r, rank_s = mob.rank(J), mob.rank(Js)
     qdd = _basis(mob.zero_task_acceleration(J))
     null_s, comp_s = _basis(mob.null_space_basis(Js)), _basis(mob.complementary_basis(Js))
-    cond = _with_lengths(_condition("planar3r", (0, 1)), "planar3r", L)
-    _, _, Jg = _generic("planar3r", (0, 1))
-    J_sym = sp.Matrix(_with_lengths(Jg, "planar3r", L))
+    cond = _with_lengths(_condition("planar-3r", (0, 1)), "planar-3r", L)
+    _, _, Jg = _generic("planar-3r", (0, 1))
+    J_sym = sp.Matrix(_with_lengths(Jg, "planar-3r", L))
     steps = [
         Step("Position Jacobian (2 x 3)", r"J(q) = \frac{\partial (p_x, p_y)}{\partial q}", "= " + tex_sym(J_sym)),
         Step("Singularity condition for m < n (erratum 22)",
@@ -403,7 +396,7 @@ def planar_3r_position_mobility(p):
              rf"N(J) = {_span_tex(null_s)},\ N(J^T) = {_span_tex(comp_s)}",
              note="N(J^T) is the direction of the (stretched or folded) arm: no velocity along it."),
     ]
-    values = {"dh_table": dh_markdown(table)}
+    values = {"dh_table": dh_table_markdown(table)}
     checks = {"regular configuration has rank 2": rank_r == 2, "singular configuration has rank 1": rank_s == 1,
               "four singular pairs": len(pairs) == 4}
     answers = {"singular_pairs": pairs, "qdd_regular": qdd[0], "rank_s": rank_s, "null_s": null_s, "comp_s": comp_s}
@@ -424,8 +417,8 @@ def spherical_arm_mobility(p):
 
     From rest, ``r_ddot = J q_ddot``: every q_ddot in N(J_P) gives zero task acceleration.
     """
-    (d2,) = lengths(p, "d2")
-    table = family_table("spherical", (d2,))
+    (d2,) = exact_lengths(p, "d2")
+    table = family_table("spherical-arm", (d2,))
     qs = table.joint_symbols
     q2s = float(p["q2s_deg"])
     if q2s not in (0.0, 180.0):
@@ -434,15 +427,15 @@ def spherical_arm_mobility(p):
     if q[2] <= 0:
         raise ValueError(f"Expected a positive extension q3 [m], got {q[2]}")
     J = jac.geometric_jacobian(table, q)[:3]
-    analysis = _analysis("spherical", (0, 1, 2))
+    analysis = _analysis("spherical-arm", (0, 1, 2))
     q2 = qs[1]
     q2_cases = [c for c in analysis.cases if len(c) == 1 and c[0].lhs == q2]
     if not analysis.complete or len(q2_cases) != 1:
         raise ValueError("Expected the singularity analysis to give q2 = k pi")
     q2_set = _values_mod_2pi(q2_cases[0][0])
-    det_JP = _with_lengths(_condition("spherical", (0, 1, 2)), "spherical", (d2,))
-    _, _, Jg = _generic("spherical", (0, 1, 2))
-    J_sym = sp.Matrix(_with_lengths(Jg, "spherical", (d2,)))
+    det_JP = _with_lengths(_condition("spherical-arm", (0, 1, 2)), "spherical-arm", (d2,))
+    _, _, Jg = _generic("spherical-arm", (0, 1, 2))
+    J_sym = sp.Matrix(_with_lengths(Jg, "spherical-arm", (d2,)))
     rank = mob.rank(J)
     rng_b = _basis(mob.range_basis(J))
     qdd = _basis(mob.zero_task_acceleration(J))
@@ -458,7 +451,7 @@ def spherical_arm_mobility(p):
         Step("Zero task acceleration from rest", r"\ddot r = J_P \ddot q = 0 \iff \ddot q \in N(J_P)",
              "= " + _span_tex(qdd), note="At a regular configuration N(J_P) = {0}: the singular one is needed."),
     ]
-    values = {"dh_table": dh_markdown(table)}
+    values = {"dh_table": dh_table_markdown(table)}
     checks = {"singular with rank 2": rank == 2, "q2 values 0 and pi": np.allclose(q2_set, [0.0, math.pi])}
     answers = {"det_JP": det_JP, "q2_singular": q2_set, "rank": rank, "range": rng_b, "qdd": qdd[0],
                "det_JP_negated": -det_JP}

@@ -9,14 +9,10 @@ Standard DH convention: row i is ``(alpha_i, a_i, d_i, theta_i)`` and::
            [  0,      s_a,      c_a,     d],
            [  0,        0,        0,     1]],      0T_n = A_1 A_2 ... A_n
 
-The robots are the textbook families of :mod:`grader.robotics.robots` (and an
-anthropomorphic arm with a shoulder height ``d1``). Link lengths are sampled on a
-0.1 mm grid and kept as exact rationals, so the symbolic answers (``p(q)`` with
-numeric lengths) are exact. Symbolic kinematics is built once per family with symbolic
-lengths and the numbers are substituted (:func:`symbolic_frames`, cached).
-
-The helpers here (tables in Markdown, family lookup, configuration parsing) are shared
-with :mod:`grader.exercises.jacobians`.
+The robots are the families of :data:`grader.robotics.robots.FAMILIES`, through
+:mod:`.robot_families`: link lengths sampled on a 0.1 mm grid and kept as exact
+rationals, so the symbolic answers (``p(q)`` with numeric lengths) are exact; symbolic
+kinematics built once per family with symbolic lengths and the numbers substituted.
 """
 
 from __future__ import annotations
@@ -27,27 +23,30 @@ import math
 import numpy as np
 import sympy as sp
 
-from grader.robotics import dh, robots
-from grader.robotics.jacobians import shorthand_latex
+from grader.robotics import dh
 
 from .base import Solution, Step, solver
-from .format import plain_number
 from .format import latex_number as n
-from .format import clean as _clean, tex_matrix as _mat, tex_vector as _vec
+from .format import plain_number
+from .format import tex_matrix as _mat
+from .format import tex_vector as _vec
+from .helpers import at, clean_answers, configuration, tex_sym
+from .robot_families import (
+    dh_table,
+    dh_table_markdown,
+    exact_lengths,
+    family,
+    family_table,
+    length_values,
+    symbolic_family,
+    symbolic_frames,
+)
 
 __all__ = [
-    "FAMILIES",
     "anthropomorphic_dk",
-    "at",
-    "clean_answers",
-    "configuration",
-    "dh_markdown",
-    "family_table",
-    "lengths",
+    "family_pose",
     "scara_dk",
     "stanford_dk",
-    "symbolic_frames",
-    "tex_sym",
     "which_dh_table",
 ]
 
@@ -55,145 +54,6 @@ DH_FORMULA = (r"A_i = R_z(\theta_i) T_z(d_i) T_x(a_i) R_x(\alpha_i) = "
               r"\begin{bmatrix} c_{\theta_i} & -s_{\theta_i} c_{\alpha_i} & s_{\theta_i} s_{\alpha_i} & a_i c_{\theta_i} \\ "
               r"s_{\theta_i} & c_{\theta_i} c_{\alpha_i} & -c_{\theta_i} s_{\alpha_i} & a_i s_{\theta_i} \\ "
               r"0 & s_{\alpha_i} & c_{\alpha_i} & d_i \\ 0 & 0 & 0 & 1 \end{bmatrix}")
-
-
-def _anthropomorphic(d1=None, a2=None, a3=None) -> dh.DHTable:
-    """Anthropomorphic arm (Siciliano Table 2.3) on a column of height d1."""
-    d1, a2, a3 = (sp.Symbol(k, positive=True) if v is None else v for k, v in (("d1", d1), ("a2", a2), ("a3", a3)))
-    q1, q2, q3 = dh.joint_variables(3)
-    return dh.DHTable([(sp.pi / 2, 0, d1, q1), (0, a2, 0, q2), (0, a3, 0, q3)])
-
-
-FAMILIES = {
-    "anthropomorphic": (_anthropomorphic, ("d1", "a2", "a3")),
-    "scara": (robots.scara, ("a1", "a2", "d1", "d4")),
-    "stanford": (robots.stanford_arm, ("d2", "d6")),
-    "cylindrical": (robots.cylindrical_rpp, ("d1",)),
-    "prr": (robots.prr_arm, ("a2", "a3")),
-    "spherical": (robots.spherical_arm, ("d2",)),
-    "planar3r": (robots.planar_3r, ("l1", "l2", "l3")),
-    "planar2r": (robots.planar_2r, ("l1", "l2")),
-}
-"""Robot family -> (factory with symbolic lengths by default, names of its lengths)."""
-
-
-def lengths(p, *names) -> tuple[sp.Rational, ...]:
-    """Positive lengths from the parameters [m], as exact rationals on the 0.1 mm grid.
-
-    >>> lengths({"a2": 0.45, "a3": 0.3}, "a2", "a3")
-    (9/20, 3/10)
-    """
-    out = []
-    for k in names:
-        x = float(p[k])
-        if not (math.isfinite(x) and x > 0):
-            raise ValueError(f"Expected a positive length {k} [m], got {p[k]!r}")
-        out.append(sp.Rational(round(x * 10000), 10000))
-    return tuple(out)
-
-
-@functools.lru_cache(maxsize=None)
-def _symbolic_family(family: str):
-    factory, names = FAMILIES[family]
-    table = factory()
-    syms = {s.name: s for s in table.parameters}
-    return table, tuple(syms[k] for k in names), tuple(sp.ImmutableMatrix(F) for F in dh.frames(table))
-
-
-@functools.lru_cache(maxsize=256)
-def family_table(family: str, values: tuple) -> dh.DHTable:
-    """The DH table of ``family`` with numeric lengths ``values`` (in the order of
-    :data:`FAMILIES`), cached."""
-    if family not in FAMILIES:
-        raise ValueError(f"Expected a robot family among {sorted(FAMILIES)}, got {family!r}")
-    factory, names = FAMILIES[family]
-    if len(values) != len(names):
-        raise ValueError(f"Expected {len(names)} lengths {names} for {family}, got {values!r}")
-    return factory(*values)
-
-
-@functools.lru_cache(maxsize=256)
-def symbolic_frames(family: str, values: tuple) -> tuple[sp.ImmutableMatrix, ...]:
-    """Symbolic ``0T_i(q)``, i = 0..n, of ``family`` with numeric lengths: built once with
-    symbolic lengths by :func:`grader.robotics.dh.frames`, then the lengths substituted."""
-    family_table(family, values)  # validates
-    _, syms, frames = _symbolic_family(family)
-    rep = dict(zip(syms, values))
-    return tuple(sp.ImmutableMatrix(F.xreplace(rep)) for F in frames)
-
-
-def at(expr, symbols, values) -> np.ndarray:
-    """A sympy expression or matrix evaluated at numeric values of ``symbols`` (float array)."""
-    rep = {sym: sp.Float(float(v)) for sym, v in zip(symbols, values)}
-    out = expr.xreplace(rep)
-    return np.array(out.evalf() if isinstance(out, sp.MatrixBase) else [out.evalf()], dtype=float)
-
-
-def configuration(p, names, joint_types: str) -> np.ndarray:
-    """Joint values from parameters: revolute ones given in degrees (``q1_deg``) become
-    radians, prismatic ones are metres."""
-    out = []
-    for k, t in zip(names, joint_types):
-        x = float(p[k])
-        out.append(math.radians(x) if t == "R" else x)
-    return np.array(out)
-
-
-def _decimals(expr):
-    """Non-integer rationals as decimals, for display."""
-    return expr.xreplace({r: sp.Float(float(r), 6) for r in expr.atoms(sp.Rational) if not r.is_Integer})
-
-
-def tex_sym(expr, joints=None) -> str:
-    """LaTeX with the c1/s12 shorthand and decimal lengths.
-
-    >>> q1, q2, q4 = sp.symbols("q1 q2 q4")
-    >>> print(tex_sym(sp.Rational(9, 20) * sp.cos(q1) + sp.cos(q1 + q2 - q4)))
-    0.45 c_{1} + \\cos{\\left(q_{1} + q_{2} - q_{4} \\right)}
-    """
-    if isinstance(expr, sp.MatrixBase):
-        rows = [" & ".join(tex_sym(e, joints) for e in expr.row(i)) for i in range(expr.rows)]
-        return r"\begin{bmatrix} " + r" \\ ".join(rows) + r" \end{bmatrix}"
-    expr = expr if isinstance(expr, sp.Basic) else sp.Float(float(expr))
-    return shorthand_latex(_decimals(expr), joints)
-
-
-def _cell(e) -> str:
-    """One DH-table entry as Markdown: numbers plain, angles with pi, joint variables named."""
-    if not isinstance(e, sp.Basic):  # a plain number of the table
-        e = sp.Integer(e) if isinstance(e, int) else sp.Float(float(e))
-    if not e.free_symbols:
-        if e.has(sp.pi):
-            return f"${sp.latex(e)}$"
-        return plain_number(float(e), 6)
-    (q,) = tuple(e.free_symbols)
-    k, c = sp.diff(e, q), e.subs(q, 0)
-    text = ("-" if k == -1 else "" if k == 1 else f"{sp.latex(k)}\\,") + sp.latex(q)
-    if c != 0:
-        text += (" - " if c < 0 else " + ") + (sp.latex(abs(c)) if c.has(sp.pi) else plain_number(abs(float(c)), 6))
-    return f"${text}$"
-
-
-def dh_markdown(table: dh.DHTable) -> str:
-    """The table as a Markdown table (lengths in m, angles in rad).
-
-    >>> print(dh_markdown(family_table("prr", (sp.Rational(1, 2), sp.Rational(2, 5)))))
-    | $i$ | $\\alpha_i$ [rad] | $a_i$ [m] | $d_i$ [m] | $\\theta_i$ [rad] |
-    |---|---|---|---|---|
-    | 1 | 0 | 0 | $q_{1}$ | 0 |
-    | 2 | 0 | 0.5 | 0 | $q_{2}$ |
-    | 3 | 0 | 0.4 | 0 | $q_{3}$ |
-    """
-    lines = [r"| $i$ | $\alpha_i$ [rad] | $a_i$ [m] | $d_i$ [m] | $\theta_i$ [rad] |", "|---|---|---|---|---|"]
-    for i, row in enumerate(table.rows, start=1):
-        lines.append(f"| {i} | " + " | ".join(_cell(e) for e in row) + " |")
-    return "\n".join(lines)
-
-
-def clean_answers(answers: dict) -> dict:
-    """Numeric arrays rounded to 12 decimals (no -0.0 and no 1e-17 residues of
-    cos(pi/2) in the keys); everything else unchanged."""
-    return {k: (_clean(v) if isinstance(v, np.ndarray) else v) for k, v in answers.items()}
 
 
 def _q_tex(q, joint_types: str) -> str:
@@ -221,7 +81,7 @@ def anthropomorphic_dk(p):
         0T_2 = A_1 A_2,  0T_3 = A_1 A_2 A_3,
         p(q) = (c1 (a2 c2 + a3 c23), s1 (a2 c2 + a3 c23), d1 + a2 s2 + a3 s23)
     """
-    L = lengths(p, "d1", "a2", "a3")
+    L = exact_lengths(p, "d1", "a2", "a3")
     table = family_table("anthropomorphic", L)
     q = configuration(p, ("q1_deg", "q2_deg", "q3_deg"), "RRR")
     F = dh.frames(table, q)
@@ -240,7 +100,7 @@ def anthropomorphic_dk(p):
                "p_tip_reversed": reversed_T[:3, 3]}
     checks = {"symbolic and numeric positions agree": bool(np.allclose(
         at(p_sym, table.joint_symbols, q).ravel(), F[3][:3, 3]))}
-    return Solution(clean_answers(answers), steps, {"dh_table": dh_markdown(table)}, checks)
+    return Solution(clean_answers(answers), steps, {"dh_table": dh_table_markdown(table)}, checks)
 
 
 # --------------------------------------------------------------------------- SCARA
@@ -255,7 +115,7 @@ def scara_dk(p):
         p(q) = (a1 c1 + a2 c12, a1 s1 + a2 s12, d1 - q3 - d4),
         0R_4 = [[c, s, 0], [s, -c, 0], [0, 0, -1]],  c, s of q1 + q2 - q4
     """
-    L = lengths(p, "a1", "a2", "d1", "d4")
+    L = exact_lengths(p, "a1", "a2", "d1", "d4")
     table = family_table("scara", L)
     q = configuration(p, ("q1_deg", "q2_deg", "q3", "q4_deg"), "RRPR")
     T = dh.forward_kinematics(table, q)
@@ -277,7 +137,7 @@ def scara_dk(p):
                # predicted mistakes: reversed product; the flipped z axis ignored
                "T_tip_reversed": A[3] @ A[2] @ A[1] @ A[0], "r11_plus": sp.cos(q1 + q2 + q4)}
     checks = {"r11 matches the numeric transform": abs(float(at(r11, table.joint_symbols, q)[0]) - T[0, 0]) < 1e-9}
-    return Solution(clean_answers(answers), steps, {"dh_table": dh_markdown(table)}, checks)
+    return Solution(clean_answers(answers), steps, {"dh_table": dh_table_markdown(table)}, checks)
 
 
 # --------------------------------------------------------------------------- Stanford arm
@@ -293,7 +153,7 @@ def stanford_dk(p):
         3R_6 = [[c4c5c6 - s4s6, -c4c5s6 - s4c6, c4s5], [s4c5c6 + c4s6, -s4c5s6 + c4c6, s4s5], [-s5c6, s5s6, c5]],
         0R_6 = 0R_3 3R_6,  0p_6 = p_W + d6 0R_6 (0, 0, 1)
     """
-    L = lengths(p, "d2", "d6")
+    L = exact_lengths(p, "d2", "d6")
     table = family_table("stanford", L)
     q = configuration(p, ("q1_deg", "q2_deg", "q3", "q4_deg", "q5_deg", "q6_deg"), "RRPRRR")
     if q[2] <= 0:
@@ -314,7 +174,7 @@ def stanford_dk(p):
                "R36_transposed": R36.T}
     checks = {"tip is d6 beyond the wrist centre": bool(np.allclose(F[6][:3, 3] - F[3][:3, 3],
                                                                    float(L[1]) * F[6][:3, 2]))}
-    return Solution(clean_answers(answers), steps, {"dh_table": dh_markdown(table)}, checks)
+    return Solution(clean_answers(answers), steps, {"dh_table": dh_table_markdown(table)}, checks)
 
 
 # --------------------------------------------------------------------------- which table?
@@ -322,7 +182,7 @@ _WHICH = {
     # family: (lengths taken from the parameters La, Lb, Lc, joint types)
     "cylindrical": (("La",), "RPP"),
     "prr": (("La", "Lb"), "PRR"),
-    "spherical": (("Lb",), "RRP"),
+    "spherical-arm": (("Lb",), "RRP"),
     "anthropomorphic": (("Lc", "La", "Lb"), "RRR"),
 }
 LETTERS = "ABCD"
@@ -367,10 +227,10 @@ def _differs(f, g, lengths_values, joint_types: str, rng: np.random.Generator, s
 
 
 @functools.lru_cache(maxsize=None)
-def _symbolic_candidates(family: str):
+def _symbolic_candidates(name: str):
     """The family's table with symbolic lengths and its p(q) compiled, then each mutation
     with its p(q) (symbolic and compiled): ``(syms, f_target, [(what, table, p, f)])``."""
-    table, syms, frames = _symbolic_family(family)
+    table, syms, frames = symbolic_family(name)
     args = [*table.joint_symbols, *syms]
     f_target = sp.lambdify(args, sp.Matrix(frames[-1][:3, 3]), "numpy")
     muts = []
@@ -394,13 +254,13 @@ def which_dh_table(p):
     numerically with the sampled lengths at random configurations). Then ``0R_3`` at a
     configuration and ``A_2(q_2)`` of the right table.
     """
-    family = str(p["robot"])
-    if family not in _WHICH:
-        raise ValueError(f"Expected robot among {sorted(_WHICH)}, got {family!r}")
-    names, types = _WHICH[family]
-    L = lengths(p, *names)
-    table = family_table(family, L)
-    syms, f_target, muts = _symbolic_candidates(family)
+    name = str(p["robot"])
+    if name not in _WHICH:
+        raise ValueError(f"Expected robot among {sorted(_WHICH)}, got {name!r}")
+    names, types = _WHICH[name]
+    L = exact_lengths(p, *names)
+    table = family_table(name, L)
+    syms, f_target, muts = _symbolic_candidates(name)
     rep = dict(zip(syms, L))
     Lf = [float(x) for x in L]
     rng = np.random.default_rng(int(p["shuffle"]))
@@ -416,9 +276,9 @@ def which_dh_table(p):
         if len(picked) == 3:
             break
     if len(picked) < 3:
-        raise ValueError(f"Expected at least three wrong tables for {family}, got {len(picked)}")
+        raise ValueError(f"Expected at least three wrong tables for {name}, got {len(picked)}")
     slot = int(rng.integers(4))
-    p_sym = sp.Matrix(symbolic_frames(family, L)[3][:3, 3])
+    p_sym = sp.Matrix(symbolic_frames(name, L)[3][:3, 3])
     tables = [t for _, t, _ in picked]
     tables.insert(slot, table)
     positions = [pos for _, _, pos in picked]
@@ -439,7 +299,7 @@ def which_dh_table(p):
              _q_tex(q, types) + rf":\ {_mat(T[:3, :3])}"),
         Step("Second row", r"A_2(q_2)", "= " + tex_sym(A2)),
     ]
-    values = {f"table_{LETTERS[i].lower()}": dh_markdown(t) for i, t in enumerate(tables)}
+    values = {f"table_{LETTERS[i].lower()}": dh_table_markdown(t) for i, t in enumerate(tables)}
     values.update({"p_tex": tex_sym(p_sym), "joint_types": types,
                    "q_text": ", ".join((f"{plain_number(x)}°" if t == "R" else f"{plain_number(x)} m")
                                        for x, t in zip(raw, types))})
@@ -474,10 +334,8 @@ def family_pose(p):
     """Direct kinematics of a robot drawn from a family (the ``robot`` parameter): the
     origin of frame 2 and the end-effector pose at a configuration, and the height of
     the end effector as a function of the joint variables."""
-    from .robot_families import dh_table, family, length_values
-
     robot = p["arm"]
-    key, values = family(robot).key, length_values(robot)
+    key, values = family(robot).name, length_values(robot)
     table = dh_table(robot)
     types = "".join(table.joint_types)
     q = np.array([math.radians(_pick(p["config"], i, _REVOLUTE_DEG)) if t == "R" else _pick(p["config"], i, _PRISMATIC_M)

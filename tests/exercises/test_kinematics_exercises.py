@@ -206,14 +206,14 @@ def target_p(robot, p, q):
     if robot == "prr":
         a2, a3 = p["La"], p["Lb"]
         return np.array([a2 * math.cos(q2) + a3 * math.cos(q2 + q3), a2 * math.sin(q2) + a3 * math.sin(q2 + q3), q1])
-    if robot == "spherical":
+    if robot == "spherical-arm":
         d2 = p["Lb"]
         return np.array([math.cos(q1) * math.sin(q2) * q3 - math.sin(q1) * d2,
                          math.sin(q1) * math.sin(q2) * q3 + math.cos(q1) * d2, math.cos(q2) * q3])
     return anthropomorphic_p(q, p["Lc"], p["La"], p["Lb"])
 
 
-TYPES = {"cylindrical": "RPP", "prr": "PRR", "spherical": "RRP", "anthropomorphic": "RRR"}
+TYPES = {"cylindrical": "RPP", "prr": "PRR", "spherical-arm": "RRP", "anthropomorphic": "RRR"}
 
 
 @cases("seed", SEEDS)
@@ -276,3 +276,18 @@ def test_which_table_varies_and_refuses_unknown_robots():
     with pytest.raises(ValueError, match="positive extension"):
         get_solver("kinematics.stanford_dk")({"d2": 0.2, "d6": 0.1, "q1_deg": 0, "q2_deg": 30, "q3": 0,
                                              "q4_deg": 0, "q5_deg": 30, "q6_deg": 0})
+
+
+def test_every_family_of_the_registry_is_solved_with_its_lengths():
+    """Templates may draw any family of grader.robotics.robots.FAMILIES: each one is solved
+    (the solver's own checks hold), with its tip at the closed form of the table it prints."""
+    from grader.exercises import get_solver
+    from grader.exercises.robot_families import FAMILIES, dh_table_markdown
+
+    solve = get_solver("kinematics.family_pose")
+    for name, family in FAMILIES.items():
+        arm = {"family": name, "lengths": {k: 0.25 + 0.05 * i for i, k in enumerate(family.lengths)}}
+        solution = solve({"arm": arm, "config": 7})
+        assert all(solution.checks.values()), name
+        rows = dh_table_markdown(arm).splitlines()[2:]
+        assert len(rows) == len(solution.values["joint_types"]) == solution.values["n"], name
