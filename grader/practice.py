@@ -31,6 +31,7 @@ class PartOutcome:
     status: str  # "graded", "skipped", "revealed", "unanswered"
 
     def to_dict(self) -> dict:
+        """``{"key", "earned", "points", "status"}``."""
         return {"key": self.key, "earned": self.earned, "points": self.points, "status": self.status}
 
 
@@ -50,6 +51,7 @@ class QuestionOutcome:
         return sum(p.points for p in self.parts)
 
     def to_dict(self) -> dict:
+        """``{"template", "topic", "earned", "points", "parts"}``, the parts as :meth:`PartOutcome.to_dict`."""
         return {"template": self.template, "topic": self.topic, "earned": self.earned, "points": self.points,
                 "parts": [p.to_dict() for p in self.parts]}
 
