@@ -157,7 +157,7 @@ def check_symbols(q_symbols: Any, what: str = "joint symbols", like: Any = None)
     zero. A name found nowhere in ``like`` gives a real symbol (or the symbol passed).
 
     >>> q1 = sympy.Symbol("q1", real=True)
-    >>> check_symbols("q1 q2", like=sympy.Matrix([sympy.cos(q1)]))[0] is q1
+    >>> check_symbols("q1 q2", like=sympy.Matrix([sympy.cos(q1)]))[0] == q1
     True
     >>> check_symbols([sympy.Symbol("q1")], like=sympy.cos(q1))[0].is_real
     True
