@@ -1,4 +1,5 @@
-"""Shared fixtures of the test suite.
+"""Shared fixtures and settings of the test suite: the ``bank`` fixture, templates
+parsed once per process, and the files that draw variants kept on one xdist worker.
 
 Helpers that test files import (a variant by template and seed, many cases in one
 test, elementary rotations) live in ``tests/helpers.py``: pytest's default
@@ -23,8 +24,10 @@ def bank():
     return helpers.BANK
 
 
-@pytest.fixture(autouse=True, scope="session")
-def _templates_parsed_once():
+_PATCH = pytest.MonkeyPatch()
+
+
+def pytest_configure(config):
     """Every ``Bank`` parses each template file's text once per test process.
 
     The command-line tests run ``rob1`` in-process some fifty times, and each run loads
@@ -32,7 +35,8 @@ def _templates_parsed_once():
     ``parse_template`` is a pure function of the file's text and path (the solver and
     answer-kind registries it checks against are fixed), so its result is kept for
     the same (text, path); a changed or broken file is parsed (and refused) as usual.
-    Tests that call ``parse_template`` themselves call the real function.
+    Tests that import ``parse_template`` themselves call the real function. Set from
+    the start, so the bank the test files load while being collected counts too.
     """
     real = grader.bank.parse_template
 
@@ -45,6 +49,30 @@ def _templates_parsed_once():
             return real(text, path, kinds)
         return parsed(text, path)
 
-    with pytest.MonkeyPatch.context() as mp:
-        mp.setattr(grader.bank, "parse_template", parse_template)
-        yield
+    _PATCH.setattr(grader.bank, "parse_template", parse_template)
+
+
+def pytest_unconfigure(config):
+    _PATCH.undo()
+
+
+# The files that draw variants of the bank's templates by seed run on one worker, so that
+# helpers.question builds each (template, seed) once in the whole run: test_variants
+# draws seeds 0-199 of every template first, and the others reuse seeds 0-119 of them.
+_DRAW_VARIANTS = ("tests/bank/test_variants.py", "tests/exercises/")
+
+
+@pytest.hookimpl(optionalhook=True)
+def pytest_xdist_make_scheduler(config, log):
+    """``--dist loadscope`` (the default in pyproject.toml), with the files above one scope."""
+    if config.getoption("dist") != "loadscope":
+        return None
+    from xdist.scheduler import LoadScopeScheduling
+
+    class Scheduling(LoadScopeScheduling):
+        def _split_scope(self, nodeid):
+            if nodeid.startswith(_DRAW_VARIANTS):
+                return "variants of the bank"
+            return super()._split_scope(nodeid)
+
+    return Scheduling(config, log)
