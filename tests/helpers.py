@@ -8,7 +8,9 @@
 - :func:`cases` and :func:`random_cases`: a property checked on many cases inside one
   test (rather than one test item per case), a failure naming the case;
 - :func:`Rx`, :func:`Ry`, :func:`Rz`: elementary rotations written out, the
-  independent route the rotation tests compare ``grader.robotics`` against.
+  independent route the rotation tests compare ``grader.robotics`` against;
+- :func:`dh_matrix` and :func:`dh_cell`: a standard DH transform written out, and a
+  cell of a DH table as a sheet prints it, read back.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ from __future__ import annotations
 import functools
 import inspect
 import math
+import re
 from collections.abc import Callable, Iterable
 from typing import Any
 
@@ -23,7 +26,7 @@ import numpy as np
 
 from grader.bank import Bank, template_variant
 
-__all__ = ["BANK", "Rx", "Ry", "Rz", "cases", "question", "random_cases", "variant"]
+__all__ = ["BANK", "Rx", "Ry", "Rz", "cases", "dh_cell", "dh_matrix", "question", "random_cases", "variant"]
 
 
 # ----------------------------------------------------------------------------- the bank
@@ -134,3 +137,39 @@ def Ry(a: float) -> np.ndarray:
 def Rz(a: float) -> np.ndarray:
     c, s = math.cos(a), math.sin(a)
     return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1.0]])
+
+
+# ----------------------------------------------------------------------------- DH tables
+
+
+def dh_matrix(alpha: float, a: float, d: float, theta: float) -> np.ndarray:
+    """Standard DH: Rz(theta) Tz(d) Tx(a) Rx(alpha), written out."""
+    ct, st, ca, sa = math.cos(theta), math.sin(theta), math.cos(alpha), math.sin(alpha)
+    return np.array([[ct, -st * ca, st * sa, a * ct], [st, ct * ca, -ct * sa, a * st],
+                     [0, sa, ca, d], [0, 0, 0, 1.0]])
+
+
+def _printed_angle(text: str) -> float:
+    """0, pi, -pi, (-) pi/n, or a plain number, as a sheet prints it."""
+    text = text.strip()
+    m = re.fullmatch(r"(-)?\s*\\pi|(-)?\s*\\frac\{\\pi\}\{(\d+)\}", text)
+    if not m:
+        return float(text or 0)
+    if m.group(3):
+        return (-1 if m.group(2) else 1) * math.pi / int(m.group(3))
+    return -math.pi if m.group(1) else math.pi
+
+
+def dh_cell(text: str) -> tuple:
+    r"""A printed DH table cell: ``("q", joint, offset)`` for a joint variable (plus a
+    constant, ``$q_{2} - \frac{\pi}{2}$``), else ``("const", value)``.
+
+    >>> dh_cell(r"$q_{2} - \frac{\pi}{2}$") == ("q", 2, -math.pi / 2), dh_cell("0.35"), dh_cell(r"$- \pi$")[1]
+    (True, ('const', 0.35), -3.141592653589793)
+    """
+    text = text.strip().strip("$").strip()
+    m = re.fullmatch(r"q_\{(\d)\}\s*(?:([+-])\s*(.+))?", text)
+    if m:
+        off = _printed_angle(m.group(3)) if m.group(3) else 0.0
+        return ("q", int(m.group(1)), -off if m.group(2) == "-" else off)
+    return ("const", _printed_angle(text))

@@ -13,18 +13,11 @@ import sympy as sp
 
 from grader.answers import grade_answer
 from grader.render import expected_plain
-from helpers import cases, question, variant
+from helpers import cases, dh_cell, dh_matrix, question, variant
 
 SEEDS = range(60)
 TEMPLATES = ("dh-anthropomorphic-arm", "dh-scara-pose", "dh-stanford-arm", "dh-which-table")
 RNG_SEED = 31
-
-
-def A(alpha, a, d, theta):
-    """Standard DH: Rz(theta) Tz(d) Tx(a) Rx(alpha), written out."""
-    ct, st, ca, sa = math.cos(theta), math.sin(theta), math.cos(alpha), math.sin(alpha)
-    return np.array([[ct, -st * ca, st * sa, a * ct], [st, ct * ca, -ct * sa, a * st],
-                     [0, sa, ca, d], [0, 0, 0, 1.0]])
 
 
 def chain(*mats):
@@ -115,7 +108,7 @@ def test_scara_pose(seed):
         T = scara_T(qr, *L)
         assert np.allclose(sym_eval(a["b"], vals).ravel(), T[:3, 3], atol=1e-12)
         assert float(a["c"].subs({s: vals[s.name] for s in a["c"].free_symbols})) == pytest.approx(T[0, 0], abs=1e-12)
-        assert np.allclose(sym_eval(a["d"], vals), A(math.pi, p["a2"], 0, qr[1]), atol=1e-12)
+        assert np.allclose(sym_eval(a["d"], vals), dh_matrix(math.pi, p["a2"], 0, qr[1]), atol=1e-12)
 
 
 # ----------------------------------------------------------------------------- Stanford arm
@@ -153,40 +146,13 @@ def test_stanford_arm(seed):
 
 
 # ----------------------------------------------------------------------------- which table
-_FRAC = re.compile(r"^(-)?\s*\\frac\{\\pi\}\{(\d+)\}$")
-
-
-def _angle(text):
-    text = text.strip()
-    if text in ("0", ""):
-        return 0.0
-    if text in (r"\pi",):
-        return math.pi
-    if text in (r"- \pi", r"-\pi"):
-        return -math.pi
-    m = _FRAC.match(text)
-    assert m, text
-    return (-1 if m.group(1) else 1) * math.pi / int(m.group(2))
-
-
-def _cell(text):
-    """('const', value) or ('q', index, offset) from a printed table cell."""
-    text = text.strip()
-    if text.startswith("$"):
-        text = text.strip("$").strip()
-        m = re.match(r"^q_\{(\d)\}\s*(?:([+-])\s*(.+))?$", text)
-        if m:
-            off = _angle(m.group(3)) if m.group(3) and "pi" in m.group(3) else float(m.group(3) or 0)
-            return ("q", int(m.group(1)), -off if m.group(2) == "-" else off)
-        return ("const", _angle(text))
-    return ("const", float(text))
 
 
 def parse_tables(statement):
     tables = {}
     for letter, body in re.findall(r"\*\*Table ([A-D])\*\*\s*\n\s*\n((?:\|.*\|\s*\n?)+)", statement):
         rows = [ln for ln in body.strip().splitlines() if ln.startswith("|")][2:]
-        tables[letter] = [[_cell(c) for c in ln.strip("|").split("|")[1:]] for ln in rows]
+        tables[letter] = [[dh_cell(c) for c in ln.strip("|").split("|")[1:]] for ln in rows]
     assert sorted(tables) == ["A", "B", "C", "D"], statement
     return tables
 
@@ -195,7 +161,7 @@ def table_T(rows, q):
     mats = []
     for row in rows:
         vals = [(q[c[1] - 1] + c[2]) if c[0] == "q" else c[1] for c in row]
-        mats.append(A(*vals))
+        mats.append(dh_matrix(*vals))
     return chain(*mats)
 
 
@@ -241,7 +207,7 @@ def test_which_table(seed):
     for _ in range(3):
         x = rng.uniform(-np.pi, np.pi)
         row = [(x + c[2]) if c[0] == "q" else c[1] for c in right[1]]
-        assert np.allclose(sym_eval(a["c"], {"q2": x}), A(*row), atol=1e-12)
+        assert np.allclose(sym_eval(a["c"], {"q2": x}), dh_matrix(*row), atol=1e-12)
 
 
 # ----------------------------------------------------------------------------- common

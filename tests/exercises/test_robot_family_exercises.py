@@ -16,43 +16,17 @@ import pytest
 import sympy as sp
 
 from grader.answers import expected_plain, grade_answer
-from helpers import cases, question
+from helpers import cases, dh_cell, dh_matrix, question
 
 TEMPLATE = "dh-robot-family-pose"
 FAMILIES = {"planar-3r", "prr", "cylindrical", "scara", "anthropomorphic", "spherical-arm", "stanford"}
-
-
-def A(alpha, a, d, theta):
-    ca, sa, ct, st = math.cos(alpha), math.sin(alpha), math.cos(theta), math.sin(theta)
-    return np.array([[ct, -st * ca, st * sa, a * ct], [st, ct * ca, -ct * sa, a * st], [0, sa, ca, d], [0, 0, 0, 1]])
-
-
-def _angle(text: str) -> float:
-    """0, pi, -pi, (-) pi/n, or a number, as the sheet prints an angle."""
-    text = text.strip()
-    m = re.fullmatch(r"(-)?\s*\\pi|(-)?\s*\\frac\{\\pi\}\{(\d+)\}", text)
-    if not m:
-        return float(text)
-    if m.group(3):
-        return (-1 if m.group(2) else 1) * math.pi / int(m.group(3))
-    return -math.pi if m.group(1) else math.pi
-
-
-def _cell(text: str):
-    """('q', joint, offset) for a joint variable (plus a constant), else ('const', value)."""
-    text = text.strip().strip("$").strip()
-    m = re.fullmatch(r"q_\{(\d)\}\s*(?:([+-])\s*(.+))?", text)
-    if m:
-        off = _angle(m.group(3)) if m.group(3) else 0.0
-        return ("q", int(m.group(1)), -off if m.group(2) == "-" else off)
-    return ("const", _angle(text))
 
 
 def printed_table(statement: str) -> tuple[list[list[tuple]], str]:
     """The DH rows (alpha, a, d, theta) as printed, and the joint types the statement names."""
     types = re.search(r"joint types ([RP]+)\)", statement).group(1)
     lines = [ln for ln in statement.splitlines() if re.match(r"\|\s*\d+\s*\|", ln)]
-    rows = [[_cell(c) for c in ln.strip().strip("|").split("|")[1:]] for ln in lines]
+    rows = [[dh_cell(c) for c in ln.strip().strip("|").split("|")[1:]] for ln in lines]
     assert len(rows) == len(types) and all(len(r) == 4 for r in rows), statement
     for i, (row, t) in enumerate(zip(rows, types), start=1):  # joint i's variable in theta (R) or d (P)
         variables = [k for k, c in enumerate(row) if c[0] == "q"]
@@ -65,7 +39,7 @@ def fk(rows, q):
     T, frames = np.eye(4), []
     for row in rows:
         values = [q[c[1] - 1] + c[2] if c[0] == "q" else c[1] for c in row]
-        T = T @ A(*values)
+        T = T @ dh_matrix(*values)
         frames.append(T)
     return frames
 
