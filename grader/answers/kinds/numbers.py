@@ -88,12 +88,9 @@ def grade_number(expected: float, text: object, *, rtol: float = DEFAULT_RTOL, a
         value, reading, _ = quick
     else:
         try:
-            expr = read(text, (), limits, decimal_comma=decimal_comma)
-            scale = unit_scale(expr, unit)
-            value = expr.value(limits.max_seconds) * scale
+            _, value, reading, _ = read_quantity(text, unit, decimal_comma, limits)
         except AnswerError as exc:
             return unreadable(exc)
-        reading = unit_reading(expr, value, unit, scale)
     expected = float(expected)
     close = is_close(value, expected, rtol, atol, period)
     if close and sigfigs is not None and not period and not agrees_to_sigfigs(value, expected, sigfigs):
@@ -104,6 +101,15 @@ def grade_number(expected: float, text: object, *, rtol: float = DEFAULT_RTOL, a
     hint = near_miss_hint(value, expected, rtol, atol, period)
     return Verdict(False, 0.0, f"Your answer {value:.6g} is not the expected value "
                    f"(tolerance {tolerance_text(rtol, atol)}).{hint}", reading, value)
+
+
+def read_quantity(text: object, unit: str, decimal_comma: bool, limits: Limits):
+    """A one-value answer read by the parser: (expression, value in the part's ``unit``,
+    reading, unit scale), or :class:`AnswerError`."""
+    expr = read(text, (), limits, decimal_comma=decimal_comma)
+    scale = unit_scale(expr, unit)
+    value = expr.value(limits.max_seconds) * scale
+    return expr, value, unit_reading(expr, value, unit, scale), scale
 
 
 _EXACT_BITS = 4096
@@ -150,12 +156,9 @@ def grade_integer(expected: int, text: object, *, unit: str = "", decimal_comma:
     False
     """
     try:
-        expr = read(text, (), limits, decimal_comma=decimal_comma)
-        scale = unit_scale(expr, unit)
-        value = expr.value(limits.max_seconds) * scale
+        expr, value, reading, scale = read_quantity(text, unit, decimal_comma, limits)
     except AnswerError as exc:
         return unreadable(exc)
-    reading = unit_reading(expr, value, unit, scale)
     exact = exact_integer(expr.node) if scale == 1.0 else None
     if exact is None and abs(value) >= 2**53:
         return unreadable(AnswerError("Your answer is too large to compare exactly unless it is written as a whole "
