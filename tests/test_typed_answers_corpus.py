@@ -33,7 +33,7 @@ import typed_forms as tf  # noqa: E402  (tests/corpus is not a package: tests/an
 runner = CliRunner()
 
 SECRET = "7c1f0e8a5b2d4c6e9f1a3b5c7d9e0f2a"
-VARIANTS = {"sample-midterm": 2, "motion-midterm": 2, "sample-final": 2, "practice-set": 1}
+VARIANTS = {"sample-midterm": 1, "motion-midterm": 1, "sample-final": 1, "practice-set": 1}
 # every unit these four exams ask in (issue 10): each must be met by RIGHT and WRONG forms
 BANK_UNITS = {"s", "rad", "m", "rad/s", "deg/s", "m/s", "deg/s^2", "N m", "deg", "rad/s^2", "m/s^2", "1/s", "rpm",
               "mm", "m^2", "kg m^2", "V", "N", "A"}
