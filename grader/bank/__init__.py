@@ -162,8 +162,10 @@ class Bank:
         except KeyError:
             raise UnknownId(self._unknown("exam", str(ref), self.exams)) from None
 
-    def variant(self, exam: Exam, seed: int, student: str | None = None) -> Variant:
-        return build_variant(exam, [self.candidates(q) for q in exam.questions], seed, student)
+    def variant(self, exam: Exam, seed: int, student: str | None = None, render: bool = True) -> Variant:
+        """The variant ``seed`` of ``exam``; ``render=False`` for grading (no statements,
+        prompts, steps or figures: :func:`~grader.bank.variants.build_question`)."""
+        return build_variant(exam, [self.candidates(q) for q in exam.questions], seed, student, render)
 
     def _unknown(self, what: str, name: str, known: dict) -> str:
         import difflib

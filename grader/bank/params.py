@@ -190,8 +190,10 @@ class ParamSpec:
         """
         import yaml
 
+        from .yamlsafe import safe_load
+
         try:
-            value = yaml.safe_load(text) if text.strip() else text
+            value = safe_load(text) if text.strip() else text
         except yaml.YAMLError:
             value = text
         if self.form == "choice" and all(isinstance(c, str) for c in self.choices):

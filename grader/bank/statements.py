@@ -81,9 +81,13 @@ def _environment() -> ImmutableSandboxedEnvironment:
     return env
 
 
-@lru_cache(maxsize=512)
+@lru_cache(maxsize=8192)
 def compile_statement(text: str) -> jinja2.Template:
-    """Compile once; raises ``jinja2.TemplateSyntaxError`` on bad syntax."""
+    """Compile once; raises ``jinja2.TemplateSyntaxError`` on bad syntax.
+
+    The cache holds every text of a large bank (the bundled one has about 1,300:
+    statements, prompts, steps, feedback, captions): with a smaller one, generating
+    an exam recompiled most texts for every variant (Jinja compiling is ~1 ms a text)."""
     return _environment().from_string(text)
 
 

@@ -19,7 +19,7 @@ from .seeds import question_key, template_key
 from .solve import Figure, fairness, presented, solve
 from .statements import render_statement
 
-__all__ = ["Part", "Question", "Variant", "build_question", "build_variant", "template_variant"]
+__all__ = ["Part", "Question", "Variant", "build_question", "build_variant", "make_part", "template_variant"]
 
 MAX_FAIR_DRAWS = 50
 """How many draws a question may take to be fair before it keeps the last one (and
@@ -95,12 +95,16 @@ class Variant:
 
 
 def build_question(template: Template, stream: Stream, number: int = 1, points: float | None = None,
-                   fixed: dict[str, Any] | None = None) -> Question:
+                   fixed: dict[str, Any] | None = None, render: bool = True) -> Question:
     """Draw, solve and render one question from ``stream``.
 
     A draw whose variant is not fair (:func:`~grader.bank.solve.fairness`: a predicted
     mistake grades as right, a declared degeneracy holds) is rejected and drawn again
     from the same stream, at most :data:`MAX_FAIR_DRAWS` times.
+
+    ``render=False`` leaves out what only a sheet or a key shows (the statement, the
+    prompts, the worked steps and figures): what grading needs, for a fraction of the
+    work. The parameters, answers and mistakes are the same.
     """
     redraws: list[str] = []
     drawn = [s.name for s in template.params if s.form not in ("value", "derived")]
@@ -114,24 +118,30 @@ def build_question(template: Template, stream: Stream, number: int = 1, points: 
         redraws.append("; ".join(unfair))
     if unfair:
         redraws.pop()
-    solved = presented(template, solved)  # the fair draw's steps and figures; not solved again
+    if render:
+        solved = presented(template, solved)  # the fair draw's steps and figures; not solved again
     context = solved.values
     shares = _scaled_points([spec.points for spec in template.parts], points)
     parts = tuple(
-        Part(
-            key=f"{number}.{spec.key}", label=spec.key, prompt=render_statement(spec.prompt, context),
-            kind=spec.kind, expected=solved.answers[spec.key], points=share,
-            unit=spec.unit, options=dict(spec.options),
-            mistakes=tuple(zip(solved.mistakes[spec.key],
-                               (render_statement(m.feedback, context) for m in spec.mistakes))),
-            carry=(None if spec.carry is None else
-                   (f"{number}.{spec.carry.source}", template_part(template, spec.carry.source).answer, spec.carry.credit)),
-            answer=spec.answer,
-        )
+        make_part(template, spec, number, share, solved.answers[spec.key],
+                  tuple(zip(solved.mistakes[spec.key], (render_statement(m.feedback, context) for m in spec.mistakes))),
+                  render_statement(spec.prompt, context) if render else "")
         for spec, share in zip(template.parts, shares)
     )
-    return Question(number, template, params, render_statement(template.statement, context), parts,
-                    solved.steps, dict(solved.checks), solved.figures, tuple(redraws), tuple(unfair))
+    statement = render_statement(template.statement, context) if render else ""
+    return Question(number, template, params, statement, parts, solved.steps, dict(solved.checks), solved.figures,
+                    tuple(redraws), tuple(unfair))
+
+
+def make_part(template: Template, spec, number: int, points: float, expected: Any,
+              mistakes: tuple[tuple[Any, str], ...], prompt: str = "") -> Part:
+    """Part ``spec`` of question ``number`` with its expected answer and predicted
+    mistakes (value, feedback) of one variant."""
+    carry = None if spec.carry is None else (f"{number}.{spec.carry.source}",
+                                             template_part(template, spec.carry.source).answer, spec.carry.credit)
+    return Part(key=f"{number}.{spec.key}", label=spec.key, prompt=prompt, kind=spec.kind, expected=expected,
+                points=points, unit=spec.unit, options=dict(spec.options), mistakes=mistakes, carry=carry,
+                answer=spec.answer)
 
 
 def _scaled_points(weights: list[float], total: float | None) -> list[float]:
@@ -155,11 +165,13 @@ def template_variant(template: Template, seed: int = 0, fixed: dict[str, Any] | 
     return build_question(template, Stream(template_key(template.id, seed)), 1, None, fixed)
 
 
-def build_variant(exam: Exam, candidates: list[list[Template]], seed: int, student: str | None = None) -> Variant:
+def build_variant(exam: Exam, candidates: list[list[Template]], seed: int, student: str | None = None,
+                  render: bool = True) -> Variant:
     """The variant of ``exam`` for ``seed`` (and the student it belongs to, if any).
 
     ``candidates[i]`` are the templates question ``i`` may be (one, for a question by
-    id); which one is drawn from the variant's stream too.
+    id); which one is drawn from the variant's stream too. ``render=False``: without
+    statements, prompts, steps and figures (:func:`build_question`).
     """
     questions = []
     fixed = {pool[0].id for q, pool in zip(exam.questions, candidates) if q.template is not None}
@@ -173,6 +185,6 @@ def build_variant(exam: Exam, candidates: list[list[Template]], seed: int, stude
             template = fresh[pick.integer(0, len(fresh) - 1)]
         used.add(template.id)
         stream = Stream(question_key(exam.id, seed, number, template.id))
-        questions.append(build_question(template, stream, number, q.points, q.params or None))
+        questions.append(build_question(template, stream, number, q.points, q.params or None, render))
     return Variant(exam.id, exam.title, int(seed), tuple(questions), student, exam.instructions, exam.course,
                    exam.decimal_comma)

@@ -222,7 +222,7 @@ class _Variants:
 
     def get(self, seed: int, student: str | None) -> Variant:
         if seed not in self.cache:
-            self.cache[seed] = self.bank.variant(self.exam, seed)
+            self.cache[seed] = self.bank.variant(self.exam, seed, render=False)
         return self.cache[seed]
 
 

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from grader.bank import Variant
-from grader.files import write_atomic
+from grader.files import sync_all, write_atomic
 
 from .grade import GradedSubmission
 from .gradebook import gradebook_csv, part_columns
@@ -91,10 +91,12 @@ def clear_old_feedback(folder: Path, keep: set[str]) -> None:
 def write_outputs(graded: Sequence[GradedSubmission], *, title: str, reference: Variant, gradebook: Path,
                   feedback: Path, run: RunRecord, run_file: Path) -> None:
     """Write the feedback files, then the gradebook, then the run file (last, so that a
-    run file never describes files that were not written)."""
+    run file never describes files that were not written). Each file is replaced
+    atomically; the feedback files are synced to disk together, before the gradebook."""
     names = feedback_filenames([g.student for g in graded])
     clear_old_feedback(feedback, set(names.values()))
     for g in graded:
-        write_atomic(feedback / names[g.student], feedback_markdown(g, title))
+        write_atomic(feedback / names[g.student], feedback_markdown(g, title), durable=False)
+    sync_all()
     write_atomic(gradebook, gradebook_csv(graded, part_columns(graded, reference)))
     write_atomic(run_file, run_json(run))

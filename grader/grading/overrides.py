@@ -29,6 +29,8 @@ from pathlib import Path
 
 import yaml
 
+from grader.bank.yamlsafe import SafeLoader
+
 from .grade import GradedSubmission, PartResult, Problem
 
 __all__ = ["AppliedOverride", "Override", "OverrideOutcome", "OverridesError", "apply_overrides", "load_overrides",
@@ -145,7 +147,7 @@ def parse_overrides(text: str, source: Path | None = None) -> list[Override]:
 
 def _compose(text: str, name: str) -> yaml.Node | None:
     try:
-        loader = yaml.SafeLoader(text)
+        loader = SafeLoader(text)
         try:
             return loader.get_single_node()
         finally:

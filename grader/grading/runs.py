@@ -239,7 +239,7 @@ def regrade(run: RunRecord, bank: Bank, exam: Exam) -> RegradeResult:
     for entry in run.submissions:
         try:
             if entry.seed not in variants:
-                variants[entry.seed] = bank.variant(exam, entry.seed)
+                variants[entry.seed] = bank.variant(exam, entry.seed, render=False)
             g = grade_submission(entry.submission(), variants[entry.seed])
         except Exception as exc:  # noqa: BLE001 -- reported with the student, never a traceback mid-run
             result.failures.append(Problem(Path(entry.file) if entry.file else None,

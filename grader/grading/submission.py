@@ -17,6 +17,8 @@ from typing import Any
 
 import yaml
 
+from grader.bank.yamlsafe import SafeLoader
+
 __all__ = ["MAX_SUBMISSION_BYTES", "Submission", "SubmissionError", "load_submission", "parse_submission"]
 
 MAX_SUBMISSION_BYTES = 256_000
@@ -76,7 +78,7 @@ def _raw_yaml(node: yaml.Node, depth: int = 0, seen: set[int] | None = None, sou
         raise SubmissionError("YAML aliases (& and *) are not allowed in submissions; write each answer out")
     seen.add(id(node))
     if isinstance(node, yaml.ScalarNode):
-        if node.style is None and node.value in _YAML_NULLS:  # student: ~ is no student, not the id "~"
+        if not node.style and node.value in _YAML_NULLS:  # plain (style None, or "" from libyaml): ~ is no student, not the id "~"
             return None
         return node.value
     if depth >= 2 and source and isinstance(node, (yaml.SequenceNode, yaml.MappingNode)):
@@ -97,7 +99,7 @@ def _raw_yaml(node: yaml.Node, depth: int = 0, seen: set[int] | None = None, sou
 
 def _load_yaml(text: str) -> Any:
     try:
-        loader = yaml.SafeLoader(text)
+        loader = SafeLoader(text)
         try:
             node = loader.get_single_node()
         finally:
@@ -106,6 +108,8 @@ def _load_yaml(text: str) -> Any:
         mark = getattr(exc, "problem_mark", None)
         where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark else ""
         problem = getattr(exc, "problem", None) or "it cannot be read"
+        if "nesting depth" in problem:  # libyaml's own limit (the C loader)
+            raise SubmissionError("the file is nested too deeply") from None
         raise SubmissionError(f"not valid YAML ({where}{problem})") from None
     except RecursionError:
         raise SubmissionError("the file is nested too deeply") from None
