@@ -246,12 +246,16 @@ def grade(
     out: Annotated[Path, typer.Option("--out", "-o", help="Gradebook CSV to write.")] = Path("gradebook.csv"),
     feedback: Annotated[Optional[Path], typer.Option(
         help="Folder for one feedback file per student (default: next to the gradebook, <name>-feedback/).")] = None,
-    jobs: Annotated[Optional[int], typer.Option("--jobs", "-j", help="Worker processes (default: the number of cores).",
+    jobs: Annotated[Optional[int], typer.Option("--jobs", "-j", help="Worker processes (default: one per core; none for fewer than 48 files).",
                                                 min=1, max=256)] = None,
     manifest: Annotated[Optional[Path], typer.Option(
-        help="The exam's manifest.json: students not on it are reported, not graded "
+        help="The exam's manifest.json: students not on it are reported, not graded, and the answer keys it "
+             "recorded are graded against without solving the variants again "
              "(default: the manifest.json beside --secret-file, if there is one).")] = None,
     overrides: OverridesOpt = None,
+    solve_again: Annotated[bool, typer.Option(
+        "--solve-again", help="Solve every variant again from the bank instead of reading the answer keys the "
+                              "manifest recorded at generation (after a fix to a solver).")] = False,
     bank: BankOpt = None,
     json_: JsonOpt = False,
 ) -> None:
@@ -266,15 +270,17 @@ def grade(
     Example: rob1 grade sample-midterm midterm/submissions --secret-file midterm/exam.secret
     --overrides midterm/overrides.yaml
     """
-    _run(_grade, exam, paths, secret_file, out, feedback, jobs, manifest, overrides, bank, json_)
+    _run(_grade, exam, paths, secret_file, out, feedback, jobs, manifest, overrides, bank, json_, solve_again)
 
 
-def _grade(exam_ref, paths, secret_file, out, feedback, jobs, manifest, overrides_path, bank_path, json_):
+def _grade(exam_ref, paths, secret_file, out, feedback, jobs, manifest, overrides_path, bank_path, json_,
+           solve_again=False):
     from grader.output import Progress, emit_json
     from grader.workflow import grade_exam
 
     report = grade_exam(_bank(bank_path), exam_ref, paths, gradebook=out, feedback=feedback, secret_file=secret_file,
-                        manifest=manifest, overrides=overrides_path, jobs=jobs, progress=Progress("grading"))
+                        manifest=manifest, overrides=overrides_path, jobs=jobs, progress=Progress("grading"),
+                        use_keys=not solve_again)
     if json_:
         emit_json(report.to_dict())
     else:
@@ -304,6 +310,9 @@ def _print_grade(report) -> None:
             print(f"predicted mistake in {key}, made by {n}: {fb}")
     _print_unreadable(graded)
     _print_applied(report.outcome, report.overrides)
+    unused = report.variants.get("keys_unused")
+    if unused:
+        warn(f"note: the manifest's answer keys were not used ({unused}); every variant was solved again")
     for p in report.problems:
         warn(f"problem: {p}")
 

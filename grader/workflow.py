@@ -36,8 +36,10 @@ from grader.grading import (AppliedOverride, GradedSubmission, OutputPathError, 
                             apply_overrides, check_output_paths, grade_batch, load_overrides, output_paths,
                             record_run, regrade, score_changes, submission_files, summarise, unreadable_answers,
                             write_outputs)
+from grader import __version__
+from grader.bank.keys import manifest_keys
 from grader.render.folder import (MANIFEST, SHEET_FORMATS, GeneratedVariant, ManifestError, manifest_students,
-                                  prepare_exam_folder, write_exam_folder)
+                                  prepare_exam_folder, read_manifest, write_exam_folder)
 
 __all__ = ["GeneratedExam", "GradingReport", "InputError", "RegradingReport", "generate_exam", "grade_exam",
            "regrade_run", "solve_template", "templates_of", "variant_of"]
@@ -107,13 +109,12 @@ class GeneratedExam:
     def unfair(self) -> list[str]:
         """Questions that do not test what they should (their data were given, so the
         draw could not redraw them): ``"<variant> question <n>: <reason>"``."""
-        return [f"{g.name} question {q.number} ({q.template.id}): {reason}"
-                for g in self.variants for q in g.variant.questions for reason in q.unfair]
+        return [f"{g.name} {reason}" for g in self.variants for reason in g.unfair]
 
     def to_dict(self) -> dict[str, Any]:
         return {"exam": self.exam.id, "out": str(self.out), "variants": len(self.variants),
                 "secret": str(self.secret_file), "secret_created": self.secret_created,
-                "manifest": str(self.manifest), "seeds": {g.name: g.variant.seed for g in self.variants},
+                "manifest": str(self.manifest), "seeds": {g.name: g.seed for g in self.variants},
                 "unfair": self.unfair}
 
 
@@ -212,6 +213,9 @@ class GradingReport:
     """every file that could not be graded or had problems, and every decision that matched nothing"""
     summary: Summary
     overrides: Path | None = None
+    variants: dict[str, Any] = field(default_factory=dict)
+    """how the variants graded against were had (:attr:`grader.grading.BatchResult.variants`),
+    and ``keys_unused``: why the manifest's answer keys could not be used, if so"""
 
     @property
     def graded(self) -> list[GradedSubmission]:
@@ -229,13 +233,14 @@ class GradingReport:
             "graded": [g.to_dict() for g in self.graded], "problems": _problems_data(self.problems),
             "unreadable": [u.to_dict() for u in unreadable_answers(self.graded)],
             "overrides": self.outcome.to_dict(self.overrides), "summary": self.summary.to_dict(),
+            "variants": self.variants,
         }
 
 
 def grade_exam(bank: Bank, exam_ref: str | Path, paths: Sequence[str | Path], *, gradebook: str | Path,
                feedback: str | Path | None = None, secret_file: str | Path | None = None,
                manifest: str | Path | None = None, overrides: str | Path | None = None, jobs: int | None = None,
-               progress: Progress | None = None) -> GradingReport:
+               progress: Progress | None = None, use_keys: bool = True) -> GradingReport:
     """Grade the submission files among ``paths`` (folders searched recursively) and
     write the gradebook, a feedback file per student (default folder beside the
     gradebook) and the run file (for :func:`regrade_run`).
@@ -244,7 +249,11 @@ def grade_exam(bank: Bank, exam_ref: str | Path, paths: Sequence[str | Path], *,
     exam's ``manifest`` (default: the one beside the secret file, if any) a student not
     on it is a problem and is not graded. ``overrides`` is the instructor's decisions
     file. A bad submission never stops the batch: it is one of the report's problems.
-    ``jobs`` worker processes grade (default: one per core); the result is the same.
+    ``jobs`` worker processes grade (default: one per core, and none for a small batch:
+    :func:`grader.grading.grade.pool_jobs`); the result is the same. With the manifest's
+    answer keys (when they are of this exam, its secret and this version of rob1) the
+    variants are not solved again; ``use_keys=False`` solves every one from the bank
+    (after a fix to a solver: the gradebook is the same when nothing changed).
     """
     decisions = _read_overrides(overrides)  # first: a malformed file fails at once
     exam = bank.exam(exam_ref)
@@ -263,20 +272,25 @@ def grade_exam(bank: Bank, exam_ref: str | Path, paths: Sequence[str | Path], *,
     outputs = _checked(output_paths(gradebook, feedback))
     if manifest is None and secret_file is not None and (secret_file.parent / MANIFEST).is_file():
         manifest = secret_file.parent / MANIFEST
-    try:
-        roster = manifest_students(Path(manifest)) if manifest is not None else None
-    except ManifestError as exc:
-        raise InputError(str(exc)) from exc
+    roster, keys, keys_unused = None, None, None
+    if manifest is not None:
+        try:
+            data = read_manifest(Path(manifest))
+            roster = manifest_students(data)
+        except ManifestError as exc:
+            raise InputError(str(exc)) from exc
+        if use_keys:
+            keys, keys_unused = manifest_keys(data, exam, secret, __version__)
     files = submission_files(paths)
-    result = grade_batch(bank, exam, files, secret, jobs=jobs or os.cpu_count() or 1, progress=progress,
-                         roster=roster)
+    result = grade_batch(bank, exam, files, secret, jobs=jobs, progress=progress, roster=roster, keys=keys)
     decided = _decide(result.graded, decisions)
     run = record_run(decided.graded, exam=exam, exam_ref=exam_ref, bank=bank, gradebook=outputs.gradebook,
                      feedback=outputs.feedback, secret_file=secret_file, manifest=manifest, overrides=overrides)
     write_outputs(decided.graded, title=exam.title, reference=bank.variant(exam, 0, render=False), gradebook=outputs.gradebook,
                   feedback=outputs.feedback, run=run, run_file=outputs.run_file)
     return GradingReport(exam, files, outputs, decided, result.problems + decided.unmatched,
-                         summarise(decided.graded), Path(overrides) if overrides is not None else None)
+                         summarise(decided.graded), Path(overrides) if overrides is not None else None,
+                         {**result.variants, "keys_unused": keys_unused})
 
 
 # -- regrade --------------------------------------------------------------------------

@@ -59,7 +59,7 @@ def pytest_unconfigure(config):
 # The files that draw variants of the bank's templates by seed run on one worker, so that
 # helpers.question builds each (template, seed) once in the whole run: test_variants
 # draws seeds 0-199 of every template first, and the others reuse seeds 0-119 of them.
-_DRAW_VARIANTS = ("tests/bank/test_variants.py", "tests/exercises/")
+_DRAW_VARIANTS = ("tests/bank/test_variants.py", "tests/bank/test_keys.py", "tests/exercises/")
 
 
 @pytest.hookimpl(optionalhook=True)

@@ -152,7 +152,9 @@ def test_generate_grade_and_regrade_as_library_calls(bank, tmp_path):
     assert [p.student for p in report.problems] == ["s9"] and "not on this exam's roster" in report.problems[0].message
     data = json.loads(json.dumps(report.to_dict()))
     assert list(data) == ["exam", "gradebook", "feedback", "run", "files", "graded", "problems", "unreadable",
-                          "overrides", "summary"]
+                          "overrides", "summary", "variants"]
+    # graded against the answer keys of the manifest beside the secret: no variant solved again
+    assert data["variants"] == {"from_keys": 2, "built": 0, "questions_solved": 0, "keys_unused": None}
     assert data["files"] == 3 and data["overrides"] == {"file": None, "applied": [], "unmatched": []}
     assert (tmp_path / "g-feedback" / "s1.md").is_file() and report.paths.run_file.is_file()
 

@@ -73,24 +73,27 @@ def _lambdified(entries: tuple, names: tuple[str, ...]):
     return sp.lambdify(symbols, exprs, modules="numpy")
 
 
+def _is_sympy(x) -> bool:
+    return type(x).__module__.startswith("sympy")
+
+
 def expected_function(expected, names: Sequence[str]) -> _Compiled:
     """Compile the expected answer: a sympy expression or Matrix, a string in answer
-    syntax, a number, or a (nested) list of these."""
-    import sympy as sp
-
+    syntax, a number, or a (nested) list of these. Only a sympy answer imports sympy
+    (an answer key read back from a manifest holds formulas as text)."""
     names = tuple(names)
     if isinstance(expected, str):
         node = parse_tree(expected, names)
         return _Compiled(lambda env, node=node: evaluate(node, env, strict=False), ())
-    if isinstance(expected, (sp.MatrixBase, list, tuple, np.ndarray)):
-        arr = expected.tolist() if isinstance(expected, (sp.MatrixBase, np.ndarray)) else expected
+    if isinstance(expected, (list, tuple, np.ndarray)) or (_is_sympy(expected) and hasattr(expected, "tolist")):
+        arr = expected.tolist() if hasattr(expected, "tolist") else expected
         flat, shape = _flatten(arr)
         parts = [expected_function(e, names) for e in flat]
         def fn(env, parts=parts, shape=shape):
             k = len(next(iter(env.values()))) if env else 1
             return np.stack([p(env, k) for p in parts]).reshape(*shape, k)
         return _Compiled(fn, shape)
-    if isinstance(expected, sp.Basic):
+    if _is_sympy(expected):
         f = _lambdified((expected,), names)
         return _Compiled(lambda env, f=f: f(*(env[n] for n in names))[0], ())
     value = float(expected)
@@ -124,8 +127,19 @@ def _rms(x: np.ndarray) -> np.ndarray:
     return m * np.sqrt(np.mean((x / m) ** 2, axis=-1, keepdims=True))
 
 
+def _text(x) -> str:
+    """The expected answer's text for the seed of its sample points: ``str`` of each
+    entry, in the brackets Python prints for tuples and lists, so that a formula and its
+    text (a key read back from a manifest) give the same points."""
+    if isinstance(x, tuple):
+        return "(" + ", ".join(map(_text, x)) + ("," if len(x) == 1 else "") + ")"
+    if isinstance(x, list):
+        return "[" + ", ".join(map(_text, x)) + "]"
+    return str(x)
+
+
 def _seed(expected, names) -> int:
-    return int.from_bytes(hashlib.sha256(repr((str(expected), tuple(names))).encode()).digest()[:8], "big")
+    return int.from_bytes(hashlib.sha256(repr((_text(expected), tuple(names))).encode()).digest()[:8], "big")
 
 
 @lru_cache(maxsize=4096)

@@ -137,6 +137,9 @@ class Template:
     degenerate: tuple[tuple[str, Formula], ...] = ()
     """named conditions that make a variant unfit: such draws are rejected"""
     figures: tuple[FigureSpec, ...] = ()
+    digest: str = ""
+    """a fingerprint of the file's text (:func:`digest`): an answer key recorded at
+    generation is used for grading only while its template is unchanged"""
 
     @property
     def points(self) -> float:
@@ -173,6 +176,19 @@ class Exam:
     source: Path | None = None
     decimal_comma: bool = False
     """the class writes decimal commas: ``1,5`` is 1.5 everywhere, also inside brackets"""
+    digest: str = ""
+    """a fingerprint of the file's text (:func:`digest`)"""
+
+
+def digest(text: str) -> str:
+    """A fingerprint of a template's or exam's text: the first 16 hex digits of its SHA-256.
+
+    >>> digest("id: x")
+    '56a14c9768e2e1ab'
+    """
+    import hashlib
+
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()[:16]
 
 
 # -- checking helpers ------------------------------------------------------------------
@@ -495,7 +511,8 @@ def parse_template(text: str, path: str | Path | None = None, kinds: set[str] | 
                         for k in ("title", "formula", "result", "note")]
                      + [(f"figures.{i}.caption", f.caption) for i, f in enumerate(figures)])
     return Template(tid, title, topic, section, difficulty, solver_name, params, statement, parts, tags,
-                    Path(path) if path else None, constraints, tuple(compute), solution, checks, degenerate, figures)
+                    Path(path) if path else None, constraints, tuple(compute), solution, checks, degenerate, figures,
+                    digest(text))
 
 
 def _solution(doc: Located, raw: Any, known: set[str]) -> tuple[StepSpec, ...]:
@@ -629,4 +646,5 @@ def parse_exam(text: str, path: str | Path | None = None) -> Exam:
     instructions = _get(doc, "instructions", data.get("instructions", ""), str, "text")
     course = _get(doc, "course", data.get("course", "Robotics 1"), str, "text")
     decimal_comma = _get(doc, "decimal_comma", data.get("decimal_comma", False), bool, "true or false")
-    return Exam(eid, title, tuple(questions), instructions, course, Path(path) if path else None, decimal_comma)
+    return Exam(eid, title, tuple(questions), instructions, course, Path(path) if path else None, decimal_comma,
+                digest(text))

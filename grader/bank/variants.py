@@ -121,7 +121,7 @@ def build_question(template: Template, stream: Stream, number: int = 1, points: 
     if render:
         solved = presented(template, solved)  # the fair draw's steps and figures; not solved again
     context = solved.values
-    shares = _scaled_points([spec.points for spec in template.parts], points)
+    shares = scaled_points([spec.points for spec in template.parts], points)
     parts = tuple(
         make_part(template, spec, number, share, solved.answers[spec.key],
                   tuple(zip(solved.mistakes[spec.key], (render_statement(m.feedback, context) for m in spec.mistakes))),
@@ -144,7 +144,7 @@ def make_part(template: Template, spec, number: int, points: float, expected: An
                 answer=spec.answer)
 
 
-def _scaled_points(weights: list[float], total: float | None) -> list[float]:
+def scaled_points(weights: list[float], total: float | None) -> list[float]:
     """Part points scaled to a question total, in hundredths, summing to it exactly
     (the rounding remainder goes to the heaviest part)."""
     if total is None:

@@ -8,7 +8,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from grader.answers import Verdict, grade_answer
-from grader.bank import Bank, Exam, Variant, student_seed
+from grader.bank import Bank, Exam, Variant, build_variant, student_seed
 
 from .submission import Submission, SubmissionError, load_submission
 
@@ -16,7 +16,7 @@ if TYPE_CHECKING:
     from .overrides import Override
 
 __all__ = ["BatchResult", "GradedSubmission", "PartResult", "Problem", "grade_batch", "grade_submission",
-           "submission_files"]
+           "pool_jobs", "submission_files"]
 
 SUFFIXES = (".yaml", ".yml", ".json")
 
@@ -118,6 +118,10 @@ class Problem:
 class BatchResult:
     graded: list[GradedSubmission] = field(default_factory=list)
     problems: list[Problem] = field(default_factory=list)
+    variants: dict[str, int] = field(default_factory=dict)
+    """how the variants were had: ``from_keys`` (the manifest's answer keys), ``built``
+    (solved from the bank), ``questions_solved`` (questions of keyed variants solved
+    again, their template having changed)"""
 
 
 def answer_options(part, decimal_comma: bool = False) -> dict:
@@ -215,15 +219,45 @@ def submission_files(paths: Iterable[str | Path]) -> list[Path]:
 
 
 class _Variants:
-    """Variants of one exam by seed, built once each."""
+    """The variants of one exam by seed, for grading: from the answer keys the manifest
+    recorded at generation when it has them (:mod:`grader.bank.keys`), else built from
+    the bank (without what only sheets show). The last few are kept: students who share
+    an anonymous variant build it once, and a class of thousands is never all in memory."""
 
-    def __init__(self, bank: Bank, exam: Exam):
-        self.bank, self.exam, self.cache = bank, exam, {}
+    KEEP = 64
+
+    def __init__(self, bank: Bank, exam: Exam, keys: dict[int, dict] | None = None):
+        self.bank, self.exam, self.keys = bank, exam, keys or {}
+        self.candidates = [bank.candidates(q) for q in exam.questions]
+        self.cache: dict[int, Variant] = {}
+        self.keyed = self.built = self.solved = 0
+        """variants from keys, variants built from the bank, questions of keyed variants solved again"""
 
     def get(self, seed: int, student: str | None) -> Variant:
-        if seed not in self.cache:
-            self.cache[seed] = self.bank.variant(self.exam, seed, render=False)
-        return self.cache[seed]
+        variant = self.cache.pop(seed, None) or self._make(seed)
+        self.cache[seed] = variant  # most recent last
+        if len(self.cache) > self.KEEP:
+            del self.cache[next(iter(self.cache))]
+        return variant
+
+    def _make(self, seed: int) -> Variant:
+        entry = self.keys.get(seed)
+        if entry is not None:
+            from grader.bank.keys import keyed_variant
+
+            try:
+                variant, solved = keyed_variant(self.exam, entry, self.candidates)
+            except (ValueError, KeyError, TypeError, IndexError):
+                pass  # an entry that does not fit the exam: the bank decides
+            else:
+                self.keyed += 1
+                self.solved += solved
+                return variant
+        self.built += 1
+        return build_variant(self.exam, self.candidates, seed, None, render=False)
+
+    def counts(self) -> dict[str, int]:
+        return {"from_keys": self.keyed, "built": self.built, "questions_solved": self.solved}
 
 
 class VariantMismatch(SubmissionError):
@@ -244,13 +278,17 @@ def _seed_for(sub: Submission, exam: Exam, secret: bytes | None) -> int:
     return sub.variant
 
 
-def _grade_one(path: Path, exam: Exam, variants: _Variants, secret: bytes | None) -> GradedSubmission | Problem:
+def _grade_one(path: Path, exam: Exam, variants: _Variants, secret: bytes | None,
+               roster: set[str] | None = None) -> GradedSubmission | Problem:
     student = None
     try:
         sub = load_submission(path)
         student = sub.student
         if sub.exam != exam.id:
             raise SubmissionError(f"this submission is for exam '{sub.exam}', not '{exam.id}'")
+        if roster is not None and sub.student not in roster:  # before any work on a variant nobody was given
+            return Problem(path, f"student '{sub.student}' is not on this exam's roster (manifest.json); check the "
+                           "id: the file was not graded", sub.student)
         return grade_submission(sub, variants.get(_seed_for(sub, exam, secret), sub.student))
     except VariantMismatch as exc:
         return Problem(path, str(exc), student, mismatch=True)
@@ -260,62 +298,86 @@ def _grade_one(path: Path, exam: Exam, variants: _Variants, secret: bytes | None
         return Problem(path, f"internal error while grading ({type(exc).__name__}: {exc})", student)
 
 
-# Worker processes keep their bank, exam and variants between chunks.
+# What the worker processes grade with: set in the parent before the pool forks, so
+# that every worker starts with the bank, the exam and the keys already loaded (and
+# the heavy modules imported), instead of reading the bank again.
 _WORKER: dict = {}
 
-
-def _worker_init(bank_root: str, exam: Exam, secret: bytes | None) -> None:
-    bank = Bank(bank_root)
-    _WORKER.update(exam=exam, variants=_Variants(bank, exam), secret=secret)
+POOL_MIN_FILES = 48
+"""Fewer files than this are graded in-process: starting workers costs more than it saves."""
 
 
-def _worker_chunk(paths: list[Path]) -> list[GradedSubmission | Problem]:
+def _worker_chunk(paths: list[Path]) -> tuple[list[GradedSubmission | Problem], dict[str, int]]:
     w = _WORKER
-    return [_grade_one(p, w["exam"], w["variants"], w["secret"]) for p in paths]
+    variants = w["variants"]
+    before = variants.counts()
+    outcomes = [_grade_one(p, w["exam"], variants, w["secret"], w["roster"]) for p in paths]
+    return outcomes, {k: v - before[k] for k, v in variants.counts().items()}
+
+
+def pool_jobs(jobs: int | None, files: int) -> int:
+    """The worker processes a batch of ``files`` is graded with: ``jobs`` when given, else
+    one per core; 1 (in-process) for small batches or a single core.
+
+    >>> pool_jobs(None, 10), pool_jobs(3, 10), pool_jobs(1, 5000)
+    (1, 1, 1)
+    """
+    import os
+
+    if files < POOL_MIN_FILES:
+        return 1
+    if jobs is None:
+        jobs = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    return max(1, min(jobs, files // (POOL_MIN_FILES // 2)))
 
 
 def grade_batch(bank: Bank, exam: Exam, files: Iterable[str | Path], secret: bytes | None = None, *,
-                jobs: int = 1, progress: Callable[[int, int], None] | None = None,
-                roster: set[str] | None = None) -> BatchResult:
+                jobs: int | None = 1, progress: Callable[[int, int], None] | None = None,
+                roster: set[str] | None = None, keys: dict[int, dict] | None = None) -> BatchResult:
     """Grade every file; a bad file becomes a :class:`Problem` and never stops the batch.
 
     With ``roster`` (the students of the generated exam), a student not on it is a
     problem and is not graded: a mistyped id would otherwise get a variant nobody was
-    given.
+    given. ``keys``: the manifest's entries by seed (:func:`grader.bank.keys.manifest_keys`),
+    whose recorded answer keys are graded against instead of solving each variant again.
 
-    With ``jobs > 1`` files are graded in that many worker processes. The result does
-    not depend on ``jobs``: files are taken in sorted order, and when a student has
-    several files the first one is graded and the others are reported.
+    ``jobs`` worker processes grade (None: :func:`pool_jobs` decides). The result does
+    not depend on ``jobs``: files are taken in sorted order, results come back in that
+    order, and when a student has several files the first one is graded and the others
+    are reported.
     """
     paths = sorted(Path(f) for f in files)
     outcomes: list[GradedSubmission | Problem] = []
-    if jobs > 1 and len(paths) > 1:
+    variants = _Variants(bank, exam, keys)
+    counts = dict.fromkeys(variants.counts(), 0)
+    workers = pool_jobs(jobs, len(paths)) if jobs is None or jobs > 1 else 1
+    if workers > 1:
         import multiprocessing as mp
-        from concurrent.futures import ProcessPoolExecutor
 
-        size = max(1, min(64, len(paths) // (jobs * 4) or 1))
+        size = max(4, min(64, len(paths) // (workers * 8) or 1))
         chunks = [paths[i:i + size] for i in range(0, len(paths), size)]
-        with ProcessPoolExecutor(jobs, mp_context=mp.get_context("fork"), initializer=_worker_init,
-                                 initargs=(str(bank.root), exam, secret)) as pool:
-            for chunk_result in pool.map(_worker_chunk, chunks):
-                outcomes.extend(chunk_result)
-                if progress:
-                    progress(len(outcomes), len(paths))
+        _WORKER.update(exam=exam, variants=variants, secret=secret, roster=roster)
+        try:
+            with mp.get_context("fork").Pool(workers) as pool:
+                for chunk_result, chunk_counts in pool.imap(_worker_chunk, chunks):
+                    outcomes.extend(chunk_result)
+                    for k, v in chunk_counts.items():
+                        counts[k] += v
+                    if progress:
+                        progress(len(outcomes), len(paths))
+        finally:
+            _WORKER.clear()
     else:
-        variants = _Variants(bank, exam)
         for path in paths:
-            outcomes.append(_grade_one(path, exam, variants, secret))
+            outcomes.append(_grade_one(path, exam, variants, secret, roster))
             if progress:
                 progress(len(outcomes), len(paths))
-    result = BatchResult()
+        counts = variants.counts()
+    result = BatchResult(variants=counts)
     seen: dict[str, Path | None] = {}
     for outcome in outcomes:
         if isinstance(outcome, Problem):
             result.problems.append(outcome)
-            continue
-        if roster is not None and outcome.student not in roster:
-            result.problems.append(Problem(outcome.path, f"student '{outcome.student}' is not on this exam's roster "
-                                           "(manifest.json); check the id: the file was not graded", outcome.student))
             continue
         if outcome.student in seen:
             result.problems.append(Problem(outcome.path, f"student '{outcome.student}' already has a submission "

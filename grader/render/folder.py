@@ -18,8 +18,10 @@ The same inputs (exam, students, secret, date) give the same files, byte for byt
 from __future__ import annotations
 
 import json
+import os
 import re
 import shutil
+import tempfile
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -28,7 +30,9 @@ from typing import Any
 from grader.answers.syntax import conventions
 from grader.bank import Bank, Exam, Variant, student_seed
 from grader.bank.roster import Student
-from grader.files import write_atomic, write_bytes_atomic
+from grader import __version__
+from grader.bank.keys import KEY_FORMAT, answer_key
+from grader.files import sync_all, write_atomic, write_bytes_atomic
 
 from . import FIGURE_FILE_TYPES, SheetFigure, render_key, render_sheet, sheet_figures
 from .data import jsonable
@@ -65,9 +69,15 @@ class ManifestError(ValueError):
 
 @dataclass(frozen=True)
 class GeneratedVariant:
+    """What a generation tells of each variant it wrote (the variant itself is in the
+    files and the manifest: a class of a thousand is never held in memory)."""
+
     name: str
     student: Student | None
-    variant: Variant
+    seed: int
+    unfair: tuple[str, ...] = ()
+    """``"question <n> (<template>): <reason>"`` for each question that does not test what
+    it should (its data were given, so no fair draw was possible)"""
 
 
 def _filename(text: str) -> str:
@@ -91,27 +101,30 @@ def blank_submission(variant: Variant, student: str | None) -> str:
     return "\n".join(lines) + "\n"
 
 
-def manifest_entry(g: GeneratedVariant, formats: Sequence[str] = ("md",)) -> dict[str, Any]:
-    v = g.variant
+def manifest_entry(name: str, student: Student | None, v: Variant, formats: Sequence[str] = ("md",)) -> dict[str, Any]:
+    """The manifest's record of one variant: its files, and per question the template,
+    the parameters, the parts with their expected answers (JSON types, for people and
+    scripts) and the exact answer key grading reads (:mod:`grader.bank.keys`)."""
     return {
-        "name": g.name,
-        "student": g.student.id if g.student else None,
-        "student_name": g.student.name if g.student else None,
+        "name": name,
+        "student": student.id if student else None,
+        "student_name": student.name if student else None,
         "seed": v.seed,
-        "sheet": f"sheets/{g.name}.{formats[0]}",
-        "key": f"keys/{g.name}.{formats[0]}",
-        "files": {fmt: {"sheet": f"sheets/{g.name}.{fmt}", "key": f"keys/{g.name}.{fmt}",
+        "sheet": f"sheets/{name}.{formats[0]}",
+        "key": f"keys/{name}.{formats[0]}",
+        "files": {fmt: {"sheet": f"sheets/{name}.{fmt}", "key": f"keys/{name}.{fmt}",
                         **({"figures": [f"{folder}/{f.file}" for folder, key in (("sheets", False), ("keys", True))
-                                        for f in sheet_figures(v, key, fmt, f"{g.name}-")]}
+                                        for f in sheet_figures(v, key, fmt, f"{name}-")]}
                            if fmt in FIGURE_FILE_TYPES else {})}
                   for fmt in formats},
-        "submission": f"submissions/{g.name}.yaml",
+        "submission": f"submissions/{name}.yaml",
         "points": v.points,
         "questions": [
             {
                 "number": q.number, "template": q.template.id, "params": jsonable(q.params),
                 "parts": [{"key": p.key, "kind": p.kind, "points": p.points, "unit": p.unit,
                            "expected": jsonable(p.expected)} for p in q.parts],
+                "key": answer_key(q),
             }
             for q in v.questions
         ],
@@ -149,18 +162,18 @@ def read_manifest(path: Path) -> dict[str, Any]:
     return data
 
 
-def manifest_students(path: Path) -> set[str] | None:
-    """The students of a generated exam, from its manifest; None for an exam of
-    anonymous variants (no roster to check submissions against).
+def manifest_students(manifest: Path | dict[str, Any]) -> set[str] | None:
+    """The students of a generated exam, from its manifest (a file, or one read by
+    :func:`read_manifest`); None for an exam of anonymous variants (no roster to check
+    submissions against).
 
-    >>> import tempfile
-    >>> folder = Path(tempfile.mkdtemp())
-    >>> _ = (folder / MANIFEST).write_text('{"variants": [{"student": "s1"}, {"student": null}]}')
-    >>> manifest_students(folder / MANIFEST)
+    >>> manifest_students({"variants": [{"student": "s1"}, {"student": None}]})
     {'s1'}
     """
+    path = manifest if isinstance(manifest, Path) else "the manifest"
     try:
-        students = {v["student"] for v in read_manifest(path)["variants"] if v.get("student")}
+        data = read_manifest(manifest) if isinstance(manifest, Path) else manifest
+        students = {v["student"] for v in data["variants"] if v.get("student")}
     except (KeyError, TypeError, AttributeError) as exc:
         raise ManifestError(f"cannot read the manifest {path}: {exc}") from None
     return students or None
@@ -188,42 +201,85 @@ def write_exam_folder(
         width = max(2, len(str(variants)))
         people = [(f"variant-{i:0{width}d}", None) for i in range(1, variants + 1)]
     generated, names = [], set()
-    for i, (sid, student) in enumerate(people):
-        seed = student_seed(secret, exam.id, sid)
-        variant = bank.variant(exam, seed, student.id if student else None)
-        name = _filename(sid)
-        while name in names:
-            name += "_"
-        names.add(name)
-        g = GeneratedVariant(name, student, variant)
-        drawn: dict[tuple[int, str, str], bytes] = {}  # a statement's figure is drawn once for sheet and key
-
-        def draw(f: SheetFigure) -> bytes:
-            at = (f.question, f.figure.name, f.file.rsplit(".", 1)[1])
-            if at not in drawn:
-                drawn[at] = f.draw()
-            return drawn[at]
-
-        prefix = f"{name}-"
-        for fmt in formats:
-            for folder, render, key in (("sheets", render_sheet, False), ("keys", render_key, True)):
-                source = "md" if fmt == "md" else "tex"
-                text = render(variant, date, fmt=source, figure_prefix=prefix)
-                figures = sheet_figures(variant, key, source, prefix)
-                if fmt == "pdf":
-                    write_bytes_atomic(out / folder / f"{name}.pdf",
-                                       compile_pdf(text, files={f.file: draw(f) for f in figures}))
-                    continue
-                write_atomic(out / folder / f"{name}.{fmt}", text)
-                for f in figures:
-                    write_bytes_atomic(out / folder / f.file, draw(f))
-        write_atomic(out / "submissions" / f"{name}.yaml", blank_submission(variant, student.id if student else None))
-        generated.append(g)
-        if progress:
-            progress(i + 1, len(people))
-    manifest = {
-        "exam": exam.id, "title": exam.title, "date": date,
-        "variants": [manifest_entry(g, formats) for g in generated],
-    }
-    write_atomic(out / MANIFEST, json.dumps(manifest, indent=2, sort_keys=False) + "\n")
+    header = {"exam": exam.id, "title": exam.title, "date": date, "rob1": __version__, "key_format": KEY_FORMAT,
+              "exam_digest": exam.digest}
+    with _ManifestWriter(out / MANIFEST, header) as manifest:
+        for i, (sid, student) in enumerate(people):
+            seed = student_seed(secret, exam.id, sid)
+            variant = bank.variant(exam, seed, student.id if student else None)
+            name = _filename(sid)
+            while name in names:
+                name += "_"
+            names.add(name)
+            _write_variant(out, name, student, variant, date, formats)
+            manifest.add(manifest_entry(name, student, variant, formats))
+            generated.append(GeneratedVariant(name, student, seed, tuple(
+                f"question {q.number} ({q.template.id}): {reason}" for q in variant.questions for reason in q.unfair)))
+            if progress:
+                progress(i + 1, len(people))
+        sync_all()  # the sheets, keys and submissions durable before the manifest that lists them
     return generated
+
+
+def _write_variant(out: Path, name: str, student: Student | None, variant: Variant, date: str,
+                   formats: Sequence[str]) -> None:
+    """The sheet, key, figures and blank submission of one variant."""
+    drawn: dict[tuple[int, str, str], bytes] = {}  # a statement's figure is drawn once for sheet and key
+
+    def draw(f: SheetFigure) -> bytes:
+        at = (f.question, f.figure.name, f.file.rsplit(".", 1)[1])
+        if at not in drawn:
+            drawn[at] = f.draw()
+        return drawn[at]
+
+    prefix = f"{name}-"
+    for fmt in formats:
+        for folder, render, key in (("sheets", render_sheet, False), ("keys", render_key, True)):
+            source = "md" if fmt == "md" else "tex"
+            text = render(variant, date, fmt=source, figure_prefix=prefix)
+            figures = sheet_figures(variant, key, source, prefix)
+            if fmt == "pdf":
+                write_bytes_atomic(out / folder / f"{name}.pdf", compile_pdf(text, files={f.file: draw(f) for f in figures}),
+                                   durable=False)
+                continue
+            write_atomic(out / folder / f"{name}.{fmt}", text, durable=False)
+            for f in figures:
+                write_bytes_atomic(out / folder / f.file, draw(f), durable=False)
+    write_atomic(out / "submissions" / f"{name}.yaml", blank_submission(variant, student.id if student else None),
+                 durable=False)
+
+
+class _ManifestWriter:
+    """The manifest written as the variants are made, one entry at a time, into a
+    temporary file renamed into place at the end (a generation that stops half-way
+    leaves no manifest, or the previous one). The header is indented; each variant is
+    one line of compact JSON (a final's entry with its answer keys is about 17 kB on one
+    line, 40 kB indented), so that ``grep s00042 manifest.json`` finds a student's."""
+
+    def __init__(self, path: Path, header: dict[str, Any]):
+        self.path, self.header, self.count = path, header, 0
+
+    def __enter__(self) -> _ManifestWriter:
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        fd, self.tmp = tempfile.mkstemp(prefix=f".{self.path.name}.", suffix=".tmp", dir=self.path.parent)
+        self.file = os.fdopen(fd, "w", encoding="utf-8")
+        head = json.dumps({**self.header, "variants": []}, indent=2)
+        self.file.write(head[:head.rindex("[") + 1])
+        return self
+
+    def add(self, entry: dict[str, Any]) -> None:
+        text = json.dumps(entry, separators=(",", ":"))
+        self.file.write(("," if self.count else "") + "\n    " + text)
+        self.count += 1
+
+    def __exit__(self, kind, exc, tb) -> None:
+        try:
+            if kind is None:
+                self.file.write("\n  ]\n}\n" if self.count else "]\n}\n")
+                self.file.flush()
+                os.fsync(self.file.fileno())
+            self.file.close()
+            if kind is None:
+                os.replace(self.tmp, self.path)
+        finally:
+            Path(self.tmp).unlink(missing_ok=True)

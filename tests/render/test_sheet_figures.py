@@ -58,7 +58,7 @@ def test_an_exam_folder_writes_the_figures_beside_the_sheets_that_show_them(tmp_
     assert files["tex"]["figures"] == [f"{folder}/{f}" for folder in ("sheets", "keys") for f in expected[folder, "tex"]]
     # the caption under the figure, and as its alternative text (math as text)
     sheet = (tmp_path / "sheets" / f"{name}.md").read_text(encoding="utf-8")
-    caption = g.variant.questions[0].figures[0].caption
+    caption = BANK.variant(EXAM, g.seed).questions[0].figures[0].caption
     assert f"\n\n*{caption}*\n" in sheet and "![The arm at q = (" in sheet and "](" + f"{name}-q1-arm.svg)" in sheet
 
 

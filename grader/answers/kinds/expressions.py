@@ -29,9 +29,17 @@ def _no_units(expr, unit: str) -> None:
                           f"{unit or 'the units the question gives'})")
 
 
-def _try_exact(expr, expected) -> bool | None:
+def _try_exact(expr, expected, names) -> bool | None:
     import sympy as sp
 
+    if isinstance(expected, str):  # a key read back as text: its formula, through the safe parser
+        from ..parser import parse_tree
+        from ..tosympy import to_sympy
+
+        try:
+            expected = to_sympy(parse_tree(expected, tuple(names)))
+        except (AnswerError, ValueError, TypeError):
+            return None
     if not isinstance(expected, sp.Basic):
         return None
     return exact_difference_is_zero(expr.node, expected)
@@ -70,7 +78,7 @@ def grade_expression(expected, text: object, *, variables=None, rtol: float = 1e
         return unreadable(exc)
     if cmp.valid_points < max(3, points // 2):
         # Too few points: exact check only when the expected side is what is undefined
-        if not cmp.student_undefined and _try_exact(expr, expected):
+        if not cmp.student_undefined and _try_exact(expr, expected, domains):
             return Verdict(True, 1.0, "Correct.", expr.reading)
         if cmp.student_undefined:
             return Verdict(False, 0.0, "Your expression is undefined at most points where the expected one is "
@@ -103,10 +111,8 @@ def grade_symbolic_matrix(expected, text: object, *, variables=None, rtol: float
     >>> grade_symbolic_matrix(J, "[-s1; c1]", variables=["q1"]).correct
     True
     """
-    import sympy as sp
-
     domains = normalise_domains(variables)
-    exp = expected.tolist() if isinstance(expected, (sp.MatrixBase, np.ndarray)) else expected
+    exp = expected.tolist() if hasattr(expected, "tolist") else expected  # a sympy Matrix, an array
     if exp and not isinstance(exp[0], (list, tuple)):
         exp = [[e] for e in exp]
     rows, cols = len(exp), len(exp[0]) if exp else 0
