@@ -84,7 +84,7 @@ def solve_template(bank: Bank, template_id: str, seed: int = 0, fixed: Mapping[s
 def variant_of(bank: Bank, ref: str, seed: int = 0) -> Variant:
     """The variant ``seed`` of a template (as a one-question variant) or of an exam (by
     id, or the path of an exam file)."""
-    if ref in bank.templates:
+    if bank.has_template(ref):
         q = template_variant(bank.template(ref), seed)
         return Variant(ref, q.template.title, seed, (q,))
     return bank.variant(bank.exam(ref), seed)
@@ -286,8 +286,8 @@ def grade_exam(bank: Bank, exam_ref: str | Path, paths: Sequence[str | Path], *,
     decided = _decide(result.graded, decisions)
     run = record_run(decided.graded, exam=exam, exam_ref=exam_ref, bank=bank, gradebook=outputs.gradebook,
                      feedback=outputs.feedback, secret_file=secret_file, manifest=manifest, overrides=overrides)
-    write_outputs(decided.graded, title=exam.title, reference=bank.variant(exam, 0, render=False), gradebook=outputs.gradebook,
-                  feedback=outputs.feedback, run=run, run_file=outputs.run_file)
+    write_outputs(decided.graded, title=exam.title, reference=bank.part_keys(exam, 0),
+                  gradebook=outputs.gradebook, feedback=outputs.feedback, run=run, run_file=outputs.run_file)
     return GradingReport(exam, files, outputs, decided, result.problems + decided.unmatched,
                          summarise(decided.graded), Path(overrides) if overrides is not None else None,
                          {**result.variants, "keys_unused": keys_unused})
@@ -356,8 +356,8 @@ def regrade_run(run: RunRecord, bank: Bank, *, run_file: str | Path, overrides: 
                          feedback=outputs.feedback, secret_file=run.secret_file, manifest=run.manifest,
                          overrides=overrides)
     changes, totals = score_changes(run, decided.graded)
-    write_outputs(decided.graded, title=exam.title, reference=bank.variant(exam, 0, render=False), gradebook=outputs.gradebook,
-                  feedback=outputs.feedback, run=new_run, run_file=outputs.run_file)
+    write_outputs(decided.graded, title=exam.title, reference=bank.part_keys(exam, 0),
+                  gradebook=outputs.gradebook, feedback=outputs.feedback, run=new_run, run_file=outputs.run_file)
     return RegradingReport(exam, bank, outputs, decided, changes, totals, result.notes + decided.unmatched,
                            overrides=overrides)
 

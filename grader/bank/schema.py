@@ -563,10 +563,10 @@ def _figures(doc: Located, raw: Any, known: set[str]) -> tuple[FigureSpec, ...]:
 
 
 def _check_text(doc: Located, where: str, text: str) -> None:
-    from .statements import compile_statement
+    from .statements import check_statement
 
     try:
-        compile_statement(text)
+        check_statement(text)
     except Exception as exc:  # jinja2.TemplateSyntaxError
         raise doc.error(where, f"the text does not compile: {exc}") from None
 
@@ -588,10 +588,10 @@ def _check_names(doc: Located, known: set[str], texts: list[tuple[str, str]]) ->
 
 
 def _check_statement(doc: Located, statement: str) -> None:
-    from .statements import compile_statement  # jinja2, imported lazily
+    from .statements import check_statement  # jinja2, imported lazily
 
     try:
-        compile_statement(statement)
+        check_statement(statement)
     except SchemaError:
         raise
     except Exception as exc:  # jinja2.TemplateSyntaxError

@@ -19,7 +19,8 @@ from .seeds import question_key, template_key
 from .solve import Figure, fairness, presented, solve
 from .statements import render_statement
 
-__all__ = ["Part", "Question", "Variant", "build_question", "build_variant", "make_part", "template_variant"]
+__all__ = ["Part", "Question", "Variant", "build_question", "build_variant", "make_part", "picked_templates",
+           "scaled_points", "template_variant"]
 
 MAX_FAIR_DRAWS = 50
 """How many draws a question may take to be fair before it keeps the last one (and
@@ -165,6 +166,26 @@ def template_variant(template: Template, seed: int = 0, fixed: dict[str, Any] | 
     return build_question(template, Stream(template_key(template.id, seed)), 1, None, fixed)
 
 
+def picked_templates(exam: Exam, candidates: list[list[Template]], seed: int) -> list[Template]:
+    """The template of each question of variant ``seed``: the question's own, or one
+    drawn from its topic's ``candidates`` (not a template the exam already has, while
+    others remain), from the variant's stream. Nothing is solved: the part keys of a
+    variant are known from this alone."""
+    fixed = {pool[0].id for q, pool in zip(exam.questions, candidates) if q.template is not None}
+    used: set[str] = set()
+    out = []
+    for number, pool in enumerate(candidates, start=1):
+        if len(pool) == 1:
+            template = pool[0]
+        else:
+            fresh = [t for t in pool if t.id not in fixed | used] or pool
+            pick = Stream(f"rob1/v1/exam/{exam.id}/{int(seed)}/{number}/pick")
+            template = fresh[pick.integer(0, len(fresh) - 1)]
+        used.add(template.id)
+        out.append(template)
+    return out
+
+
 def build_variant(exam: Exam, candidates: list[list[Template]], seed: int, student: str | None = None,
                   render: bool = True) -> Variant:
     """The variant of ``exam`` for ``seed`` (and the student it belongs to, if any).
@@ -174,16 +195,7 @@ def build_variant(exam: Exam, candidates: list[list[Template]], seed: int, stude
     statements, prompts, steps and figures (:func:`build_question`).
     """
     questions = []
-    fixed = {pool[0].id for q, pool in zip(exam.questions, candidates) if q.template is not None}
-    used: set[str] = set()
-    for number, (q, pool) in enumerate(zip(exam.questions, candidates), start=1):
-        if len(pool) == 1:
-            template = pool[0]
-        else:  # drawn by topic: not a template the exam already has, while others remain
-            fresh = [t for t in pool if t.id not in fixed | used] or pool
-            pick = Stream(f"rob1/v1/exam/{exam.id}/{int(seed)}/{number}/pick")
-            template = fresh[pick.integer(0, len(fresh) - 1)]
-        used.add(template.id)
+    for number, (q, template) in enumerate(zip(exam.questions, picked_templates(exam, candidates, seed)), start=1):
         stream = Stream(question_key(exam.id, seed, number, template.id))
         questions.append(build_question(template, stream, number, q.points, q.params or None, render))
     return Variant(exam.id, exam.title, int(seed), tuple(questions), student, exam.instructions, exam.course,

@@ -39,6 +39,7 @@ import importlib
 import io
 import math
 import pkgutil
+from pathlib import Path
 import tokenize
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
@@ -185,6 +186,36 @@ def library_modules() -> tuple[str, ...]:
 
 
 @lru_cache(maxsize=None)
+def public_names(module: str) -> tuple[str, ...]:
+    """The ``__all__`` of a library module, read from its source without importing it
+    (checking a bank's formulas would otherwise import every module, sympy with them).
+
+    >>> "optimal_ratio" in public_names("transmissions")
+    True
+    """
+    import ast as _ast
+    from importlib.util import find_spec
+
+    origin = find_spec(f"grader.robotics.{module}").origin
+    tree = _ast.parse(Path(origin).read_text(encoding="utf-8"))
+    names: list[str] = []
+    for node in tree.body:  # __all__ = [...] and __all__ += [...], as the modules write it
+        if isinstance(node, _ast.Assign) and any(isinstance(t, _ast.Name) and t.id == "__all__" for t in node.targets):
+            names = list(_ast.literal_eval(node.value))
+        elif isinstance(node, _ast.AugAssign) and isinstance(node.target, _ast.Name) and node.target.id == "__all__":
+            names += list(_ast.literal_eval(node.value))
+    return tuple(names)
+
+
+def _check_public(module: str, name: str) -> None:
+    public = public_names(module)
+    if name not in public:
+        close = [n for n in public if n.lower().startswith(name.lower()[:4])]
+        hint = f"; did you mean {', '.join(close[:3])}?" if close else f"; it has {', '.join(public)}"
+        raise FormulaError(f"grader.robotics.{module} has no public function {name!r}{hint}")
+
+
+@lru_cache(maxsize=None)
 def _library_function(module: str, name: str) -> Callable[..., Any]:
     mod = importlib.import_module(f"grader.robotics.{module}")
     public = getattr(mod, "__all__", ())
@@ -271,8 +302,14 @@ def parse_formula(text: Any, known: set[str] | frozenset[str] | None = None) -> 
             from None
     names: set[str] = set()
     count = 0
+    callees: set[int] = set()  # the Name nodes called, and those whose field is read (one walk, not one per name)
+    bases: set[int] = set()
     for node in ast.walk(tree):
         count += 1
+        if isinstance(node, ast.Call):
+            callees.add(id(node.func))
+        elif isinstance(node, ast.Attribute):
+            bases.add(id(node.value))
         if not isinstance(node, _ALLOWED):
             raise FormulaError(f"{_what(node)} cannot be used in a formula{_at(node)}")
         if isinstance(node, ast.Attribute) and node.attr.startswith("_"):
@@ -286,14 +323,15 @@ def parse_formula(text: Any, known: set[str] | frozenset[str] | None = None) -> 
     if count > MAX_NODES:
         raise FormulaError(f"the formula has {count} parts; at most {MAX_NODES}")
     for node in ast.walk(tree):
-        if isinstance(node, ast.Name) and not _is_callee(node, tree) and node.id not in CONSTANTS:
+        if isinstance(node, ast.Name) and id(node) not in callees and node.id not in CONSTANTS:
             if node.id.startswith("_"):
                 raise FormulaError(f"the name {node.id!r} is private{_at(node)}")
             value = known is not None and node.id in known  # a value's name wins over a module's
-            if node.id in library_modules() and not value and not _is_module_use(node, tree):
+            module_use = id(node) in bases and node.id in library_modules()
+            if node.id in library_modules() and not value and not module_use:
                 raise FormulaError(f"{node.id!r} is a module of the library: call its functions, as in "
                                    f"{node.id}.<function>(...){_at(node)}")
-            if value or not _is_module_use(node, tree):
+            if value or not module_use:
                 names.add(node.id)
                 if known is not None and node.id not in known:
                     listed = ", ".join(sorted(known)) or "none"
@@ -342,18 +380,9 @@ def _check_callee(func: ast.AST, known) -> None:
             raise FormulaError(f"'{func.id}' is not a function formulas may call{_at(func)}")
     elif (isinstance(func, ast.Attribute) and isinstance(func.value, ast.Name) and func.value.id in library_modules()
           and not (known and func.value.id in known)):
-        _library_function(func.value.id, func.attr)  # raises if it is not public
+        _check_public(func.value.id, func.attr)  # raises if it is not public; imported when first called
     elif not isinstance(func, ast.Attribute):  # a method of a library result is checked when called
         raise FormulaError(f"only named functions can be called{_at(func)}")
-
-
-def _is_callee(node: ast.Name, tree: ast.AST) -> bool:
-    return any(isinstance(n, ast.Call) and n.func is node for n in ast.walk(tree))
-
-
-def _is_module_use(node: ast.Name, tree: ast.AST) -> bool:
-    return node.id in library_modules() and any(
-        isinstance(n, ast.Attribute) and n.value is node for n in ast.walk(tree))
 
 
 # -- evaluation ------------------------------------------------------------------------

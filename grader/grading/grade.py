@@ -298,37 +298,37 @@ def _grade_one(path: Path, exam: Exam, variants: _Variants, secret: bytes | None
         return Problem(path, f"internal error while grading ({type(exc).__name__}: {exc})", student)
 
 
-# What the worker processes grade with: set in the parent before the pool forks, so
-# that every worker starts with the bank, the exam and the keys already loaded (and
-# the heavy modules imported), instead of reading the bank again.
-_WORKER: dict = {}
-
-POOL_MIN_FILES = 48
-"""Fewer files than this are graded in-process: starting workers costs more than it saves."""
+POOL_MIN_FILES = 24
+"""A worker process is started for every this many files at most (fewer files are
+graded in-process): forking one and sending its results back costs about what
+grading this many midterm submissions does (docs/benchmarks.md, issue 13)."""
 
 
-def _worker_chunk(paths: list[Path]) -> tuple[list[GradedSubmission | Problem], dict[str, int]]:
-    w = _WORKER
-    variants = w["variants"]
-    before = variants.counts()
-    outcomes = [_grade_one(p, w["exam"], variants, w["secret"], w["roster"]) for p in paths]
-    return outcomes, {k: v - before[k] for k, v in variants.counts().items()}
+@dataclass
+class _Batch:
+    exam: Exam
+    variants: _Variants
+    secret: bytes | None
+    roster: set[str] | None
+
+
+def _grade_item(batch: _Batch, path: Path) -> tuple[GradedSubmission | Problem, dict[str, int]]:
+    before = batch.variants.counts()
+    outcome = _grade_one(path, batch.exam, batch.variants, batch.secret, batch.roster)
+    return outcome, {k: v - before[k] for k, v in batch.variants.counts().items()}
 
 
 def pool_jobs(jobs: int | None, files: int) -> int:
-    """The worker processes a batch of ``files`` is graded with: ``jobs`` when given, else
-    one per core; 1 (in-process) for small batches or a single core.
+    """The worker processes a batch of ``files`` is graded with (1: in-process):
+    ``jobs`` when given, else one per core, and never more than one per
+    :data:`POOL_MIN_FILES` files.
 
-    >>> pool_jobs(None, 10), pool_jobs(3, 10), pool_jobs(1, 5000)
-    (1, 1, 1)
+    >>> pool_jobs(None, 10), pool_jobs(1, 5000)
+    (1, 1)
     """
-    import os
+    from grader.pool import worker_count
 
-    if files < POOL_MIN_FILES:
-        return 1
-    if jobs is None:
-        jobs = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
-    return max(1, min(jobs, files // (POOL_MIN_FILES // 2)))
+    return worker_count(jobs, files, POOL_MIN_FILES)
 
 
 def grade_batch(bank: Bank, exam: Exam, files: Iterable[str | Path], secret: bytes | None = None, *,
@@ -341,38 +341,23 @@ def grade_batch(bank: Bank, exam: Exam, files: Iterable[str | Path], secret: byt
     given. ``keys``: the manifest's entries by seed (:func:`grader.bank.keys.manifest_keys`),
     whose recorded answer keys are graded against instead of solving each variant again.
 
-    ``jobs`` worker processes grade (None: :func:`pool_jobs` decides). The result does
-    not depend on ``jobs``: files are taken in sorted order, results come back in that
-    order, and when a student has several files the first one is graded and the others
-    are reported.
+    ``jobs`` worker processes grade (None: :func:`pool_jobs` decides), forked once with
+    the bank, exam and keys loaded (:mod:`grader.pool`). The result does not depend on
+    ``jobs``: files are taken in sorted order, results come back in that order, and when
+    a student has several files the first one is graded and the others are reported.
     """
+    from grader.pool import ordered_map
+
     paths = sorted(Path(f) for f in files)
     outcomes: list[GradedSubmission | Problem] = []
-    variants = _Variants(bank, exam, keys)
-    counts = dict.fromkeys(variants.counts(), 0)
-    workers = pool_jobs(jobs, len(paths)) if jobs is None or jobs > 1 else 1
-    if workers > 1:
-        import multiprocessing as mp
-
-        size = max(4, min(64, len(paths) // (workers * 8) or 1))
-        chunks = [paths[i:i + size] for i in range(0, len(paths), size)]
-        _WORKER.update(exam=exam, variants=variants, secret=secret, roster=roster)
-        try:
-            with mp.get_context("fork").Pool(workers) as pool:
-                for chunk_result, chunk_counts in pool.imap(_worker_chunk, chunks):
-                    outcomes.extend(chunk_result)
-                    for k, v in chunk_counts.items():
-                        counts[k] += v
-                    if progress:
-                        progress(len(outcomes), len(paths))
-        finally:
-            _WORKER.clear()
-    else:
-        for path in paths:
-            outcomes.append(_grade_one(path, exam, variants, secret, roster))
-            if progress:
-                progress(len(outcomes), len(paths))
-        counts = variants.counts()
+    batch = _Batch(exam, _Variants(bank, exam, keys), secret, roster)
+    counts = dict.fromkeys(batch.variants.counts(), 0)
+    for outcome, made in ordered_map(_grade_item, paths, state=batch, workers=pool_jobs(jobs, len(paths))):
+        outcomes.append(outcome)
+        for k, v in made.items():
+            counts[k] += v
+        if progress:
+            progress(len(outcomes), len(paths))
     result = BatchResult(variants=counts)
     seen: dict[str, Path | None] = {}
     for outcome in outcomes:

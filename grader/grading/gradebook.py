@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import csv
 import io
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 
 from grader.files import write_atomic, write_bytes_atomic
 
@@ -13,12 +13,11 @@ from .grade import GradedSubmission
 __all__ = ["gradebook_csv", "part_columns", "write_atomic", "write_bytes_atomic"]
 
 
-def part_columns(graded: Sequence[GradedSubmission], reference=None) -> list[str]:
-    """Gradebook columns: every part key met, in question then part order (questions
-    drawn by topic may have different parts for different students)."""
-    keys = {p.key for g in graded for p in g.parts}
-    if reference is not None:
-        keys |= {p.key for p in reference.parts}
+def part_columns(graded: Sequence[GradedSubmission], reference: Iterable[str] = ()) -> list[str]:
+    """Gradebook columns: every part key met, and the ``reference`` keys (those of the
+    exam's variant 0, so that an empty batch still has its columns), in question then
+    part order (questions drawn by topic may have different parts for different students)."""
+    keys = {p.key for g in graded for p in g.parts} | set(reference)
 
     def order(key: str):
         q, _, part = key.partition(".")

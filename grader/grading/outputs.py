@@ -7,7 +7,6 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from grader.bank import Variant
 from grader.files import sync_all, write_atomic
 
 from .grade import GradedSubmission
@@ -88,7 +87,7 @@ def clear_old_feedback(folder: Path, keep: set[str]) -> None:
         mark.write_text("feedback files written by rob1 grade; files here not from the last run are removed\n")
 
 
-def write_outputs(graded: Sequence[GradedSubmission], *, title: str, reference: Variant, gradebook: Path,
+def write_outputs(graded: Sequence[GradedSubmission], *, title: str, reference: Sequence[str], gradebook: Path,
                   feedback: Path, run: RunRecord, run_file: Path) -> None:
     """Write the feedback files, then the gradebook, then the run file (last, so that a
     run file never describes files that were not written). Each file is replaced

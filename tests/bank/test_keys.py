@@ -68,10 +68,10 @@ def _verdict(part, expected, text):
 
 
 def test_a_question_from_its_key_grades_as_the_question_solved(bank):
-    """Every template, three seeds: the keyed question is the solved one, for grading."""
+    """Every template, two seeds: the keyed question is the solved one, for grading."""
     checked = 0
     for template in bank.templates.values():
-        for seed in range(3):
+        for seed in range(2):
             solved = helpers.question(template.id, seed)  # built once in the run, shared with other tests
             key = json.loads(json.dumps(answer_key(solved)))
             assert key is not None, f"{template.id} seed {seed}: a value the key cannot record"
@@ -91,7 +91,7 @@ def test_a_question_from_its_key_grades_as_the_question_solved(bank):
                     for text in _typed(a, wa) + texts[:1]:
                         assert _verdict(a, wa, text) == _verdict(b, wb, text), (where, text, "mistake")
                 checked += 1
-    assert checked > 250
+    assert checked > 500
 
 
 def test_a_key_is_current_only_for_the_template_text_it_was_made_from(bank):

@@ -118,22 +118,25 @@ def _kill_when(proc: subprocess.Popen, ready, timeout: float = 60.0) -> None:
 
 
 def test_a_run_killed_half_way_leaves_whole_files_or_none(bank, tmp_path):
-    subs = _class(bank, "sample-midterm", tmp_path, students=40)
+    subs = tmp_path / "subs"
+    subs.mkdir()
+    for i in range(15):  # any answers: each student's variant is solved from the bank, slowly enough to be killed
+        (subs / f"s{i}.yaml").write_text(f"student: s{i}\nexam: sample-midterm\nanswers: {{1.a: '12'}}\n")
+    (tmp_path / "exam.secret").write_text(SECRET)
     book = tmp_path / "grades.csv"
     book.write_text("the previous gradebook\n")
     rob1 = [sys.executable, "-m", "grader"]
     feedback = tmp_path / "grades-feedback"
     proc = subprocess.Popen([*rob1, "grade", "sample-midterm", str(subs), "--secret-file", str(tmp_path / "exam.secret"),
                              "--out", str(book), "--jobs", "1"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    _kill_when(proc, lambda: feedback.is_dir() and len(list(feedback.glob("*.md"))) >= 5)
-    assert book.read_text() == "the previous gradebook\n" or book.read_text().count("\n") == 41
+    _kill_when(proc, lambda: feedback.is_dir() and any(feedback.glob("*.md")))  # writing the outputs
+    assert book.read_text() == "the previous gradebook\n" or book.read_text().count("\n") == 16
     for f in feedback.glob("*.md"):
         assert f.read_text().endswith("\n") and f.read_text().startswith("# Feedback")
     # a generation killed half-way: no manifest (it is renamed into place at the end)
     out = tmp_path / "gen"
-    roster = tmp_path / "class.csv"
-    proc = subprocess.Popen([*rob1, "generate", "sample-midterm", "--roster", str(roster), "--out", str(out)],
+    proc = subprocess.Popen([*rob1, "generate", "sample-midterm", "--variants", "20", "--out", str(out)],
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    _kill_when(proc, lambda: len(list((out / "sheets").glob("*.md"))) >= 5 if (out / "sheets").is_dir() else False)
+    _kill_when(proc, lambda: len(list((out / "sheets").glob("*.md"))) >= 2 if (out / "sheets").is_dir() else False)
     assert not (out / "manifest.json").exists()
     assert os.path.isdir(out / "sheets")
