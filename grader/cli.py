@@ -189,17 +189,21 @@ def generate(
     force: Annotated[bool, typer.Option(help="Replace the sheets, keys and submissions in an existing folder.")] = False,
     format_: Annotated[str, typer.Option("--format", "-f",
                                          help="Sheet formats, comma-separated: md, tex, pdf (pdf needs pdflatex).")] = "md",
+    jobs: Annotated[Optional[int], typer.Option("--jobs", "-j", help="Worker processes (default: one per core; "
+                                                "none for fewer than 16 variants). The files are the same.",
+                                                min=1, max=256)] = None,
     bank: BankOpt = None,
     json_: JsonOpt = False,
 ) -> None:
-    """Generate exam variants: sheets, answer keys, blank submissions and a manifest.
+    """Generate exam variants: sheets, answer keys, blank submissions and a manifest
+    (which also records the answer keys rob1 grade reads).
 
     Example: rob1 generate sample-midterm --roster class.csv --out midterm --format md,pdf
     """
-    _run(_generate, exam, out, variants, roster, secret_file, date, force, format_, bank, json_)
+    _run(_generate, exam, out, variants, roster, secret_file, date, force, format_, bank, json_, jobs)
 
 
-def _generate(exam_ref, out, n_variants, roster, secret_file, date, force, format_, bank_path, json_):
+def _generate(exam_ref, out, n_variants, roster, secret_file, date, force, format_, bank_path, json_, jobs=None):
     from grader.output import Progress, emit_json
     from grader.render.folder import SHEET_FORMATS, FolderNotEmpty
     from grader.workflow import InputError, generate_exam
@@ -212,7 +216,7 @@ def _generate(exam_ref, out, n_variants, roster, secret_file, date, force, forma
     try:
         generated = generate_exam(_bank(bank_path), exam_ref, out, roster=roster, variants=n_variants,
                                   secret_file=secret_file, date=date, force=force, formats=formats,
-                                  progress=Progress("generating"))
+                                  progress=Progress("generating"), jobs=jobs)
     except InputError as exc:
         if isinstance(exc.__cause__, FolderNotEmpty):
             raise UsageError(f"{out} exists and is not empty; choose another --out or add --force") from None
@@ -246,7 +250,8 @@ def grade(
     out: Annotated[Path, typer.Option("--out", "-o", help="Gradebook CSV to write.")] = Path("gradebook.csv"),
     feedback: Annotated[Optional[Path], typer.Option(
         help="Folder for one feedback file per student (default: next to the gradebook, <name>-feedback/).")] = None,
-    jobs: Annotated[Optional[int], typer.Option("--jobs", "-j", help="Worker processes (default: one per core; none for fewer than 48 files).",
+    jobs: Annotated[Optional[int], typer.Option("--jobs", "-j", help="Worker processes (default: one per core when the batch is large enough "
+                                                "for them to pay, measured on its first files).",
                                                 min=1, max=256)] = None,
     manifest: Annotated[Optional[Path], typer.Option(
         help="The exam's manifest.json: students not on it are reported, not graded, and the answer keys it "

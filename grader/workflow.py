@@ -121,7 +121,7 @@ class GeneratedExam:
 def generate_exam(bank: Bank, exam_ref: str | Path, out: str | Path, *, roster: str | Path | None = None,
                   variants: int | None = None, secret_file: str | Path | None = None, date: str | None = None,
                   force: bool = False, formats: Sequence[str] = ("md",),
-                  progress: Progress | None = None) -> GeneratedExam:
+                  progress: Progress | None = None, jobs: int | None = None) -> GeneratedExam:
     """Generate one variant per student of ``roster`` (a CSV file), or ``variants``
     anonymous ones, into the exam folder ``out`` (:mod:`grader.render.folder`).
 
@@ -164,7 +164,8 @@ def generate_exam(bank: Bank, exam_ref: str | Path, out: str | Path, *, roster: 
         raise InputError(str(exc)) from exc
     try:
         generated = write_exam_folder(bank, exam, out, secret=secret, students=students, variants=variants,
-                                      date=date or _dt.date.today().isoformat(), progress=progress, formats=formats)
+                                      date=date or _dt.date.today().isoformat(), progress=progress, formats=formats,
+                                      jobs=jobs)
     except ConstraintError as exc:  # data an exam fixes leave no draw that meets a constraint
         raise InputError(f"the exam's data cannot be used: {exc}") from exc
     return GeneratedExam(exam, out, generated, secret_path, created)
@@ -249,8 +250,9 @@ def grade_exam(bank: Bank, exam_ref: str | Path, paths: Sequence[str | Path], *,
     exam's ``manifest`` (default: the one beside the secret file, if any) a student not
     on it is a problem and is not graded. ``overrides`` is the instructor's decisions
     file. A bad submission never stops the batch: it is one of the report's problems.
-    ``jobs`` worker processes grade (default: one per core, and none for a small batch:
-    :func:`grader.grading.grade.pool_jobs`); the result is the same. With the manifest's
+    ``jobs`` worker processes grade (default: one per core when the batch is large
+    enough for them to pay, measured on its first files: :func:`grader.grading.grade.pool_jobs`);
+    the result is the same. With the manifest's
     answer keys (when they are of this exam, its secret and this version of rob1) the
     variants are not solved again; ``use_keys=False`` solves every one from the bank
     (after a fix to a solver: the gradebook is the same when nothing changed).

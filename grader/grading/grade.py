@@ -298,10 +298,13 @@ def _grade_one(path: Path, exam: Exam, variants: _Variants, secret: bytes | None
         return Problem(path, f"internal error while grading ({type(exc).__name__}: {exc})", student)
 
 
-POOL_MIN_FILES = 24
-"""A worker process is started for every this many files at most (fewer files are
-graded in-process): forking one and sending its results back costs about what
-grading this many midterm submissions does (docs/benchmarks.md, issue 13)."""
+MEASURED_FILES = 16
+"""With the default ``jobs``, the first files are graded in-process and timed: the rest
+go to worker processes only when they would take longer than :data:`POOL_WORTH` there."""
+POOL_WORTH = 1.0
+"""Seconds of grading left below which starting workers does not pay: forking them,
+and reading their results back in the parent (0.2-0.4 ms a submission), cost more than
+the second core saves (docs/benchmarks.md, issue 13)."""
 
 
 @dataclass
@@ -318,17 +321,19 @@ def _grade_item(batch: _Batch, path: Path) -> tuple[GradedSubmission | Problem, 
     return outcome, {k: v - before[k] for k, v in batch.variants.counts().items()}
 
 
-def pool_jobs(jobs: int | None, files: int) -> int:
-    """The worker processes a batch of ``files`` is graded with (1: in-process):
-    ``jobs`` when given, else one per core, and never more than one per
-    :data:`POOL_MIN_FILES` files.
+def pool_jobs(jobs: int | None, remaining: int, seconds_per_file: float) -> int:
+    """The worker processes the ``remaining`` files are graded with (1: in-process):
+    ``jobs`` when given, else one per core when grading them here would take longer
+    than :data:`POOL_WORTH` seconds at the rate measured on the first files.
 
-    >>> pool_jobs(None, 10), pool_jobs(1, 5000)
-    (1, 1)
+    >>> pool_jobs(None, 80, 0.004), pool_jobs(1, 5000, 0.02), pool_jobs(3, 10, 0.0)
+    (1, 1, 3)
     """
-    from grader.pool import worker_count
+    from grader.pool import cores
 
-    return worker_count(jobs, files, POOL_MIN_FILES)
+    if jobs is not None:
+        return jobs
+    return cores() if remaining * seconds_per_file > POOL_WORTH else 1
 
 
 def grade_batch(bank: Bank, exam: Exam, files: Iterable[str | Path], secret: bytes | None = None, *,
@@ -341,23 +346,35 @@ def grade_batch(bank: Bank, exam: Exam, files: Iterable[str | Path], secret: byt
     given. ``keys``: the manifest's entries by seed (:func:`grader.bank.keys.manifest_keys`),
     whose recorded answer keys are graded against instead of solving each variant again.
 
-    ``jobs`` worker processes grade (None: :func:`pool_jobs` decides), forked once with
-    the bank, exam and keys loaded (:mod:`grader.pool`). The result does not depend on
+    ``jobs`` worker processes grade (None: the first :data:`MEASURED_FILES` are graded
+    here, and :func:`pool_jobs` decides from their time whether the rest go to one worker
+    per core), forked once with the bank, exam and keys loaded (:mod:`grader.pool`). The result does not depend on
     ``jobs``: files are taken in sorted order, results come back in that order, and when
     a student has several files the first one is graded and the others are reported.
     """
+    import time
+
     from grader.pool import ordered_map
 
     paths = sorted(Path(f) for f in files)
     outcomes: list[GradedSubmission | Problem] = []
     batch = _Batch(exam, _Variants(bank, exam, keys), secret, roster)
     counts = dict.fromkeys(batch.variants.counts(), 0)
-    for outcome, made in ordered_map(_grade_item, paths, state=batch, workers=pool_jobs(jobs, len(paths))):
-        outcomes.append(outcome)
-        for k, v in made.items():
-            counts[k] += v
-        if progress:
-            progress(len(outcomes), len(paths))
+
+    def take(results) -> None:
+        for outcome, made in results:
+            outcomes.append(outcome)
+            for k, v in made.items():
+                counts[k] += v
+            if progress:
+                progress(len(outcomes), len(paths))
+
+    first = paths[:MEASURED_FILES] if jobs is None else []
+    start = time.perf_counter()
+    take(_grade_item(batch, p) for p in first)  # measured: how long a file takes here
+    rate = (time.perf_counter() - start) / max(1, len(first))
+    rest = paths[len(first):]
+    take(ordered_map(_grade_item, rest, state=batch, workers=pool_jobs(jobs, len(rest), rate)))
     result = BatchResult(variants=counts)
     seen: dict[str, Path | None] = {}
     for outcome in outcomes:

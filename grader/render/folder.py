@@ -33,6 +33,7 @@ from grader.bank.roster import Student
 from grader import __version__
 from grader.bank.keys import KEY_FORMAT, answer_key
 from grader.files import sync_all, write_atomic, write_bytes_atomic
+from grader.pool import ordered_map, worker_count
 
 from . import FIGURE_FILE_TYPES, SheetFigure, render_key, render_sheet, sheet_figures
 from .data import jsonable
@@ -182,12 +183,16 @@ def manifest_students(manifest: Path | dict[str, Any]) -> set[str] | None:
 def write_exam_folder(
     bank: Bank, exam: Exam, out: Path, *, secret: bytes, students: Sequence[Student] | None = None,
     variants: int | None = None, date: str, progress: Callable[[int, int], None] | None = None,
-    formats: Sequence[str] = ("md",),
+    formats: Sequence[str] = ("md",), jobs: int | None = None,
 ) -> list[GeneratedVariant]:
     """Generate one variant per student (or ``variants`` anonymous ones named
     ``variant-01``...) and write the folder. Seeds follow DESIGN.md contract 2.
 
     ``formats``: any of ``md``, ``tex`` and ``pdf`` (LaTeX compiled by pdflatex).
+    ``jobs`` worker processes draw and write the variants (None: one per core, and
+    none for fewer than 16 variants; :mod:`grader.pool`); the files are the same
+    whatever their number. Variants are written as they are made and not kept: the
+    memory a generation needs does not grow with the class.
     """
     if (students is None) == (variants is None):
         raise ValueError("Expected either students or a number of variants")
@@ -200,25 +205,48 @@ def write_exam_folder(
     else:
         width = max(2, len(str(variants)))
         people = [(f"variant-{i:0{width}d}", None) for i in range(1, variants + 1)]
-    generated, names = [], set()
+    named, names = [], set()
+    for sid, student in people:
+        name = _filename(sid)
+        while name in names:
+            name += "_"
+        names.add(name)
+        named.append((name, sid, student))
     header = {"exam": exam.id, "title": exam.title, "date": date, "rob1": __version__, "key_format": KEY_FORMAT,
               "exam_digest": exam.digest}
+    job = _Generation(bank, exam, out, secret, date, tuple(formats))
+    generated = []
     with _ManifestWriter(out / MANIFEST, header) as manifest:
-        for i, (sid, student) in enumerate(people):
-            seed = student_seed(secret, exam.id, sid)
-            variant = bank.variant(exam, seed, student.id if student else None)
-            name = _filename(sid)
-            while name in names:
-                name += "_"
-            names.add(name)
-            _write_variant(out, name, student, variant, date, formats)
-            manifest.add(manifest_entry(name, student, variant, formats))
-            generated.append(GeneratedVariant(name, student, seed, tuple(
-                f"question {q.number} ({q.template.id}): {reason}" for q in variant.questions for reason in q.unfair)))
+        for g, line in ordered_map(_generate_one, named, state=job, workers=worker_count(jobs, len(named), 8),
+                                   chunk=2):
+            manifest.add_line(line)
+            generated.append(g)
             if progress:
-                progress(i + 1, len(people))
+                progress(len(generated), len(named))
         sync_all()  # the sheets, keys and submissions durable before the manifest that lists them
     return generated
+
+
+@dataclass(frozen=True)
+class _Generation:
+    bank: Bank
+    exam: Exam
+    out: Path
+    secret: bytes
+    date: str
+    formats: tuple[str, ...]
+
+
+def _generate_one(job: _Generation, item: tuple[str, str, Student | None]) -> tuple[GeneratedVariant, str]:
+    """One variant drawn, its files written, and its manifest line (in a worker process
+    when generation runs in several)."""
+    name, sid, student = item
+    seed = student_seed(job.secret, job.exam.id, sid)
+    variant = job.bank.variant(job.exam, seed, student.id if student else None)
+    _write_variant(job.out, name, student, variant, job.date, job.formats)
+    line = json.dumps(manifest_entry(name, student, variant, job.formats), separators=(",", ":"))
+    unfair = tuple(f"question {q.number} ({q.template.id}): {reason}" for q in variant.questions for reason in q.unfair)
+    return GeneratedVariant(name, student, seed, unfair), line
 
 
 def _write_variant(out: Path, name: str, student: Student | None, variant: Variant, date: str,
@@ -267,8 +295,8 @@ class _ManifestWriter:
         self.file.write(head[:head.rindex("[") + 1])
         return self
 
-    def add(self, entry: dict[str, Any]) -> None:
-        text = json.dumps(entry, separators=(",", ":"))
+    def add_line(self, text: str) -> None:
+        """One variant's entry, as compact JSON text."""
         self.file.write(("," if self.count else "") + "\n    " + text)
         self.count += 1
 
