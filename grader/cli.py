@@ -189,8 +189,8 @@ def generate(
     force: Annotated[bool, typer.Option(help="Replace the sheets, keys and submissions in an existing folder.")] = False,
     format_: Annotated[str, typer.Option("--format", "-f",
                                          help="Sheet formats, comma-separated: md, tex, pdf (pdf needs pdflatex).")] = "md",
-    jobs: Annotated[Optional[int], typer.Option("--jobs", "-j", help="Worker processes (default: one per core; "
-                                                "none for fewer than 16 variants). The files are the same.",
+    jobs: Annotated[Optional[int], typer.Option("--jobs", "-j", help="Worker processes (default: one per core when the "
+                                                "class is large enough for them to pay). The files are the same.",
                                                 min=1, max=256)] = None,
     bank: BankOpt = None,
     json_: JsonOpt = False,

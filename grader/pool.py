@@ -5,16 +5,17 @@ students. :func:`ordered_map` forks the workers after the caller has loaded what
 need (the bank, the exam, the answer keys, the heavy modules), so that no worker
 reads or imports anything again; each takes chunks of the items and the results come
 back in the items' order, whatever the number of workers, so the outputs do not depend
-on it. :func:`worker_count` keeps small batches in-process, where starting workers
-would cost more than it saves.
+on it. By default the first items are timed in-process and :func:`worker_count` keeps
+a batch in-process when starting workers would cost more than it saves.
 
->>> list(ordered_map(_square, [1, 2, 3], state=10, workers=1))
+>>> list(ordered_map(_square, [1, 2, 3], state=10, jobs=1))
 [10, 40, 90]
 """
 
 from __future__ import annotations
 
 import os
+import time
 from collections.abc import Callable, Iterator, Sequence
 from typing import Any
 
@@ -28,16 +29,26 @@ def cores() -> int:
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
 
 
-def worker_count(jobs: int | None, items: int, per_worker: int) -> int:
-    """How many worker processes ``items`` pieces of work get: ``jobs`` when given (1:
-    in-process), else one per core, but never more than one per ``per_worker`` items
-    (below that, starting a worker costs more than it saves).
+MEASURED = 8
+"""With the default number of workers, this many items are done in-process first, and
+timed: the rest go to workers only when they would take longer than :data:`WORTH`."""
+WORTH = 1.0
+"""Seconds of work left below which starting workers does not pay (forking them and
+reading their results back costs about 0.1 s and 0.2-0.4 ms an item, and two cores of
+this machine do about 1.6 times the work of one: docs/benchmarks.md, issue 13)."""
 
-    >>> worker_count(None, 10, 24), worker_count(1, 5000, 24), worker_count(4, 60, 24)
-    (1, 1, 2)
+
+def worker_count(jobs: int | None, items: int, seconds_per_item: float) -> int:
+    """How many worker processes ``items`` pieces of work get (1: in-process): ``jobs``
+    when given, else one per core when doing them here would take longer than
+    :data:`WORTH` seconds at the rate measured.
+
+    >>> worker_count(None, 80, 0.004), worker_count(1, 5000, 0.02), worker_count(3, 10, 0.0)
+    (1, 1, 3)
     """
-    wanted = cores() if jobs is None else jobs
-    return max(1, min(wanted, items // max(1, per_worker)))
+    if jobs is not None:
+        return max(1, jobs)
+    return cores() if items * seconds_per_item > WORTH else 1
 
 
 def _run(fn: Callable[[Any, Any], Any], chunk: Sequence[Any]) -> list[Any]:
@@ -45,21 +56,31 @@ def _run(fn: Callable[[Any, Any], Any], chunk: Sequence[Any]) -> list[Any]:
     return [fn(state, item) for item in chunk]
 
 
-def ordered_map(fn: Callable[[Any, Any], Any], items: Sequence[Any], *, state: Any, workers: int,
+def ordered_map(fn: Callable[[Any, Any], Any], items: Sequence[Any], *, state: Any, jobs: int | None = None,
                 chunk: int | None = None) -> Iterator[Any]:
-    """``fn(state, item)`` for every item, in order. With ``workers > 1`` the items are
-    cut into chunks done by that many forked processes, which inherit ``state`` (it is
-    never pickled); ``fn`` must be a module-level function, and its results picklable.
-    An exception in ``fn`` is raised here (callers that must not stop catch inside ``fn``).
+    """``fn(state, item)`` for every item, in order.
+
+    ``jobs`` worker processes do the work (1: in-process); None measures: the first
+    :data:`MEASURED` items are done here, and the rest by one worker per core when
+    :func:`worker_count` says they pay. Workers are forked: they inherit ``state`` (it is
+    never pickled) and everything the caller loaded; ``fn`` must be a module-level
+    function and its results picklable. An exception in ``fn`` is raised here (callers
+    that must not stop catch inside ``fn``).
     """
-    if workers <= 1 or len(items) <= 1:
-        for item in items:
+    first = items[:MEASURED] if jobs is None else items[:0]
+    start = time.perf_counter()
+    for item in first:
+        yield fn(state, item)
+    rest = items[len(first):]
+    workers = worker_count(jobs, len(rest), (time.perf_counter() - start) / max(1, len(first)))
+    if workers <= 1 or len(rest) <= 1:
+        for item in rest:
             yield fn(state, item)
         return
     import multiprocessing as mp
 
-    size = chunk or max(1, min(32, len(items) // (workers * 8) or 1))
-    chunks = [items[i:i + size] for i in range(0, len(items), size)]
+    size = chunk or max(1, min(32, len(rest) // (workers * 8) or 1))
+    chunks = [rest[i:i + size] for i in range(0, len(rest), size)]
     _STATE["state"] = state
     try:
         with mp.get_context("fork").Pool(workers) as pool:

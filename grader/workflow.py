@@ -251,7 +251,7 @@ def grade_exam(bank: Bank, exam_ref: str | Path, paths: Sequence[str | Path], *,
     on it is a problem and is not graded. ``overrides`` is the instructor's decisions
     file. A bad submission never stops the batch: it is one of the report's problems.
     ``jobs`` worker processes grade (default: one per core when the batch is large
-    enough for them to pay, measured on its first files: :func:`grader.grading.grade.pool_jobs`);
+    enough for them to pay, measured on its first files: :func:`grader.pool.ordered_map`);
     the result is the same. With the manifest's
     answer keys (when they are of this exam, its secret and this version of rob1) the
     variants are not solved again; ``use_keys=False`` solves every one from the bank

@@ -16,7 +16,7 @@ if TYPE_CHECKING:
     from .overrides import Override
 
 __all__ = ["BatchResult", "GradedSubmission", "PartResult", "Problem", "grade_batch", "grade_submission",
-           "pool_jobs", "submission_files"]
+           "submission_files"]
 
 SUFFIXES = (".yaml", ".yml", ".json")
 
@@ -298,15 +298,6 @@ def _grade_one(path: Path, exam: Exam, variants: _Variants, secret: bytes | None
         return Problem(path, f"internal error while grading ({type(exc).__name__}: {exc})", student)
 
 
-MEASURED_FILES = 16
-"""With the default ``jobs``, the first files are graded in-process and timed: the rest
-go to worker processes only when they would take longer than :data:`POOL_WORTH` there."""
-POOL_WORTH = 1.0
-"""Seconds of grading left below which starting workers does not pay: forking them,
-and reading their results back in the parent (0.2-0.4 ms a submission), cost more than
-the second core saves (docs/benchmarks.md, issue 13)."""
-
-
 @dataclass
 class _Batch:
     exam: Exam
@@ -321,21 +312,6 @@ def _grade_item(batch: _Batch, path: Path) -> tuple[GradedSubmission | Problem, 
     return outcome, {k: v - before[k] for k, v in batch.variants.counts().items()}
 
 
-def pool_jobs(jobs: int | None, remaining: int, seconds_per_file: float) -> int:
-    """The worker processes the ``remaining`` files are graded with (1: in-process):
-    ``jobs`` when given, else one per core when grading them here would take longer
-    than :data:`POOL_WORTH` seconds at the rate measured on the first files.
-
-    >>> pool_jobs(None, 80, 0.004), pool_jobs(1, 5000, 0.02), pool_jobs(3, 10, 0.0)
-    (1, 1, 3)
-    """
-    from grader.pool import cores
-
-    if jobs is not None:
-        return jobs
-    return cores() if remaining * seconds_per_file > POOL_WORTH else 1
-
-
 def grade_batch(bank: Bank, exam: Exam, files: Iterable[str | Path], secret: bytes | None = None, *,
                 jobs: int | None = 1, progress: Callable[[int, int], None] | None = None,
                 roster: set[str] | None = None, keys: dict[int, dict] | None = None) -> BatchResult:
@@ -346,14 +322,12 @@ def grade_batch(bank: Bank, exam: Exam, files: Iterable[str | Path], secret: byt
     given. ``keys``: the manifest's entries by seed (:func:`grader.bank.keys.manifest_keys`),
     whose recorded answer keys are graded against instead of solving each variant again.
 
-    ``jobs`` worker processes grade (None: the first :data:`MEASURED_FILES` are graded
-    here, and :func:`pool_jobs` decides from their time whether the rest go to one worker
-    per core), forked once with the bank, exam and keys loaded (:mod:`grader.pool`). The result does not depend on
+    ``jobs`` worker processes grade (None: the first files are graded here, and timed,
+    and the rest go to one worker per core when that pays: :func:`grader.pool.ordered_map`),
+    forked once with the bank, exam and keys loaded. The result does not depend on
     ``jobs``: files are taken in sorted order, results come back in that order, and when
     a student has several files the first one is graded and the others are reported.
     """
-    import time
-
     from grader.pool import ordered_map
 
     paths = sorted(Path(f) for f in files)
@@ -369,12 +343,7 @@ def grade_batch(bank: Bank, exam: Exam, files: Iterable[str | Path], secret: byt
             if progress:
                 progress(len(outcomes), len(paths))
 
-    first = paths[:MEASURED_FILES] if jobs is None else []
-    start = time.perf_counter()
-    take(_grade_item(batch, p) for p in first)  # measured: how long a file takes here
-    rate = (time.perf_counter() - start) / max(1, len(first))
-    rest = paths[len(first):]
-    take(ordered_map(_grade_item, rest, state=batch, workers=pool_jobs(jobs, len(rest), rate)))
+    take(ordered_map(_grade_item, paths, state=batch, jobs=jobs))
     result = BatchResult(variants=counts)
     seen: dict[str, Path | None] = {}
     for outcome in outcomes:

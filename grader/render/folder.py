@@ -33,7 +33,7 @@ from grader.bank.roster import Student
 from grader import __version__
 from grader.bank.keys import KEY_FORMAT, answer_key
 from grader.files import sync_all, write_atomic, write_bytes_atomic
-from grader.pool import ordered_map, worker_count
+from grader.pool import ordered_map
 
 from . import FIGURE_FILE_TYPES, SheetFigure, render_key, render_sheet, sheet_figures
 from .data import jsonable
@@ -189,9 +189,9 @@ def write_exam_folder(
     ``variant-01``...) and write the folder. Seeds follow DESIGN.md contract 2.
 
     ``formats``: any of ``md``, ``tex`` and ``pdf`` (LaTeX compiled by pdflatex).
-    ``jobs`` worker processes draw and write the variants (None: one per core, and
-    none for fewer than 16 variants; :mod:`grader.pool`); the files are the same
-    whatever their number. Variants are written as they are made and not kept: the
+    ``jobs`` worker processes draw and write the variants (None: one per core when the
+    first variants, timed, show that they pay: :func:`grader.pool.ordered_map`); the
+    files are the same whatever their number. Variants are written as they are made and not kept: the
     memory a generation needs does not grow with the class.
     """
     if (students is None) == (variants is None):
@@ -217,8 +217,7 @@ def write_exam_folder(
     job = _Generation(bank, exam, out, secret, date, tuple(formats))
     generated = []
     with _ManifestWriter(out / MANIFEST, header) as manifest:
-        for g, line in ordered_map(_generate_one, named, state=job, workers=worker_count(jobs, len(named), 8),
-                                   chunk=2):
+        for g, line in ordered_map(_generate_one, named, state=job, jobs=jobs, chunk=2):
             manifest.add_line(line)
             generated.append(g)
             if progress:

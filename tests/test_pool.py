@@ -1,0 +1,50 @@
+"""grader.pool: work in forked workers, results in order, the default measured."""
+
+from __future__ import annotations
+
+import os
+import time
+
+import pytest
+
+import grader.pool as pool
+
+
+def _pid_and_square(state, x):
+    return os.getpid(), state["k"] * x * x
+
+
+def _slow(state, x):
+    time.sleep(state)
+    return os.getpid(), x
+
+
+def _fails(state, x):
+    if x == 7:
+        raise ValueError("seven")
+    return x
+
+
+def test_results_come_back_in_order_whatever_the_workers():
+    items = list(range(200))
+    state = {"k": 3}  # inherited by the workers, never pickled
+    one = list(pool.ordered_map(_pid_and_square, items, state=state, jobs=1))
+    two = list(pool.ordered_map(_pid_and_square, items, state=state, jobs=2, chunk=7))
+    assert [v for _, v in one] == [v for _, v in two] == [3 * x * x for x in items]
+    assert {p for p, _ in one} == {os.getpid()} and os.getpid() not in {p for p, _ in two}
+
+
+def test_the_default_measures_and_keeps_quick_work_in_process(monkeypatch):
+    quick = list(pool.ordered_map(_pid_and_square, list(range(500)), state={"k": 1}))
+    assert {p for p, _ in quick} == {os.getpid()}  # half a millisecond of work: no worker
+    monkeypatch.setattr(pool, "cores", lambda: 2)
+    monkeypatch.setattr(pool, "WORTH", 0.05)
+    slow = list(pool.ordered_map(_slow, list(range(40)), state=0.005))
+    assert [x for _, x in slow] == list(range(40))
+    pids = [p for p, _ in slow]
+    assert set(pids[:pool.MEASURED]) == {os.getpid()} and os.getpid() not in set(pids[pool.MEASURED:])
+
+
+def test_an_error_in_a_worker_is_raised_in_the_caller():
+    with pytest.raises(ValueError, match="seven"):
+        list(pool.ordered_map(_fails, list(range(20)), state=None, jobs=2))
