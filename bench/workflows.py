@@ -1,6 +1,6 @@
 """The instructor's workflows at class scale: generating an exam and grading it.
 
-Run by hand (it takes a while: about 25 minutes for the default sizes on a 2-core machine):
+Run by hand (it takes a while: about 30 minutes without sample-final at 10,000 on a 2-core machine):
 
     python bench/workflows.py [--sizes 100,1000,10000] [--exams sample-midterm,sample-final]
                               [--skip sample-final:10000] [--write docs/benchmarks.md]
@@ -15,7 +15,8 @@ For every exam and class size it runs, as a user would, in fresh processes:
    gradebooks and feedback folders are identical, and that the right answers scored;
 
 and prints the wall time, the rate and the peak memory of the largest process (the
-parent or one worker). ``--write`` puts the table in the given Markdown file between
+parent or one worker). It also runs ``rob1 validate --samples 200`` of the bundled bank
+with ``--jobs 1`` and the default. ``--write`` puts the table in the given Markdown file between
 the markers ``<!-- bench/workflows.py -->``. It also times ``rob1 --help``, ``rob1 list``
 and ``rob1 solve`` (median of 10 fresh processes).
 """
@@ -148,8 +149,9 @@ def table(rows: list[tuple], starts: dict[str, float]) -> str:
     for exam, n, work, jobs, t, rate, mb, note in rows:
         unit = "variants/s" if work == "generate" else "submissions/s"
         lines.append(f"| {exam} | {n:,} | {work} | {jobs} | {t:.1f} s | {rate:.1f} {unit} | {mb:.0f} MB | {note} |")
-    lines += ["", "| command (median of 10 fresh processes) | time |", "|---|---|"]
-    lines += [f"| `rob1 {cmd}` | {t * 1000:.0f} ms |" for cmd, t in starts.items()]
+    lines += ["", "| command (start-up: median of 10 fresh processes; validate: one run) | time |", "|---|---|"]
+    lines += [f"| `rob1 {cmd}` | {t:.1f} s |" if cmd.startswith("validate") else f"| `rob1 {cmd}` | {t * 1000:.0f} ms |"
+              for cmd, t in starts.items()]
     return "\n".join(lines + ["", MARK])
 
 
@@ -164,6 +166,11 @@ def main() -> None:
     starts = {cmd: median_start(*cmd.split()) for cmd in ("--help", "list", "solve absolute-encoder-reduction")}
     for cmd, t in starts.items():
         print(f"rob1 {cmd:40s} median {t * 1000:7.0f} ms", flush=True)
+    for jobs in ("1", "default"):
+        extra = ["--jobs", "1"] if jobs == "1" else []
+        t, mb = timed("validate", "--samples", "200", *extra)
+        starts[f"validate --samples 200 (--jobs {jobs})"] = t
+        print(f"rob1 validate --samples 200 --jobs {jobs:8s} {t:8.1f} s  {mb:6.0f} MB", flush=True)
     work = Path(tempfile.mkdtemp(prefix="rob1-bench-"))
     rows = []
     try:

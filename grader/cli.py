@@ -590,6 +590,9 @@ def validate(
     samples: Annotated[int, typer.Option(help="Variants drawn per template.", min=1, max=100000)] = 200,
     template: Annotated[list[str], typer.Option(
         "--template", "-t", help="Check only this template (repeatable); exams are then skipped.")] = [],
+    jobs: Annotated[Optional[int], typer.Option("--jobs", "-j", help="Worker processes (default: one per core when "
+                                                "the bank is large enough for them to pay). The report is the same.",
+                                                min=1, max=256)] = None,
     bank: BankOpt = None,
     json_: JsonOpt = False,
 ) -> None:
@@ -601,10 +604,10 @@ def validate(
 
     Example: rob1 validate exercise_bank --samples 200
     """
-    _run(_validate, paths, samples, bank, json_, template)
+    _run(_validate, paths, samples, bank, json_, template, jobs)
 
 
-def _validate(paths, samples, bank_path, json_, only=()):
+def _validate(paths, samples, bank_path, json_, only=(), jobs=None):
     from grader.bank import Bank
     from grader.output import Progress, emit_json, table, warn
     from grader.validation import validate_banks
@@ -615,7 +618,7 @@ def _validate(paths, samples, bank_path, json_, only=()):
     unknown = [t for t in only if t not in known]
     if unknown:
         raise UsageError(f"no template {', '.join(repr(t) for t in unknown)} in {', '.join(str(b.root) for b in banks)}")
-    report = validate_banks(banks, samples, progress=lambda b: Progress(f"validating {b.root}"), only=only)
+    report = validate_banks(banks, samples, progress=lambda b: Progress(f"validating {b.root}"), only=only, jobs=jobs)
     if json_:
         emit_json(report.to_dict())
     else:

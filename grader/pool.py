@@ -61,18 +61,22 @@ def ordered_map(fn: Callable[[Any, Any], Any], items: Sequence[Any], *, state: A
     """``fn(state, item)`` for every item, in order.
 
     ``jobs`` worker processes do the work (1: in-process); None measures: the first
-    :data:`MEASURED` items are done here, and the rest by one worker per core when
+    :data:`MEASURED` items are done here (the rate is taken on the second half of them,
+    the first also warm caches up), and the rest by one worker per core when
     :func:`worker_count` says they pay. Workers are forked: they inherit ``state`` (it is
     never pickled) and everything the caller loaded; ``fn`` must be a module-level
     function and its results picklable. An exception in ``fn`` is raised here (callers
     that must not stop catch inside ``fn``).
     """
     first = items[:MEASURED] if jobs is None else items[:0]
-    start = time.perf_counter()
+    times = []
     for item in first:
+        start = time.perf_counter()
         yield fn(state, item)
+        times.append(time.perf_counter() - start)
     rest = items[len(first):]
-    workers = worker_count(jobs, len(rest), (time.perf_counter() - start) / max(1, len(first)))
+    warm = times[len(times) // 2:]  # the first items also pay for warming caches up
+    workers = worker_count(jobs, len(rest), sum(warm) / max(1, len(warm)))
     if workers <= 1 or len(rest) <= 1:
         for item in rest:
             yield fn(state, item)

@@ -125,19 +125,28 @@ def validate_template(template: Template, samples: int = 200) -> TemplateReport:
     return report
 
 
+def _validate_one(job: tuple[dict[str, Template], int], template_id: str) -> TemplateReport:
+    templates, samples = job
+    return validate_template(templates[template_id], samples)
+
+
 def validate_bank(bank: Bank, samples: int = 200,
                   progress: Callable[[int, int], None] | None = None,
-                  only: Sequence[str] = ()) -> ValidationReport:
-    """Validate every template and exam of ``bank`` (with ``only``: those templates, no exams)."""
+                  only: Sequence[str] = (), jobs: int | None = None) -> ValidationReport:
+    """Validate every template and exam of ``bank`` (with ``only``: those templates, no
+    exams). ``jobs`` worker processes share the templates (None: one per core when the
+    first ones show it pays, :func:`grader.pool.ordered_map`); the report is the same."""
+    from grader.pool import ordered_map
+
     report = ValidationReport()
     templates = bank.templates
     exams = {} if only else bank.exams
     report.errors.extend(str(e) for e in bank.errors)
-    items = sorted((t for t in templates.values() if not only or t.id in only), key=lambda t: t.id)
-    for i, t in enumerate(items):
-        report.templates.append(validate_template(t, samples))
+    ids = sorted(t.id for t in templates.values() if not only or t.id in only)
+    for i, result in enumerate(ordered_map(_validate_one, ids, state=(templates, samples), jobs=jobs, chunk=1)):
+        report.templates.append(result)
         if progress:
-            progress(i + 1, len(items))
+            progress(i + 1, len(ids))
     from grader.render import render_key, render_sheet
 
     for exam in exams.values():
@@ -156,14 +165,14 @@ def validate_bank(bank: Bank, samples: int = 200,
 
 def validate_banks(banks: Sequence[Bank], samples: int = 200,
                    progress: Callable[[Bank], Callable[[int, int], None] | None] | None = None,
-                   only: Sequence[str] = ()) -> ValidationReport:
+                   only: Sequence[str] = (), jobs: int | None = None) -> ValidationReport:
     """Validate several banks as one (``rob1 validate A B``): each as :func:`validate_bank`
     does, and a template id found in two of them is an error, since a class drawing
     from both could not tell them apart. ``progress(bank)`` gives the progress callback
     of each bank's validation."""
     report = ValidationReport()
     for bank in banks:
-        part = validate_bank(bank, samples, progress=progress(bank) if progress else None, only=only)
+        part = validate_bank(bank, samples, progress=progress(bank) if progress else None, only=only, jobs=jobs)
         report.templates += part.templates
         report.errors += part.errors
     ids: dict[str, str] = {}

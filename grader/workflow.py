@@ -39,7 +39,8 @@ from grader.grading import (AppliedOverride, GradedSubmission, OutputPathError, 
 from grader import __version__
 from grader.bank.keys import manifest_keys
 from grader.render.folder import (MANIFEST, SHEET_FORMATS, GeneratedVariant, ManifestError, manifest_students,
-                                  prepare_exam_folder, read_manifest, write_exam_folder)
+                                  prepare_exam_folder, read_manifest_entries,
+                                  write_exam_folder)
 
 __all__ = ["GeneratedExam", "GradingReport", "InputError", "RegradingReport", "generate_exam", "grade_exam",
            "regrade_run", "solve_template", "templates_of", "variant_of"]
@@ -277,12 +278,12 @@ def grade_exam(bank: Bank, exam_ref: str | Path, paths: Sequence[str | Path], *,
     roster, keys, keys_unused = None, None, None
     if manifest is not None:
         try:
-            data = read_manifest(Path(manifest))
-            roster = manifest_students(data)
+            header, entries = read_manifest_entries(Path(manifest))
+            roster = manifest_students({"variants": entries})
         except ManifestError as exc:
             raise InputError(str(exc)) from exc
         if use_keys:
-            keys, keys_unused = manifest_keys(data, exam, secret, __version__)
+            keys, keys_unused = manifest_keys({**header, "variants": entries}, exam, secret, __version__)
     files = submission_files(paths)
     result = grade_batch(bank, exam, files, secret, jobs=jobs, progress=progress, roster=roster, keys=keys)
     decided = _decide(result.graded, decisions)

@@ -28,6 +28,7 @@ array([0.5, 1. ])
 
 from __future__ import annotations
 
+import json
 import math
 from typing import Any
 
@@ -214,7 +215,7 @@ def manifest_fits(manifest: dict[str, Any], exam: Exam, version: str) -> str | N
     return None
 
 
-def keyed_variant(exam: Exam, entry: dict[str, Any], candidates: list[list[Template]],
+def keyed_variant(exam: Exam, entry: dict[str, Any] | str, candidates: list[list[Template]],
                   student: str | None = None) -> tuple[Variant, int]:
     """The variant of a manifest entry for grading, and how many of its questions had to
     be solved again: each question comes from its recorded key when that is current
@@ -224,6 +225,8 @@ def keyed_variant(exam: Exam, entry: dict[str, Any], candidates: list[list[Templ
     Raises ``ValueError`` (or ``KeyError``, ``TypeError``) for an entry that does not fit
     the exam; the caller then builds the whole variant from the bank.
     """
+    if isinstance(entry, str):
+        entry = json.loads(entry)
     seed = int(entry["seed"])
     recorded = entry["questions"]
     if len(recorded) != len(exam.questions):
@@ -248,7 +251,9 @@ def keyed_variant(exam: Exam, entry: dict[str, Any], candidates: list[list[Templ
 def manifest_keys(manifest: dict[str, Any], exam: Exam, secret: bytes | None,
                   version: str) -> tuple[dict[int, dict[str, Any]], str | None]:
     """The manifest's entries by seed that grading may take its keys from, and why none
-    can be used (None when they can).
+    can be used (None when they can). Entries may be given as their JSON text
+    (:func:`grader.render.folder.read_manifest_entries`): they are kept so, and parsed
+    when their variant is graded.
 
     An entry of a student counts only when its seed is the one the exam secret gives
     that student (with no secret, every entry's seed is taken as written: the
@@ -259,14 +264,15 @@ def manifest_keys(manifest: dict[str, Any], exam: Exam, secret: bytes | None,
     why = manifest_fits(manifest, exam, version)
     if why is not None:
         return {}, why
-    entries: dict[int, dict[str, Any]] = {}
-    for entry in manifest.get("variants", []):
+    entries: dict[int, dict[str, Any] | str] = {}
+    for item in manifest.get("variants", []):
+        entry = json.loads(item) if isinstance(item, str) else item  # an entry kept as its text stays text
         if not isinstance(entry, dict) or not isinstance(entry.get("seed"), int):
             continue
         student = entry.get("student")
         if secret is not None and isinstance(student, str) and student_seed(secret, exam.id, student) != entry["seed"]:
             continue  # not this secret's variant of the student: graded from the bank
-        entries[entry["seed"]] = entry
+        entries[entry["seed"]] = item
     if manifest.get("variants") and not entries:
         return {}, "no entry of the manifest belongs to this exam secret"
     return entries, None

@@ -21,7 +21,7 @@ __all__ = ["BatchResult", "GradedSubmission", "PartResult", "Problem", "grade_ba
 SUFFIXES = (".yaml", ".yml", ".json")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class PartResult:
     key: str
     answer: str | None
@@ -63,7 +63,7 @@ class PartResult:
                 "mistake": self.mistake, **self.verdict.to_dict(), "override": decision}
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class GradedSubmission:
     student: str
     exam: str

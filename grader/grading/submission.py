@@ -32,7 +32,7 @@ class SubmissionError(ValueError):
     """A submission file that cannot be graded; the message says why and how to fix it."""
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Submission:
     student: str
     exam: str

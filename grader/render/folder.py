@@ -41,6 +41,7 @@ from .pdf import compile_pdf
 
 __all__ = ["MANIFEST", "SHEET_FORMATS", "ExamFolderError", "FolderNotEmpty", "GeneratedVariant", "ManifestError",
            "blank_submission", "manifest_entry", "manifest_students", "prepare_exam_folder", "read_manifest",
+           "read_manifest_entries",
            "write_exam_folder"]
 
 MANIFEST = "manifest.json"
@@ -163,6 +164,40 @@ def read_manifest(path: Path) -> dict[str, Any]:
     return data
 
 
+def read_manifest_entries(path: Path) -> tuple[dict[str, Any], list[str]]:
+    """The manifest's header (everything but the variants) and each variant's entry as
+    its JSON text, without holding the whole manifest as Python objects: a class of ten
+    thousand is 30 MB of text, and ten times that parsed. A manifest of rob1's layout
+    (one entry a line) is read line by line; any other is parsed whole.
+    :class:`ManifestError` when it cannot be read."""
+    try:
+        with Path(path).open(encoding="utf-8") as f:
+            head: list[str] = []
+            for line in f:
+                head.append(line)
+                if line.rstrip().endswith('"variants": ['):
+                    break
+            else:
+                return _entries_of(read_manifest(path))
+            texts = []
+            for line in f:
+                text = line.strip()
+                if text in ("]", "]}", "}", ""):
+                    continue
+                texts.append(text[:-1] if text.endswith(",") else text)
+        header = json.loads("".join(head) + "]}")
+        if not all(t.startswith("{") and t.endswith("}") for t in texts):
+            return _entries_of(read_manifest(path))
+        return header, texts
+    except (OSError, ValueError) as exc:
+        raise ManifestError(f"cannot read the manifest {path}: {exc}") from None
+
+
+def _entries_of(data: dict[str, Any]) -> tuple[dict[str, Any], list[str]]:
+    header = {k: v for k, v in data.items() if k != "variants"}
+    return header, [json.dumps(v) for v in data["variants"]]
+
+
 def manifest_students(manifest: Path | dict[str, Any]) -> set[str] | None:
     """The students of a generated exam, from its manifest (a file, or one read by
     :func:`read_manifest`); None for an exam of anonymous variants (no roster to check
@@ -174,8 +209,11 @@ def manifest_students(manifest: Path | dict[str, Any]) -> set[str] | None:
     path = manifest if isinstance(manifest, Path) else "the manifest"
     try:
         data = read_manifest(manifest) if isinstance(manifest, Path) else manifest
-        students = {v["student"] for v in data["variants"] if v.get("student")}
-    except (KeyError, TypeError, AttributeError) as exc:
+        variants = data["variants"]
+        if any(isinstance(v, str) for v in variants):  # entries as text (read_manifest_entries)
+            variants = [json.loads(v) for v in variants]
+        students = {v["student"] for v in variants if v.get("student")}
+    except (KeyError, TypeError, AttributeError, ValueError) as exc:
         raise ManifestError(f"cannot read the manifest {path}: {exc}") from None
     return students or None
 
