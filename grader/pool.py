@@ -33,22 +33,28 @@ MEASURED = 8
 """With the default number of workers, this many items are done in-process first, and
 timed: the rest go to workers only when they would take longer than :data:`WORTH`."""
 WORTH = 1.0
-"""Seconds of work left below which starting workers does not pay (forking them and
-reading their results back costs about 0.1 s and 0.2-0.4 ms an item, and two cores of
-this machine do about 1.6 times the work of one: docs/benchmarks.md, issue 13)."""
+"""Seconds of work left below which starting workers does not pay (forking them costs
+about 0.1 s, and two cores of this machine do about 1.6 times the work of one:
+docs/benchmarks.md, issue 13)."""
+ITEM_WORTH = 0.005
+"""Seconds an item must take for workers to pay: reading an item's result back in the
+parent costs 0.2-0.4 ms, and below this the second core saves no more (a midterm
+submission, 2-3 ms, is graded as fast in one process; a final, 10-15 ms, is not)."""
 
 
 def worker_count(jobs: int | None, items: int, seconds_per_item: float) -> int:
     """How many worker processes ``items`` pieces of work get (1: in-process): ``jobs``
     when given, else one per core when doing them here would take longer than
-    :data:`WORTH` seconds at the rate measured.
+    :data:`WORTH` seconds at the rate measured, each item at least :data:`ITEM_WORTH`.
 
-    >>> worker_count(None, 80, 0.004), worker_count(1, 5000, 0.02), worker_count(3, 10, 0.0)
-    (1, 1, 3)
+    >>> worker_count(None, 80, 0.004), worker_count(None, 5000, 0.002), worker_count(1, 5000, 0.02)
+    (1, 1, 1)
+    >>> worker_count(3, 10, 0.0)
+    3
     """
     if jobs is not None:
         return max(1, jobs)
-    return cores() if items * seconds_per_item > WORTH else 1
+    return cores() if items * seconds_per_item > WORTH and seconds_per_item >= ITEM_WORTH else 1
 
 
 def _run(fn: Callable[[Any, Any], Any], chunk: Sequence[Any]) -> list[Any]:

@@ -39,6 +39,7 @@ def test_the_default_measures_and_keeps_quick_work_in_process(monkeypatch):
     assert {p for p, _ in quick} == {os.getpid()}  # half a millisecond of work: no worker
     monkeypatch.setattr(pool, "cores", lambda: 2)
     monkeypatch.setattr(pool, "WORTH", 0.05)
+    monkeypatch.setattr(pool, "ITEM_WORTH", 0.001)
     slow = list(pool.ordered_map(_slow, list(range(40)), state=0.005))
     assert [x for _, x in slow] == list(range(40))
     pids = [p for p, _ in slow]

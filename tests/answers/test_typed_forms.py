@@ -275,3 +275,52 @@ def test_the_fast_path_reads_as_the_parser_does():
             assert quick[0] == pytest.approx(value, rel=1e-15) and quick[1] == unit_reading(expr, value, unit, scale), \
                 (text, unit, quick, value)
     assert fast >= 60
+
+
+def test_the_array_fast_path_reads_as_the_parser_does(monkeypatch):
+    """Plain numbers in brackets skip the parser; they must be read exactly as it reads
+    them (value and reading), and nothing the parser refuses may be read."""
+    import random
+
+    import numpy as np
+
+    from grader.answers import DEFAULT_LIMITS
+    from grader.answers.kinds.common import quick_array
+
+    rng = random.Random(5)
+    literals = ["0", "-0", "1", "+2", "-3.5", ".5", "5.", "1e-3", "-2.5E+4", "3.0000", "0.9232", "1234567",
+                "1,500", "1e400", "12345678901234567890123456789012345678901234567890"]
+    texts = ["[1,5]", "[1,500]", "[1, 2,]", "[, 1]", "[1; 2, 3]", "[[1, 2], [3]]", "[[1, 2]]", "[[1],[2]]", "[1;2;3]",
+             "[ 1 ,2 ; 3, 4 ]", "[1 2]", "[1, 2] m", "(1, 2)", "[1, 2", "[[1, 2], [3, 4]", "[]", "[1e-3,2e-3]"]
+    for _ in range(400):
+        rows, cols = rng.choice([(1, 3), (1, 1), (2, 2), (3, 3), (3, 1), (1, 6), (2, 3)])
+        cells = [[rng.choice(literals) for _ in range(cols)] for _ in range(rows)]
+        sep = rng.choice([", ", ",", " , "])
+        if rows == 1:
+            texts.append("[" + sep.join(cells[0]) + "]")
+        elif rng.random() < 0.5:
+            texts.append("[" + rng.choice(["; ", ";", " ; "]).join(sep.join(r) for r in cells) + "]")
+        else:
+            texts.append("[" + ", ".join("[" + sep.join(r) + "]" for r in cells) + "]")
+    import grader.answers.kinds.arrays as arrays
+    from grader.answers.kinds.arrays import numeric_array
+
+    units = ["", "m", "rad", "rad/s", "N m", "rad/s^2", "mm"]
+    texts = [(t, "") for t in texts] + [(t + rng.choice([" ", ""]) + u, rng.choice([u, u, "m"]))
+                                        for t, u in zip(texts, units * len(texts))]
+    fast = 0
+    for text, unit in texts:
+        quick = quick_array(text, unit)
+        with monkeypatch.context() as m:  # the parser's own reading
+            m.setattr(arrays, "quick_array", lambda *args: None)
+            try:
+                value, reading = numeric_array(text, DEFAULT_LIMITS, unit)
+            except AnswerError:
+                assert quick is None, (text, unit)
+                continue
+        if quick is None:
+            continue
+        fast += 1
+        assert quick[0].shape == value.shape and np.array_equal(quick[0], value), (text, unit)
+        assert quick[1] == reading, (text, unit, quick[1], reading)
+    assert fast >= 120  # the fast path is taken (the corpus has forms it leaves to the parser)

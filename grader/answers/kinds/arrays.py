@@ -12,7 +12,7 @@ from ..errors import AnswerError
 from ..limits import DEFAULT_LIMITS, Limits
 from ..verdict import Verdict
 from .base import Kind
-from .common import DEFAULT_RTOL, listing, read, tolerance_text, unit_reading, unit_scale, unreadable
+from .common import DEFAULT_RTOL, listing, quick_array, read, tolerance_text, unit_reading, unit_scale, unreadable
 from .display import plain_entry, plain_rows, plain_vector, tex_math
 from .options import ATOL, ORTHONORMAL_TOL, PERIOD, RTOL, UP_TO_SCALE
 
@@ -22,7 +22,12 @@ __all__ = ["MATRIX", "ROTATION", "VECTOR", "grade_matrix", "grade_rotation", "gr
 def numeric_array(text: object, limits: Limits, unit: str = "", decimal_comma: bool = False
                   ) -> tuple[np.ndarray, str]:
     """A student's numeric vector or matrix (in the part's ``unit``) and its reading;
-    :class:`AnswerError` otherwise. ``(1.5, -2)`` and ``1.5, -2`` are vectors too."""
+    :class:`AnswerError` otherwise. ``(1.5, -2)`` and ``1.5, -2`` are vectors too.
+    Plain numbers in brackets take the fast path (:func:`.common.quick_array`)."""
+    if not decimal_comma:
+        quick = quick_array(text, unit, limits.max_literal_digits)
+        if quick is not None:
+            return quick
     expr = read(text, (), limits, context="array", decimal_comma=decimal_comma)
     if expr.names:
         raise AnswerError(f"Your answer should contain only numbers, but it uses {', '.join(sorted(expr.names))}")

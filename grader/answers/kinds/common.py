@@ -7,6 +7,8 @@ from collections.abc import Iterable
 import math
 import re
 
+import numpy as np
+
 from .. import units
 from ..errors import AnswerError
 from ..expression import Expression, parse
@@ -113,6 +115,61 @@ def quick_number(text: object, unit: str, max_digits: int = DEFAULT_LIMITS.max_l
             unit = "rad"
         reading += f" = {shown(value)}{' ' + unit if unit else ''}"
     return value, reading, literal
+
+
+_ENTRY = r"\s*[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?\s*"
+_ROW = rf"{_ENTRY}(?:,{_ENTRY})*"
+_FLAT = re.compile(rf"\[({_ROW}(?:;{_ROW})*)\]")
+_DIGIT_COMMA_DIGIT = re.compile(r"\d,\d")
+_NESTED = re.compile(rf"\[\s*(\[{_ROW}\](?:\s*,\s*\[{_ROW}\])*)\s*\]")
+
+
+def _literal(entry: str) -> tuple[float, str]:
+    text = entry.strip()
+    digits = text.lstrip("+-")
+    return (-float(digits) if text.startswith("-") else float(digits)), (f"-{digits}" if text[0] == "-" else digits)
+
+
+def quick_array(text: object, unit: str = "", max_digits: int = DEFAULT_LIMITS.max_literal_digits
+                ) -> tuple[np.ndarray, str] | None:
+    """The fast path of the commonest array answers, plain numbers in brackets with
+    commas between entries (``[1.185, -0.3232, 1.5]``, ``[1, 0; 0, 1]``,
+    ``[[1, 2], [3, 4]]``), bare or followed by the part's own ``unit`` as the sheet
+    writes it (``[0.5, -1] m``): (value, reading), exactly as the full parser gives them
+    (``tests/answers/test_typed_forms.py``); None for anything else, which the parser
+    then reads (spaces between entries, units, formulas, decimal commas, a comma
+    between two digits).
+
+    >>> quick_array("[1, +2; .5, 3e-2]")
+    (array([[1.  , 2.  ],
+           [0.5 , 0.03]]), '[[1, 2], [.5, 3e-2]]')
+    """
+    if not isinstance(text, str) or len(text) > 2000 or _DIGIT_COMMA_DIGIT.search(text):
+        return None  # 1,500: the parser decides (thousands, or two entries?)
+    text = text.strip()
+    suffix = ""
+    if unit and text.endswith(unit) and text[:-len(unit)].endswith(("] ", "]")):
+        text, suffix = text[:-len(unit)].rstrip(), " " + unit
+    nested = _NESTED.fullmatch(text)
+    if nested:
+        rows = [r.strip()[1:-1] for r in re.findall(r"\[[^\[\]]*\]", nested.group(1))]
+        matrix = True
+    else:
+        flat = _FLAT.fullmatch(text)
+        if flat is None:
+            return None
+        rows = flat.group(1).split(";")
+        matrix = len(rows) > 1
+    cells = [[_literal(e) for e in row.split(",")] for row in rows]
+    if len({len(r) for r in cells}) != 1 or any(len(lit.lstrip("-")) > max_digits for r in cells for _, lit in r):
+        return None  # the parser says why
+    values = [[v for v, _ in r] for r in cells]
+    if not all(math.isfinite(v) for r in values for v in r):
+        return None
+    texts = ["[" + ", ".join(lit for _, lit in r) + "]" for r in cells]
+    if matrix:
+        return np.array(values, dtype=float), "[" + ", ".join(texts) + "]" + suffix
+    return np.array(values[0], dtype=float), texts[0] + suffix
 
 
 def unit_scale(expr: Expression, unit: str) -> float:
