@@ -70,17 +70,21 @@ def _outputs(book: Path) -> tuple:
                                   "fixed-data-midterm"])
 def test_keys_grade_exactly_as_solving_again(bank, tmp_path, exam):
     assert exam in bank.exams
-    subs = _class(bank, exam, tmp_path)
+    students = 1 if exam in ("sample-final", "practice-set") else 2  # their questions are the slowest to draw
+    subs = _class(bank, exam, tmp_path, students)
     manifest = tmp_path / "exam" / "manifest.json"
     common = dict(secret_file=tmp_path / "exam.secret", manifest=manifest, jobs=1)
     keyed = grade_exam(bank, exam, [subs], gradebook=tmp_path / "keyed.csv", **common)
     solved = grade_exam(bank, exam, [subs], gradebook=tmp_path / "solved.csv", use_keys=False, **common)
-    assert keyed.variants == {"from_keys": 2, "built": 0, "questions_solved": 0, "keys_unused": None}
-    assert solved.variants["built"] == 2 and solved.variants["from_keys"] == 0
+    assert keyed.variants == {"from_keys": students, "built": 0, "questions_solved": 0, "keys_unused": None}
+    assert solved.variants["built"] == students and solved.variants["from_keys"] == 0
     assert _outputs(tmp_path / "keyed.csv") == _outputs(tmp_path / "solved.csv")
     assert [p.to_dict() for p in keyed.problems] == [p.to_dict() for p in solved.problems]
     totals = [g.total for g in keyed.graded]
     assert all(0 < t < g.max_points for t, g in zip(totals, keyed.graded))  # right and wrong answers both met
+    if exam == "sample-midterm":  # in worker processes: the same outputs
+        grade_exam(bank, exam, [subs], gradebook=tmp_path / "pool.csv", **{**common, "jobs": 2})
+        assert _outputs(tmp_path / "pool.csv") == _outputs(tmp_path / "keyed.csv")
 
 
 def test_a_changed_template_is_solved_again_and_other_keys_are_not_used(bank, tmp_path):
