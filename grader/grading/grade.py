@@ -328,7 +328,7 @@ def grade_batch(bank: Bank, exam: Exam, files: Iterable[str | Path], secret: byt
     ``jobs``: files are taken in sorted order, results come back in that order, and when
     a student has several files the first one is graded and the others are reported.
     """
-    from grader.pool import ordered_map
+    from grader.pool import no_cycle_collection, ordered_map
 
     paths = sorted(Path(f) for f in files)
     outcomes: list[GradedSubmission | Problem] = []
@@ -343,7 +343,8 @@ def grade_batch(bank: Bank, exam: Exam, files: Iterable[str | Path], secret: byt
             if progress:
                 progress(len(outcomes), len(paths))
 
-    take(ordered_map(_grade_item, paths, state=batch, jobs=jobs))
+    with no_cycle_collection():
+        take(ordered_map(_grade_item, paths, state=batch, jobs=jobs))
     result = BatchResult(variants=counts)
     seen: dict[str, Path | None] = {}
     for outcome in outcomes:

@@ -145,19 +145,23 @@ def record_run(graded: Sequence[GradedSubmission], *, exam: Exam, exam_ref: str 
 
 
 def run_json(run: RunRecord) -> str:
-    """The run file's text (see the module docstring)."""
-    data = {
+    """The run file's text (see the module docstring): the header indented, then one
+    line of compact JSON per submission (an indented file needs Python's slow JSON
+    encoder: 5 s for 5,000 students, against 0.3 s)."""
+    head = {
         "rob1_run": FORMAT_VERSION, "exam": run.exam, "exam_ref": run.exam_ref, "bank": run.bank,
         "secret_file": run.secret_file, "manifest": run.manifest, "overrides": run.overrides,
-        "gradebook": run.gradebook, "feedback": run.feedback,
-        "submissions": [{
-            "student": e.student, "exam": e.exam, "seed": e.seed, "file": e.file, "answers": e.answers,
-            "notes": list(e.notes), "total": e.total, "max": e.max_points,
-            "parts": {k: {"points": p.points, "earned": p.earned, "automatic": p.automatic, "override": p.override}
-                      for k, p in e.parts.items()},
-        } for e in run.submissions],
+        "gradebook": run.gradebook, "feedback": run.feedback, "submissions": [],
     }
-    return json.dumps(data, indent=1, ensure_ascii=False) + "\n"
+    lines = [json.dumps({
+        "student": e.student, "exam": e.exam, "seed": e.seed, "file": e.file, "answers": e.answers,
+        "notes": list(e.notes), "total": e.total, "max": e.max_points,
+        "parts": {k: {"points": p.points, "earned": p.earned, "automatic": p.automatic, "override": p.override}
+                  for k, p in e.parts.items()},
+    }, ensure_ascii=False) for e in run.submissions]
+    text = json.dumps(head, indent=1, ensure_ascii=False)
+    body = "[\n  " + ",\n  ".join(lines) + "\n ]" if lines else "[]"
+    return text[:text.rindex("[")] + body + "\n}\n"
 
 
 # -- reading -------------------------------------------------------------------------

@@ -324,3 +324,17 @@ def test_the_array_fast_path_reads_as_the_parser_does(monkeypatch):
         assert quick[0].shape == value.shape and np.array_equal(quick[0], value), (text, unit)
         assert quick[1] == reading, (text, unit, quick[1], reading)
     assert fast >= 120  # the fast path is taken (the corpus has forms it leaves to the parser)
+
+
+def test_whole_numbers_are_read_as_the_parser_reads_them(monkeypatch):
+    """Digits alone skip the parser in integer parts: the same verdict either way."""
+    import grader.answers.kinds.numbers as numbers
+
+    texts = ["7", " 12 ", "-3", "+4", "007", "0", "4096", "18446744073709551617", "1" * 45, "12 bits", "7.0", "1,5"]
+    for expected in (7, 12, -3, 4, 0, 2**64 + 1):
+        for text in texts:
+            fast = numbers.grade_integer(expected, text, unit="bits")
+            with monkeypatch.context() as m:
+                m.setattr(numbers, "_WHOLE", __import__("re").compile(r"(?!)"))  # never matches: the parser reads
+                slow = numbers.grade_integer(expected, text, unit="bits")
+            assert fast == slow, (expected, text, fast, slow)

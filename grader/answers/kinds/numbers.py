@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 
 from grader.formatting import latex_number, plain_number, unit_tex
 
@@ -144,6 +145,9 @@ def exact_integer(node: Node) -> int | None:
     return out if out.bit_length() <= _EXACT_BITS else None
 
 
+_WHOLE = re.compile(r"\s*([-+]?)(\d+)\s*")
+
+
 def grade_integer(expected: int, text: object, *, unit: str = "", decimal_comma: bool = False,
                   limits: Limits = DEFAULT_LIMITS) -> Verdict:
     """A whole number (bits, pulses, teeth, turns), compared exactly, also above 2^53.
@@ -155,11 +159,17 @@ def grade_integer(expected: int, text: object, *, unit: str = "", decimal_comma:
     >>> grade_integer(2**60 + 1, "2^60").correct
     False
     """
-    try:
-        expr, value, reading, scale = read_quantity(text, unit, decimal_comma, limits)
-    except AnswerError as exc:
-        return unreadable(exc)
-    exact = exact_integer(expr.node) if scale == 1.0 else None
+    quick = _WHOLE.fullmatch(text) if isinstance(text, str) else None
+    if quick is not None and len(quick.group(2)) <= limits.max_literal_digits:  # the commonest: digits alone
+        sign, digits = quick.groups()
+        exact = -int(digits) if sign == "-" else int(digits)
+        value, reading = float(exact), f"-{digits}" if sign == "-" else digits
+    else:
+        try:
+            expr, value, reading, scale = read_quantity(text, unit, decimal_comma, limits)
+        except AnswerError as exc:
+            return unreadable(exc)
+        exact = exact_integer(expr.node) if scale == 1.0 else None
     if exact is None and abs(value) >= 2**53:
         return unreadable(AnswerError("Your answer is too large to compare exactly unless it is written as a whole "
                                       "number (digits, +, -, * and powers)"))
