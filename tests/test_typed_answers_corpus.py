@@ -185,9 +185,10 @@ def graded(tmp_path_factory) -> dict[str, ExamRun]:
                 write_submission(subs / f"{student}.yaml", sub)
                 entries.extend(es)
         book = out / "gradebook.csv"
-        # graded as anonymous practice: no secret, each file names its variant; one process (worker
-        # processes would each build the variants again, which takes longer than grading these files)
-        code, stdout, stderr = run("grade", ref, str(subs), "--out", str(book), "--json", "--jobs", "1")
+        # graded as anonymous practice: no secret, each file names its variant, graded against the
+        # answer keys of the manifest; one process (a small batch)
+        code, stdout, stderr = run("grade", ref, str(subs), "--out", str(book), "--json", "--jobs", "1",
+                                   "--manifest", str(out / "manifest.json"))
         assert code in (0, 1), stderr
         report = json.loads(stdout)
         rows = {r["student"]: r for r in csv.DictReader(book.open(encoding="utf-8"))}
