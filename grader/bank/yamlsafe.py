@@ -24,7 +24,7 @@ depends on which one a machine has; only the wording of syntax errors differs.""
 
 def safe_load(text: str) -> Any:
     """``yaml.safe_load`` with :data:`SafeLoader`."""
-    return yaml.load(text, Loader=SafeLoader)  # noqa: S506 -- a safe loader
+    return yaml.load(text, Loader=SafeLoader)  # safe: SafeLoader builds plain data only (no tags, no objects)
 
 
 class SchemaError(ValueError):
