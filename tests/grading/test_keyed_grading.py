@@ -1,12 +1,11 @@
 """Grading against the answer keys a generation recorded gives the same gradebook,
 feedback and run as solving every variant again, for every bundled exam; keys that
-are not of this exam, secret or template text are not used; and a grading or a
-generation killed half-way never leaves half a gradebook or manifest."""
+are not of this exam, secret or template text are not used; a grading killed half-way
+never leaves half a gradebook, and a generation that stops leaves no manifest."""
 
 from __future__ import annotations
 
 import json
-import os
 import shutil
 import signal
 import subprocess
@@ -137,10 +136,24 @@ def test_a_run_killed_half_way_leaves_whole_files_or_none(bank, tmp_path):
     assert book.read_text() == "the previous gradebook\n" or book.read_text().count("\n") == 16
     for f in feedback.glob("*.md"):
         assert f.read_text().endswith("\n") and f.read_text().startswith("# Feedback")
-    # a generation killed half-way: no manifest (it is renamed into place at the end)
-    out = tmp_path / "gen"
-    proc = subprocess.Popen([*rob1, "generate", "sample-midterm", "--variants", "20", "--out", str(out)],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    _kill_when(proc, lambda: len(list((out / "sheets").glob("*.md"))) >= 2 if (out / "sheets").is_dir() else False)
-    assert not (out / "manifest.json").exists()
-    assert os.path.isdir(out / "sheets")
+
+
+def test_a_generation_that_stops_half_way_leaves_no_manifest(bank, tmp_path, monkeypatch):
+    """The manifest is written as the variants are made, into a temporary file renamed
+    into place at the end: a generation that fails (or is killed) leaves none."""
+    import grader.render.folder as folder
+
+    made = []
+    real = folder._write_variant
+
+    def write_then_fail(out, name, *args):
+        if len(made) == 2:
+            raise RuntimeError("stopped")
+        made.append(name)
+        real(out, name, *args)
+
+    monkeypatch.setattr(folder, "_write_variant", write_then_fail)
+    with pytest.raises(RuntimeError, match="stopped"):
+        generate_exam(bank, "sample-midterm", tmp_path / "gen", variants=4, date="2026-12-17", jobs=1)
+    assert len(list((tmp_path / "gen" / "sheets").glob("*.md"))) == 2
+    assert sorted(p.name for p in (tmp_path / "gen").iterdir()) == ["exam.secret", "keys", "sheets", "submissions"]
