@@ -21,7 +21,7 @@ from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from typing import Any
 
-__all__ = ["cores", "no_cycle_collection", "ordered_map", "worker_count"]
+__all__ = ["WorkerError", "cores", "no_cycle_collection", "ordered_map", "worker_count"]
 
 _STATE: dict[str, Any] = {}
 
@@ -74,9 +74,24 @@ def no_cycle_collection() -> Iterator[None]:
             gc.enable()
 
 
+class WorkerError(RuntimeError):
+    """An error in a worker process that could not be sent back as itself."""
+
+
 def _run(fn: Callable[[Any, Any], Any], chunk: Sequence[Any]) -> list[Any]:
     state = _STATE["state"]
-    return [fn(state, item) for item in chunk]
+    try:
+        return [fn(state, item) for item in chunk]
+    except BaseException as exc:  # noqa: BLE001 -- sent back whole, or as text: never lost, never a hang
+        import pickle
+
+        try:
+            pickle.loads(pickle.dumps(exc))
+        except Exception:  # noqa: BLE001 -- an exception that cannot travel between processes
+            raise WorkerError(f"{type(exc).__name__}: {exc}") from None
+        if not isinstance(exc, Exception):  # SystemExit, KeyboardInterrupt: an error of the batch
+            raise WorkerError(f"{type(exc).__name__}: {exc}") from None
+        raise
 
 
 def ordered_map(fn: Callable[[Any, Any], Any], items: Sequence[Any], *, state: Any, jobs: int | None = None,
@@ -105,13 +120,14 @@ def ordered_map(fn: Callable[[Any, Any], Any], items: Sequence[Any], *, state: A
             yield fn(state, item)
         return
     import multiprocessing as mp
+    from concurrent.futures import ProcessPoolExecutor
 
     size = chunk or max(1, min(32, len(rest) // (workers * 8) or 1))
     chunks = [rest[i:i + size] for i in range(0, len(rest), size)]
     _STATE["state"] = state
-    try:
-        with mp.get_context("fork").Pool(workers) as pool:
-            for results in pool.imap(_Call(fn), chunks):
+    try:  # a worker that dies raises BrokenProcessPool here (multiprocessing.Pool would wait forever)
+        with ProcessPoolExecutor(workers, mp_context=mp.get_context("fork")) as pool:
+            for results in pool.map(_Call(fn), chunks):
                 yield from results
     finally:
         _STATE.clear()

@@ -49,3 +49,42 @@ def test_the_default_measures_and_keeps_quick_work_in_process(monkeypatch):
 def test_an_error_in_a_worker_is_raised_in_the_caller():
     with pytest.raises(ValueError, match="seven"):
         list(pool.ordered_map(_fails, list(range(20)), state=None, jobs=2))
+
+
+class _Unpicklable(Exception):
+    def __init__(self, a, b):
+        super().__init__(f"{a} {b}")
+
+
+def _raises_unpicklable(state, x):
+    if x == 5:
+        raise _Unpicklable("no", "way")
+    return x
+
+
+def _exits(state, x):
+    if x == 3:
+        raise SystemExit(3)
+    return x
+
+
+def _dies(state, x):
+    if x == 3:
+        os._exit(1)
+    return x
+
+
+def test_a_worker_error_that_cannot_travel_or_a_dead_worker_never_hangs():
+    from concurrent.futures.process import BrokenProcessPool
+
+    with pytest.raises(pool.WorkerError, match="_Unpicklable: no way"):
+        list(pool.ordered_map(_raises_unpicklable, list(range(20)), state=None, jobs=2))
+    with pytest.raises(pool.WorkerError, match="SystemExit"):
+        list(pool.ordered_map(_exits, list(range(20)), state=None, jobs=2))
+    with pytest.raises(BrokenProcessPool):
+        list(pool.ordered_map(_dies, list(range(20)), state=None, jobs=2))
+    from grader.bank import SchemaError
+    import pickle
+
+    e = pickle.loads(pickle.dumps(SchemaError("t.yaml", 3, "id", "bad")))
+    assert (str(e), e.line) == ("t.yaml:3: id: bad", 3)

@@ -54,6 +54,9 @@ _HEADER = re.compile(r"^(id|topic|difficulty):[ \t]*(?:\"([^\"\n]*)\"|'([^'\n]*)
                      re.MULTILINE)
 
 
+_PLAIN = re.compile(r"[A-Za-z0-9._-]+")
+
+
 def _header(text: str) -> dict[str, str]:
     r"""The top-level ``id``, ``topic`` and ``difficulty`` of a YAML file, read by
     pattern (a block mapping's keys start their lines), without parsing the file.
@@ -139,10 +142,12 @@ class Bank:
         return out
 
     def _lazily(self, sub: str) -> bool:
-        """Whether files of ``sub`` may be read one by one: every one shows its id (else
-        the whole folder is read, and its errors collected, as before any was asked for)."""
+        """Whether files of ``sub`` may be read one by one: every one shows a plain id (and
+        topic) by pattern; else the whole folder is read, and its errors collected."""
         whole = "templates" if sub == "templates" else "exams"
-        return whole not in self.__dict__ and all(e.id is not None for e in self._index(sub))
+        return whole not in self.__dict__ and all(
+            e.id is not None and _PLAIN.fullmatch(e.id) and (e.topic is None or _PLAIN.fullmatch(e.topic))
+            for e in self._index(sub))
 
     def has_template(self, template_id: str) -> bool:
         if self._lazily("templates"):
@@ -151,6 +156,7 @@ class Bank:
 
     @cached_property
     def exams(self) -> dict[str, Exam]:
+        self.templates  # every exam is checked against the whole bank (and its errors, collected once)
         out: dict[str, Exam] = {}
         for path in self._files("exams"):
             try:
@@ -173,6 +179,8 @@ class Bank:
             if q.template is not None and not self.has_template(q.template):
                 raise SchemaError(exam.source, None, f"questions.{i}.template",
                                   f"no template '{q.template}' in {self.root / 'templates'}")
+            if q.template is not None:
+                self.template(q.template)  # read now: a broken template fails the exam, not its first variant
             if q.params:
                 template = self.template(q.template)
                 checked = {}
@@ -204,8 +212,14 @@ class Bank:
         if question.template is not None:
             return [self.template(question.template)]
         if self._lazily("templates") and all(e.topic is not None for e in self._index("templates")):
-            ids = sorted({e.id for e in self._index("templates") if e.topic == question.topic})
-            pool = [self.template(i) for i in ids]  # the difficulty as parsed, not as the pattern read it
+            pool = []
+            for e in self._index("templates"):
+                if e.topic == question.topic:
+                    try:
+                        pool.append(self._parse(e.path))  # the difficulty as parsed, not as the pattern read it
+                    except SchemaError as exc:  # a broken file is left out, as a full load leaves it out
+                        if str(exc) not in map(str, self.errors):
+                            self.errors.append(exc)
         else:
             pool = list(self.templates.values())
         return sorted((t for t in pool if t.topic == question.topic

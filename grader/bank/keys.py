@@ -149,7 +149,7 @@ def decode(data: Any) -> Any:
     if "$number" in data:
         import numpy as np
 
-        return np.dtype(data["dtype"]).type(data["$number"])
+        return np.dtype(data["dtype"]).type(decode(data["$number"]))
     if "$float" in data:
         return float(data["$float"])
     if "$expr" in data:

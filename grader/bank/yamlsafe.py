@@ -36,6 +36,9 @@ class SchemaError(ValueError):
         where = f"{self.path or '<text>'}" + (f":{line}" if line else "")
         super().__init__(f"{where}: {field}: {message}" if field else f"{where}: {message}")
 
+    def __reduce__(self):  # picklable (it is raised in worker processes too)
+        return SchemaError, (self.path, self.line, self.field, self.message)
+
 
 @dataclass
 class Located:

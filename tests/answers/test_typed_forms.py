@@ -257,7 +257,8 @@ def test_the_fast_path_reads_as_the_parser_does():
 
     texts = ["0.001534", "-2.5e-3", "+0.5", "46 mm", "30\u00b0", "30 deg", "2700 rpm", "1E5", " 7 ", "17 bits",
              ".5", "5.", "280 ms", "0.5236 rad", "3 s", "12 N", "1e-300", "0.2 N m", "240 rad/s^2", "3 kg m^2",
-             "2 m/s", "5 s^-1", "2 Hz", "1 rev/s", "3 sin", "2 pi", "2 e", "1.5 e-3", "4 m s", "3 N m/s^2"]
+             "2 m/s", "5 s^-1", "2 Hz", "1 rev/s", "3 sin", "2 pi", "2 e", "1.5 e-3", "4 m s", "3 N m/s^2",
+             "0.5\x0b", "\uff11\uff12", "0.5\u2028", "\x1c3"]
     fast = 0
     for unit in ["", "m", "mm", "deg", "rad", "s", "rad/s", "bits", "N", "N m", "rad/s^2", "kg m^2", "m/s", "1/s"]:
         for text in texts:
@@ -291,7 +292,8 @@ def test_the_array_fast_path_reads_as_the_parser_does(monkeypatch):
     literals = ["0", "-0", "1", "+2", "-3.5", ".5", "5.", "1e-3", "-2.5E+4", "3.0000", "0.9232", "1234567",
                 "1,500", "1e400", "12345678901234567890123456789012345678901234567890"]
     texts = ["[1,5]", "[1,500]", "[1, 2,]", "[, 1]", "[1; 2, 3]", "[[1, 2], [3]]", "[[1, 2]]", "[[1],[2]]", "[1;2;3]",
-             "[ 1 ,2 ; 3, 4 ]", "[1 2]", "[1, 2] m", "(1, 2)", "[1, 2", "[[1, 2], [3, 4]", "[]", "[1e-3,2e-3]"]
+             "[ 1 ,2 ; 3, 4 ]", "[1 2]", "[1, 2] m", "(1, 2)", "[1, 2", "[[1, 2], [3, 4]", "[]", "[1e-3,2e-3]",
+             "[1,\x0c2]", "[1, 2]\x0b", "[1.,2, 3]", "[\uff11, \uff12]", "[1, 2\u2028]", "[1,\t2]", "[1, 2]\n"]
     for _ in range(400):
         rows, cols = rng.choice([(1, 3), (1, 1), (2, 2), (3, 3), (3, 1), (1, 6), (2, 3)])
         cells = [[rng.choice(literals) for _ in range(cols)] for _ in range(rows)]
@@ -305,7 +307,7 @@ def test_the_array_fast_path_reads_as_the_parser_does(monkeypatch):
     import grader.answers.kinds.arrays as arrays
     from grader.answers.kinds.arrays import numeric_array
 
-    units = ["", "m", "rad", "rad/s", "N m", "rad/s^2", "mm"]
+    units = ["", "m", "rad", "rad/s", "N m", "rad/s^2", "mm", "deg", "deg/s", "1/s", "pi", "N*m", "ms"]
     texts = [(t, "") for t in texts] + [(t + rng.choice([" ", ""]) + u, rng.choice([u, u, "m"]))
                                         for t, u in zip(texts, units * len(texts))]
     fast = 0
@@ -330,7 +332,8 @@ def test_whole_numbers_are_read_as_the_parser_reads_them(monkeypatch):
     """Digits alone skip the parser in integer parts: the same verdict either way."""
     import grader.answers.kinds.numbers as numbers
 
-    texts = ["7", " 12 ", "-3", "+4", "007", "0", "4096", "18446744073709551617", "1" * 45, "12 bits", "7.0", "1,5"]
+    texts = ["7", " 12 ", "-3", "+4", "007", "0", "4096", "18446744073709551617", "1" * 45, "12 bits", "7.0", "1,5",
+             "7\x0b", "\uff17", "7\u2028", "\t7\n"]
     for expected in (7, 12, -3, 4, 0, 2**64 + 1):
         for text in texts:
             fast = numbers.grade_integer(expected, text, unit="bits")

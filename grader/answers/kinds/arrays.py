@@ -25,7 +25,7 @@ def numeric_array(text: object, limits: Limits, unit: str = "", decimal_comma: b
     :class:`AnswerError` otherwise. ``(1.5, -2)`` and ``1.5, -2`` are vectors too.
     Plain numbers in brackets take the fast path (:func:`.common.quick_array`)."""
     if not decimal_comma:
-        quick = quick_array(text, unit, limits.max_literal_digits)
+        quick = quick_array(text, unit, limits)
         if quick is not None:
             return quick
     expr = read(text, (), limits, context="array", decimal_comma=decimal_comma)

@@ -6,6 +6,7 @@ from collections.abc import Iterable
 
 import math
 import re
+from functools import lru_cache
 
 import numpy as np
 
@@ -66,7 +67,8 @@ def read_collection(text: object, variables: Iterable[str] = (), limits: Limits 
     return parse(raw, variables, limits, context="collection", decimal_comma=decimal_comma)
 
 
-_PLAIN_NUMBER = re.compile(r"\s*([-+]?)((?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)(?:\s*(\S+|[A-Za-z][A-Za-z ^/0-9]*))?\s*")
+_PLAIN_NUMBER = re.compile(r"[ \t\r\n]*([-+]?)((?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][-+]?[0-9]+)?)"
+                           r"(?:[ \t\r\n]*(\S+|[A-Za-z][A-Za-z ^/0-9]*))?[ \t\r\n]*")  # ASCII digits, plain spaces
 # units as the parser prints them back (N m, rad/s^2, kg m^2): products, then one divisor
 _CANONICAL_UNIT = re.compile(r"[A-Za-z]+(?:\^\d)?(?: [A-Za-z]+(?:\^\d)?)*(?:/[A-Za-z]+(?:\^\d)?)?")
 _SYMBOL_TEXT = {"\u00b0": "deg"}
@@ -117,42 +119,60 @@ def quick_number(text: object, unit: str, max_digits: int = DEFAULT_LIMITS.max_l
     return value, reading, literal
 
 
-_ENTRY = r"\s*[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?\s*"
+_SPACE = "[ \t\r\n]"  # what the parser reads as space (Python's \s also takes \x0b, \x1c, \u2028: refused)
+_ENTRY = rf"{_SPACE}*[-+]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][-+]?[0-9]+)?{_SPACE}*"
 _ROW = rf"{_ENTRY}(?:,{_ENTRY})*"
 _FLAT = re.compile(rf"\[({_ROW}(?:;{_ROW})*)\]")
-_DIGIT_COMMA_DIGIT = re.compile(r"\d,\d")
-_NESTED = re.compile(rf"\[\s*(\[{_ROW}\](?:\s*,\s*\[{_ROW}\])*)\s*\]")
+_DIGIT_COMMA_DIGIT = re.compile(r"[0-9.],[0-9.]")
+_NESTED = re.compile(rf"\[{_SPACE}*(\[{_ROW}\](?:{_SPACE}*,{_SPACE}*\[{_ROW}\])*){_SPACE}*\]")
+_EDGES = " \t\r\n"
 
 
 def _literal(entry: str) -> tuple[float, str]:
-    text = entry.strip()
+    text = entry.strip(_EDGES)
     digits = text.lstrip("+-")
     return (-float(digits) if text.startswith("-") else float(digits)), (f"-{digits}" if text[0] == "-" else digits)
 
 
-def quick_array(text: object, unit: str = "", max_digits: int = DEFAULT_LIMITS.max_literal_digits
-                ) -> tuple[np.ndarray, str] | None:
+@lru_cache(maxsize=256)
+def _plain_suffix(unit: str) -> bool:
+    """Whether the parser reads ``[a, b] unit`` as exactly ``[a, b]``, printed back with
+    ``unit`` as written (the part's own unit, with a conversion factor of exactly 1):
+    asked of the parser itself, once per unit."""
+    try:
+        expr = read(f"[0.1, 30, 7e-3] {unit}", (), DEFAULT_LIMITS, context="array")
+        scale = unit_scale(expr, unit)
+        value = np.asarray(expr.evaluate(None), dtype=float) * scale
+    except (AnswerError, ArithmeticError, ValueError, TypeError):
+        return False
+    return value.tolist() == [0.1, 30.0, 7e-3] and unit_reading(expr, value, unit, scale) == f"[0.1, 30, 7e-3] {unit}"
+
+
+def quick_array(text: object, unit: str = "", limits: Limits = DEFAULT_LIMITS) -> tuple[np.ndarray, str] | None:
     """The fast path of the commonest array answers, plain numbers in brackets with
     commas between entries (``[1.185, -0.3232, 1.5]``, ``[1, 0; 0, 1]``,
-    ``[[1, 2], [3, 4]]``), bare or followed by the part's own ``unit`` as the sheet
-    writes it (``[0.5, -1] m``): (value, reading), exactly as the full parser gives them
-    (``tests/answers/test_typed_forms.py``); None for anything else, which the parser
-    then reads (spaces between entries, units, formulas, decimal commas, a comma
-    between two digits).
+    ``[[1, 2], [3, 4]]``), bare or followed by the part's own ``unit`` when the parser
+    reads that unit with a factor of exactly 1 (``[0.5, -1] m``): (value, reading),
+    exactly as the full parser gives them (``tests/answers/test_typed_forms.py``); None
+    for anything else, which the parser then reads (spaces between entries, other
+    units, formulas, decimal commas, a comma between two digits, characters other than
+    ASCII digits and plain spaces).
 
     >>> quick_array("[1, +2; .5, 3e-2]")
     (array([[1.  , 2.  ],
            [0.5 , 0.03]]), '[[1, 2], [.5, 3e-2]]')
     """
-    if not isinstance(text, str) or len(text) > 2000 or _DIGIT_COMMA_DIGIT.search(text):
+    if not isinstance(text, str) or len(text) > min(2000, limits.max_length) or _DIGIT_COMMA_DIGIT.search(text):
         return None  # 1,500: the parser decides (thousands, or two entries?)
-    text = text.strip()
+    text = text.strip(_EDGES)
     suffix = ""
     if unit and text.endswith(unit) and text[:-len(unit)].endswith(("] ", "]")):
-        text, suffix = text[:-len(unit)].rstrip(), " " + unit
+        if not _plain_suffix(unit):
+            return None
+        text, suffix = text[:-len(unit)].rstrip(_EDGES), " " + unit
     nested = _NESTED.fullmatch(text)
     if nested:
-        rows = [r.strip()[1:-1] for r in re.findall(r"\[[^\[\]]*\]", nested.group(1))]
+        rows = [r.strip(_EDGES)[1:-1] for r in re.findall(r"\[[^\[\]]*\]", nested.group(1))]
         matrix = True
     else:
         flat = _FLAT.fullmatch(text)
@@ -161,7 +181,8 @@ def quick_array(text: object, unit: str = "", max_digits: int = DEFAULT_LIMITS.m
         rows = flat.group(1).split(";")
         matrix = len(rows) > 1
     cells = [[_literal(e) for e in row.split(",")] for row in rows]
-    if len({len(r) for r in cells}) != 1 or any(len(lit.lstrip("-")) > max_digits for r in cells for _, lit in r):
+    if (len({len(r) for r in cells}) != 1 or 3 * sum(map(len, cells)) > limits.max_nodes
+            or any(len(lit.lstrip("-")) > limits.max_literal_digits for r in cells for _, lit in r)):
         return None  # the parser says why
     values = [[v for v, _ in r] for r in cells]
     if not all(math.isfinite(v) for r in values for v in r):

@@ -145,7 +145,7 @@ def exact_integer(node: Node) -> int | None:
     return out if out.bit_length() <= _EXACT_BITS else None
 
 
-_WHOLE = re.compile(r"\s*([-+]?)(\d+)\s*")
+_WHOLE = re.compile(r"[ \t\r\n]*([-+]?)([0-9]+)[ \t\r\n]*")  # ASCII digits and plain spaces only, as the parser
 
 
 def grade_integer(expected: int, text: object, *, unit: str = "", decimal_comma: bool = False,
