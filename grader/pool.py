@@ -86,7 +86,7 @@ def _run(fn: Callable[[Any, Any], Any], chunk: Sequence[Any]) -> list[Any]:
         import pickle
 
         try:
-            pickle.loads(pickle.dumps(exc))
+            pickle.loads(pickle.dumps(exc))  # safe: the bytes are this process's own pickle of its own exception
         except Exception:  # noqa: BLE001 -- an exception that cannot travel between processes
             raise WorkerError(f"{type(exc).__name__}: {exc}") from None
         if not isinstance(exc, Exception):  # SystemExit, KeyboardInterrupt: an error of the batch
