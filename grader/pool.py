@@ -19,6 +19,7 @@ import os
 import time
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
+from functools import partial
 from typing import Any
 
 __all__ = ["WorkerError", "cores", "no_cycle_collection", "ordered_map", "worker_count"]
@@ -110,8 +111,9 @@ def ordered_map(fn: Callable[[Any, Any], Any], items: Sequence[Any], *, state: A
     times = []
     for item in first:
         start = time.perf_counter()
-        yield fn(state, item)
-        times.append(time.perf_counter() - start)
+        result = fn(state, item)
+        times.append(time.perf_counter() - start)  # the work alone, not what the caller does between items
+        yield result
     rest = items[len(first):]
     warm = times[len(times) // 2:]  # the first items also pay for warming caches up
     workers = worker_count(jobs, len(rest), sum(warm) / max(1, len(warm)))
@@ -127,20 +129,10 @@ def ordered_map(fn: Callable[[Any, Any], Any], items: Sequence[Any], *, state: A
     _STATE["state"] = state
     try:  # a worker that dies raises BrokenProcessPool here (multiprocessing.Pool would wait forever)
         with ProcessPoolExecutor(workers, mp_context=mp.get_context("fork")) as pool:
-            for results in pool.map(_Call(fn), chunks):
+            for results in pool.map(partial(_run, fn), chunks):  # fn travels by its name
                 yield from results
     finally:
         _STATE.clear()
-
-
-class _Call:
-    """``_run`` bound to ``fn``, picklable (``fn`` travels by its qualified name)."""
-
-    def __init__(self, fn):
-        self.fn = fn
-
-    def __call__(self, chunk):
-        return _run(self.fn, chunk)
 
 
 def _square(state: int, x: int) -> int:
