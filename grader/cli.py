@@ -186,7 +186,9 @@ def generate(
     secret_file: Annotated[Optional[Path], typer.Option(
         help="Exam secret; created if the file does not exist. Default: OUT/exam.secret.")] = None,
     date: Annotated[Optional[str], typer.Option(help="Date printed on the sheets (default: today).")] = None,
-    force: Annotated[bool, typer.Option(help="Replace the sheets, keys and submissions in an existing folder.")] = False,
+    force: Annotated[bool, typer.Option(help="Replace the sheets, keys and submissions an earlier generation wrote in "
+                                             "this folder (files rob1 did not write, or that were changed since, are "
+                                             "never deleted).")] = False,
     format_: Annotated[str, typer.Option("--format", "-f",
                                          help="Sheet formats, comma-separated: md, tex, pdf (pdf needs pdflatex).")] = "md",
     jobs: Annotated[Optional[int], typer.Option("--jobs", "-j", help="Worker processes (default: one per core when the "
@@ -232,6 +234,9 @@ def _generate(exam_ref, out, n_variants, roster, secret_file, date, force, forma
 
     for line in generated.unfair[:10]:
         warn(f"does not test what it should: {line} (the exam fixes its data; change them)")
+    if generated.kept:
+        shown = ", ".join(generated.kept[:5]) + (f" and {len(generated.kept) - 5} more" if len(generated.kept) > 5 else "")
+        warn(f"kept {len(generated.kept)} file(s) --force did not write or that were changed since: {shown}")
 
 
 # -- grade ---------------------------------------------------------------------------
@@ -261,6 +266,10 @@ def grade(
     solve_again: Annotated[bool, typer.Option(
         "--solve-again", help="Solve every variant again from the bank instead of reading the answer keys the "
                               "manifest recorded at generation (after a fix to a solver).")] = False,
+    gradebook_format: Annotated[str, typer.Option(
+        "--gradebook-format", help="rob1: a column per part, a row per student of the roster (absent ones too); "
+                                   "moodle or canvas: one grade per graded student, in the columns Moodle's "
+                                   "'Import CSV file' or Canvas's gradebook import read (see the README).")] = "rob1",
     bank: BankOpt = None,
     json_: JsonOpt = False,
 ) -> None:
@@ -275,17 +284,21 @@ def grade(
     Example: rob1 grade sample-midterm midterm/submissions --secret-file midterm/exam.secret
     --overrides midterm/overrides.yaml
     """
-    _run(_grade, exam, paths, secret_file, out, feedback, jobs, manifest, overrides, bank, json_, solve_again)
+    _run(_grade, exam, paths, secret_file, out, feedback, jobs, manifest, overrides, bank, json_, solve_again,
+         gradebook_format)
 
 
 def _grade(exam_ref, paths, secret_file, out, feedback, jobs, manifest, overrides_path, bank_path, json_,
-           solve_again=False):
+           solve_again=False, gradebook_format="rob1"):
+    from grader.grading.gradebook import GRADEBOOK_FORMATS
     from grader.output import Progress, emit_json
     from grader.workflow import grade_exam
 
+    if gradebook_format not in GRADEBOOK_FORMATS:
+        raise UsageError(f"--gradebook-format takes {', '.join(GRADEBOOK_FORMATS)}; got {gradebook_format!r}")
     report = grade_exam(_bank(bank_path), exam_ref, paths, gradebook=out, feedback=feedback, secret_file=secret_file,
                         manifest=manifest, overrides=overrides_path, jobs=jobs, progress=Progress("grading"),
-                        use_keys=not solve_again)
+                        use_keys=not solve_again, gradebook_format=gradebook_format)
     if json_:
         emit_json(report.to_dict())
     else:
@@ -315,6 +328,14 @@ def _print_grade(report) -> None:
             print(f"predicted mistake in {key}, made by {n}: {fb}")
     _print_unreadable(graded)
     _print_applied(report.outcome, report.overrides)
+    if report.absent:
+        absent = [a for a in report.absent if a["status"] == "absent"]
+        failed = [a for a in report.absent if a["status"] != "absent"]
+        for what, group in (("absent (no file)", absent), ("not graded (see the problems)", failed)):
+            if group:
+                names = ", ".join(a["student"] + (f" ({a['name']})" if a["name"] else "") for a in group[:10])
+                more = f" and {len(group) - 10} more" if len(group) > 10 else ""
+                warn(f"{len(group)} student(s) of the roster {what}: {names}{more}")
     unused = report.variants.get("keys_unused")
     if unused:
         warn(f"note: the manifest's answer keys were not used ({unused}); every variant was solved again")
@@ -639,7 +660,16 @@ def _validate(paths, samples, bank_path, json_, only=(), jobs=None):
         raise typer.Exit(1)
 
 
+def _terminated(signum, frame) -> None:
+    """SIGTERM (``kill``, a batch system's time limit) ends rob1 as Ctrl-C does: the
+    ``finally`` clauses run, so temporary files are removed and workers are stopped."""
+    raise SystemExit(128 + signum)
+
+
 def main() -> None:
+    import signal
+
+    signal.signal(signal.SIGTERM, _terminated)
     app()
 
 

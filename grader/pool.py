@@ -35,10 +35,12 @@ def cores() -> int:
 MEASURED = 8
 """With the default number of workers, this many items are done in-process first, and
 timed: the rest go to workers only when they would take longer than :data:`WORTH`."""
-WORTH = 1.0
-"""Seconds of work left below which starting workers does not pay (forking them costs
-about 0.1 s, and two cores of this machine do about 1.6 times the work of one:
-docs/benchmarks.md, issue 13)."""
+WORTH = 3.0
+"""Seconds of work left below which starting workers does not pay: forking them costs
+about 0.1 s, sending each result back to this process costs more (a graded final is
+tens of kB of pickle), and two cores of this machine do only about 1.6 times the work
+of one (docs/benchmarks.md, issues 13 and 14: at 1 s, a hundred finals were graded
+10 % slower by two workers than by one process)."""
 ITEM_WORTH = 0.005
 """Seconds an item must take for workers to pay: reading an item's result back in the
 parent costs 0.2-0.4 ms, and below this the second core saves no more (a midterm
@@ -77,6 +79,40 @@ def no_cycle_collection() -> Iterator[None]:
 
 class WorkerError(RuntimeError):
     """An error in a worker process that could not be sent back as itself."""
+
+
+def _worker_start(parent: int) -> None:
+    """Make a worker end with the process that started it, however that one ends.
+
+    A parent killed outright (SIGKILL, or SIGTERM without a handler) runs no clean-up,
+    and its workers would wait for work forever. On Linux the kernel sends the worker
+    SIGKILL when its parent dies (``prctl(PR_SET_PDEATHSIG)``); elsewhere, and should
+    that call fail, a thread checks every 0.2 s that the parent is still there. Ctrl-C
+    in a terminal reaches the whole process group: the workers ignore it and the parent
+    stops them, so that an interruption is handled once, in one place.
+    """
+    import signal
+    import threading
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG = 1
+    except (OSError, AttributeError):  # not Linux: the thread alone
+        pass
+    if os.getppid() != parent:  # the parent died before the call above took effect
+        os._exit(1)
+
+    def watch() -> None:
+        while True:
+            time.sleep(0.2)
+            if os.getppid() != parent:
+                os._exit(1)
+
+    threading.Thread(target=watch, name="rob1-parent-watch", daemon=True).start()
 
 
 def _run(fn: Callable[[Any, Any], Any], chunk: Sequence[Any]) -> list[Any]:
@@ -127,11 +163,13 @@ def ordered_map(fn: Callable[[Any, Any], Any], items: Sequence[Any], *, state: A
     size = chunk or max(1, min(32, len(rest) // (workers * 8) or 1))
     chunks = [rest[i:i + size] for i in range(0, len(rest), size)]
     _STATE["state"] = state
+    pool = ProcessPoolExecutor(workers, mp_context=mp.get_context("fork"), initializer=_worker_start,
+                               initargs=(os.getpid(),))
     try:  # a worker that dies raises BrokenProcessPool here (multiprocessing.Pool would wait forever)
-        with ProcessPoolExecutor(workers, mp_context=mp.get_context("fork")) as pool:
-            for results in pool.map(partial(_run, fn), chunks):  # fn travels by its name
-                yield from results
-    finally:
+        for results in pool.map(partial(_run, fn), chunks):  # fn travels by its name
+            yield from results
+    finally:  # done, failed, interrupted or abandoned by the caller: the chunks not started are dropped
+        pool.shutdown(wait=True, cancel_futures=True)
         _STATE.clear()
 
 
