@@ -36,10 +36,11 @@ from grader.grading import (AppliedOverride, GradedSubmission, OutputPathError, 
                             apply_overrides, check_output_paths, grade_batch, load_overrides, output_paths,
                             record_run, regrade, score_changes, submission_files, summarise, unreadable_answers,
                             write_outputs)
+from grader.grading.gradebook import GRADEBOOK_FORMATS, absent_students
 from grader import __version__
 from grader.bank.keys import manifest_keys
 from grader.render.folder import (MANIFEST, SHEET_FORMATS, GeneratedVariant, ManifestError, manifest_students,
-                                  prepare_exam_folder, read_manifest_entries,
+                                  prepare_exam_folder, read_manifest_entries, variant_names,
                                   write_exam_folder)
 
 __all__ = ["GeneratedExam", "GradingReport", "InputError", "RegradingReport", "generate_exam", "grade_exam",
@@ -101,6 +102,8 @@ class GeneratedExam:
     secret_file: Path
     secret_created: bool
     """the secret was created by this generation (keep it: grading needs it)"""
+    kept: list[str] = field(default_factory=list)
+    """files ``force`` left in the folder: rob1 did not write them, or they were changed since"""
 
     @property
     def manifest(self) -> Path:
@@ -116,7 +119,7 @@ class GeneratedExam:
         return {"exam": self.exam.id, "out": str(self.out), "variants": len(self.variants),
                 "secret": str(self.secret_file), "secret_created": self.secret_created,
                 "manifest": str(self.manifest), "seeds": {g.name: g.seed for g in self.variants},
-                "unfair": self.unfair}
+                "unfair": self.unfair, "kept": self.kept}
 
 
 def generate_exam(bank: Bank, exam_ref: str | Path, out: str | Path, *, roster: str | Path | None = None,
@@ -159,7 +162,7 @@ def generate_exam(bank: Bank, exam_ref: str | Path, out: str | Path, *, roster: 
     try:
         if secret_path.exists():
             load_secret(secret_path)  # a secret that cannot be used fails before the folder is touched
-        prepare_exam_folder(out, force=force)
+        kept = prepare_exam_folder(out, force=force, names=[n for n, _, _ in variant_names(students, variants)])
         secret, created = ensure_secret(secret_path)
     except ValueError as exc:  # FolderNotEmpty, ExamFolderError, a secret too short
         raise InputError(str(exc)) from exc
@@ -169,7 +172,7 @@ def generate_exam(bank: Bank, exam_ref: str | Path, out: str | Path, *, roster: 
                                       jobs=jobs)
     except ConstraintError as exc:  # data an exam fixes leave no draw that meets a constraint
         raise InputError(f"the exam's data cannot be used: {exc}") from exc
-    return GeneratedExam(exam, out, generated, secret_path, created)
+    return GeneratedExam(exam, out, generated, secret_path, created, kept)
 
 
 # -- grade ----------------------------------------------------------------------------
@@ -218,6 +221,8 @@ class GradingReport:
     variants: dict[str, Any] = field(default_factory=dict)
     """how the variants graded against were had (:attr:`grader.grading.BatchResult.variants`),
     and ``keys_unused``: why the manifest's answer keys could not be used, if so"""
+    absent: list[dict[str, str]] = field(default_factory=list)
+    """students of the roster without a graded submission: ``{"student", "name", "status"}``"""
 
     @property
     def graded(self) -> list[GradedSubmission]:
@@ -235,14 +240,15 @@ class GradingReport:
             "graded": [g.to_dict() for g in self.graded], "problems": _problems_data(self.problems),
             "unreadable": [u.to_dict() for u in unreadable_answers(self.graded)],
             "overrides": self.outcome.to_dict(self.overrides), "summary": self.summary.to_dict(),
-            "variants": self.variants,
+            "variants": self.variants, "absent": self.absent,
         }
 
 
 def grade_exam(bank: Bank, exam_ref: str | Path, paths: Sequence[str | Path], *, gradebook: str | Path,
                feedback: str | Path | None = None, secret_file: str | Path | None = None,
                manifest: str | Path | None = None, overrides: str | Path | None = None, jobs: int | None = None,
-               progress: Progress | None = None, use_keys: bool = True) -> GradingReport:
+               progress: Progress | None = None, use_keys: bool = True,
+               gradebook_format: str = "rob1") -> GradingReport:
     """Grade the submission files among ``paths`` (folders searched recursively) and
     write the gradebook, a feedback file per student (default folder beside the
     gradebook) and the run file (for :func:`regrade_run`).
@@ -257,7 +263,15 @@ def grade_exam(bank: Bank, exam_ref: str | Path, paths: Sequence[str | Path], *,
     answer keys (when they are of this exam, its secret and this version of rob1) the
     variants are not solved again; ``use_keys=False`` solves every one from the bank
     (after a fix to a solver: the gradebook is the same when nothing changed).
+
+    With a manifest of named students, the gradebook has a row for every one of them:
+    those with no gradable file are ``absent`` (or ``not graded`` when their files had
+    problems), and :attr:`GradingReport.absent` lists them. ``gradebook_format``:
+    ``rob1`` (every part), or ``moodle`` / ``canvas`` (one grade per student, as those
+    LMSs import it: :func:`grader.grading.gradebook.lms_gradebook_csv`).
     """
+    if gradebook_format not in GRADEBOOK_FORMATS:
+        raise InputError(f"gradebook formats are {', '.join(GRADEBOOK_FORMATS)}; got {gradebook_format!r}")
     decisions = _read_overrides(overrides)  # first: a malformed file fails at once
     exam = bank.exam(exam_ref)
     missing = [str(p) for p in paths if not Path(p).exists()]
@@ -287,13 +301,17 @@ def grade_exam(bank: Bank, exam_ref: str | Path, paths: Sequence[str | Path], *,
     files = submission_files(paths)
     result = grade_batch(bank, exam, files, secret, jobs=jobs, progress=progress, roster=roster, keys=keys)
     decided = _decide(result.graded, decisions)
+    graded_ids = {g.student for g in decided.graded}
+    ungraded = sorted({p.student for p in result.problems if p.student in (roster or {}) and p.student not in graded_ids})
     run = record_run(decided.graded, exam=exam, exam_ref=exam_ref, bank=bank, gradebook=outputs.gradebook,
-                     feedback=outputs.feedback, secret_file=secret_file, manifest=manifest, overrides=overrides)
+                     feedback=outputs.feedback, secret_file=secret_file, manifest=manifest, overrides=overrides,
+                     gradebook_format=gradebook_format, roster=roster, ungraded=ungraded)
     write_outputs(decided.graded, title=exam.title, reference=bank.part_keys(exam, 0),
                   gradebook=outputs.gradebook, feedback=outputs.feedback, run=run, run_file=outputs.run_file)
     return GradingReport(exam, files, outputs, decided, result.problems + decided.unmatched,
                          summarise(decided.graded), Path(overrides) if overrides is not None else None,
-                         {**result.variants, "keys_unused": keys_unused})
+                         {**result.variants, "keys_unused": keys_unused},
+                         absent_students(decided.graded, roster, ungraded))
 
 
 # -- regrade --------------------------------------------------------------------------
@@ -357,7 +375,8 @@ def regrade_run(run: RunRecord, bank: Bank, *, run_file: str | Path, overrides: 
     decided = _decide(result.graded, decisions)
     new_run = record_run(decided.graded, exam=exam, exam_ref=run.exam_ref, bank=bank, gradebook=outputs.gradebook,
                          feedback=outputs.feedback, secret_file=run.secret_file, manifest=run.manifest,
-                         overrides=overrides)
+                         overrides=overrides, gradebook_format=run.gradebook_format, roster=run.roster,
+                         ungraded=run.ungraded)
     changes, totals = score_changes(run, decided.graded)
     write_outputs(decided.graded, title=exam.title, reference=bank.part_keys(exam, 0),
                   gradebook=outputs.gradebook, feedback=outputs.feedback, run=new_run, run_file=outputs.run_file)

@@ -50,8 +50,15 @@ def test_an_exam_folder_is_prepared_without_losing_what_must_be_kept(tmp_path):
     with pytest.raises(FolderNotEmpty) as info:
         prepare_exam_folder(out)
     assert info.value.path == out and (out / "sheets" / "old.md").exists()
-    prepare_exam_folder(out, force=True)
-    assert sorted(p.name for p in out.iterdir()) == ["exam.secret", "notes.txt"]
+    # no manifest says rob1 wrote them: force keeps them, and refuses when the generation would write over one
+    assert prepare_exam_folder(out, force=True, names=["new"]) == ["keys/old.md", "sheets/old.md",
+                                                                   "submissions/old.md"]
+    with pytest.raises(ExamFolderError, match="no readable manifest.json.*: keys/old.md, sheets/old.md"):
+        prepare_exam_folder(out, force=True, names=["old"])
+    (out / "sheets" / ".s1.md.k3j_9x.tmp").write_text("half a sheet")  # a killed run's temporary file
+    prepare_exam_folder(out, force=True, names=["new"])
+    assert not (out / "sheets" / ".s1.md.k3j_9x.tmp").exists() and (out / "sheets" / "old.md").exists()
+    assert (out / "notes.txt").read_text() == "mine"
     with pytest.raises(ExamFolderError, match="is a file"):
         prepare_exam_folder(out / "notes.txt")
 
@@ -59,7 +66,7 @@ def test_an_exam_folder_is_prepared_without_losing_what_must_be_kept(tmp_path):
 def test_the_manifest_is_read_where_it_is_written(tmp_path):
     path = tmp_path / "manifest.json"
     path.write_text(json.dumps({"variants": [{"student": "s1"}, {"student": "s2"}]}))
-    assert manifest_students(path) == {"s1", "s2"}
+    assert set(manifest_students(path)) == {"s1", "s2"}
     path.write_text(json.dumps({"variants": [{"student": None}]}))
     assert manifest_students(path) is None  # anonymous variants: no roster
     for text in ("{", "[]", '{"variants": 3}', '{"variants": [7]}'):
@@ -152,7 +159,7 @@ def test_generate_grade_and_regrade_as_library_calls(bank, tmp_path):
     assert [p.student for p in report.problems] == ["s9"] and "not on this exam's roster" in report.problems[0].message
     data = json.loads(json.dumps(report.to_dict()))
     assert list(data) == ["exam", "gradebook", "feedback", "run", "files", "graded", "problems", "unreadable",
-                          "overrides", "summary", "variants"]
+                          "overrides", "summary", "variants", "absent"]
     # graded against the answer keys of the manifest beside the secret: no variant solved again
     assert data["variants"] == {"from_keys": 2, "built": 0, "questions_solved": 0, "keys_unused": None}
     assert data["files"] == 3 and data["overrides"] == {"file": None, "applied": [], "unmatched": []}

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Collection, Iterable
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -16,7 +16,7 @@ if TYPE_CHECKING:
     from .overrides import Override
 
 __all__ = ["BatchResult", "GradedSubmission", "PartResult", "Problem", "grade_batch", "grade_submission",
-           "submission_files"]
+           "handed_in", "submission_files"]
 
 SUFFIXES = (".yaml", ".yml", ".json")
 
@@ -206,16 +206,55 @@ def submission_files(paths: Iterable[str | Path]) -> list[Path]:
     """The submission files among ``paths``: files as given, folders searched recursively.
 
     Everything in a folder with a submission suffix that is not itself a folder is
-    returned, links, pipes and devices included, so that each is reported (and none
-    is passed over in silence).
+    returned, links, pipes and devices included, and every link to a folder (which the
+    search does not enter), so that each is reported (and none is passed over in
+    silence, or followed out of the folder: :func:`~.submission.load_submission`).
     """
     found: list[Path] = []
     for p in map(Path, paths):
         if p.is_dir():
-            found.extend(sorted(f for f in p.rglob("*") if f.suffix.lower() in SUFFIXES and not f.is_dir()))
+            found.extend(sorted(f for f in p.rglob("*")
+                                if (f.suffix.lower() in SUFFIXES and not (f.is_dir() and not f.is_symlink()))
+                                or (f.is_symlink() and f.is_dir())))
         else:
             found.append(p)
     return found
+
+
+def handed_in(graded: GradedSubmission) -> float:
+    """When a submission was handed in, which decides between two of one student (the
+    newest is graded): the time the file gives (``submitted:``, as an LMS export
+    writes it), else the file's modification time; 0 when neither is known."""
+    if graded.submission is not None and graded.submission.submitted is not None:
+        return graded.submission.submitted
+    try:
+        return graded.path.stat().st_mtime if graded.path is not None else 0.0
+    except OSError:
+        return 0.0
+
+
+def _when_text(graded: GradedSubmission) -> str:
+    import datetime as dt
+
+    said = graded.submission is not None and graded.submission.submitted is not None
+    when = dt.datetime.fromtimestamp(handed_in(graded), dt.timezone.utc).strftime("%Y-%m-%d %H:%M:%S UTC")
+    return f"{'submitted' if said else 'modified'} {when}"
+
+
+def _newest_by_student(graded: list[GradedSubmission]) -> tuple[dict[str, GradedSubmission],
+                                                                  dict[str, list[GradedSubmission]]]:
+    """The submission graded for each student (the newest, :func:`handed_in`; of two
+    equally new, the later path), and the others of students who have several."""
+    by: dict[str, list[GradedSubmission]] = {}
+    for g in graded:
+        by.setdefault(g.student, []).append(g)
+    chosen, others = {}, {}
+    for student, mine in by.items():
+        best = max(mine, key=lambda g: (handed_in(g), str(g.path)))
+        chosen[student] = best
+        if len(mine) > 1:
+            others[student] = [g for g in mine if g is not best]
+    return chosen, others
 
 
 class _Variants:
@@ -279,7 +318,7 @@ def _seed_for(sub: Submission, exam: Exam, secret: bytes | None) -> int:
 
 
 def _grade_one(path: Path, exam: Exam, variants: _Variants, secret: bytes | None,
-               roster: set[str] | None = None) -> GradedSubmission | Problem:
+               roster: Collection[str] | None = None) -> GradedSubmission | Problem:
     student = None
     try:
         sub = load_submission(path)
@@ -303,7 +342,7 @@ class _Batch:
     exam: Exam
     variants: _Variants
     secret: bytes | None
-    roster: set[str] | None
+    roster: Collection[str] | None
 
 
 def _grade_item(batch: _Batch, path: Path) -> tuple[GradedSubmission | Problem, dict[str, int]]:
@@ -314,7 +353,7 @@ def _grade_item(batch: _Batch, path: Path) -> tuple[GradedSubmission | Problem, 
 
 def grade_batch(bank: Bank, exam: Exam, files: Iterable[str | Path], secret: bytes | None = None, *,
                 jobs: int | None = 1, progress: Callable[[int, int], None] | None = None,
-                roster: set[str] | None = None, keys: dict[int, dict] | None = None) -> BatchResult:
+                roster: Collection[str] | None = None, keys: dict[int, dict] | None = None) -> BatchResult:
     """Grade every file; a bad file becomes a :class:`Problem` and never stops the batch.
 
     With ``roster`` (the students of the generated exam), a student not on it is a
@@ -326,7 +365,8 @@ def grade_batch(bank: Bank, exam: Exam, files: Iterable[str | Path], secret: byt
     and the rest go to one worker per core when that pays: :func:`grader.pool.ordered_map`),
     forked once with the bank, exam and keys loaded. The result does not depend on
     ``jobs``: files are taken in sorted order, results come back in that order, and when
-    a student has several files the first one is graded and the others are reported.
+    a student has several files the newest is graded and the others are reported
+    (:func:`handed_in`).
     """
     from grader.pool import no_cycle_collection, ordered_map
 
@@ -346,18 +386,19 @@ def grade_batch(bank: Bank, exam: Exam, files: Iterable[str | Path], secret: byt
     with no_cycle_collection():
         take(ordered_map(_grade_item, paths, state=batch, jobs=jobs))
     result = BatchResult(variants=counts)
-    seen: dict[str, Path | None] = {}
+    chosen, others = _newest_by_student([o for o in outcomes if isinstance(o, GradedSubmission)])
     for outcome in outcomes:
         if isinstance(outcome, Problem):
             result.problems.append(outcome)
-            continue
-        if outcome.student in seen:
-            result.problems.append(Problem(outcome.path, f"student '{outcome.student}' already has a submission "
-                                           f"({seen[outcome.student]}); this one was not graded", outcome.student))
-            continue
-        seen[outcome.student] = outcome.path
-        result.graded.append(outcome)
-        result.problems.extend(Problem(outcome.path, note, outcome.student) for note in outcome.notes)
+        elif outcome.student in others and outcome is not chosen[outcome.student]:
+            kept = chosen[outcome.student]
+            result.problems.append(Problem(
+                outcome.path, f"student '{outcome.student}' has {len(others[outcome.student]) + 1} submissions; the "
+                f"newest was graded ({kept.path}, {_when_text(kept)}), not this one ({_when_text(outcome)})",
+                outcome.student))
+        else:
+            result.graded.append(outcome)
+            result.problems.extend(Problem(outcome.path, note, outcome.student) for note in outcome.notes)
     result.graded.sort(key=lambda g: g.student)
     mismatched = sum(p.mismatch for p in result.problems)
     if secret is not None and mismatched >= 2 and not any(g.claimed_variant for g in result.graded):

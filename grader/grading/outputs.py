@@ -10,7 +10,7 @@ from pathlib import Path
 from grader.files import sync_all, write_atomic
 
 from .grade import GradedSubmission
-from .gradebook import gradebook_csv, part_columns
+from .gradebook import gradebook_csv, lms_gradebook_csv, part_columns
 from .report import feedback_filenames, feedback_markdown
 from .runs import RunRecord, run_json, run_path
 
@@ -89,13 +89,19 @@ def clear_old_feedback(folder: Path, keep: set[str]) -> None:
 
 def write_outputs(graded: Sequence[GradedSubmission], *, title: str, reference: Sequence[str], gradebook: Path,
                   feedback: Path, run: RunRecord, run_file: Path) -> None:
-    """Write the feedback files, then the gradebook, then the run file (last, so that a
-    run file never describes files that were not written). Each file is replaced
-    atomically; the feedback files are synced to disk together, before the gradebook."""
+    """Write the feedback files, then the gradebook (in the run's gradebook format, with
+    a row for each student of its roster), then the run file (last, so that a run file
+    never describes files that were not written). Each file is replaced atomically and
+    is private (grades are personal); the feedback files are synced to disk together,
+    before the gradebook."""
     names = feedback_filenames([g.student for g in graded])
     clear_old_feedback(feedback, set(names.values()))
     for g in graded:
         write_atomic(feedback / names[g.student], feedback_markdown(g, title), durable=False)
     sync_all()
-    write_atomic(gradebook, gradebook_csv(graded, part_columns(graded, reference)))
+    if run.gradebook_format == "rob1":
+        book = gradebook_csv(graded, part_columns(graded, reference), run.roster, run.ungraded)
+    else:
+        book = lms_gradebook_csv(graded, run.gradebook_format, title=title, roster=run.roster)
+    write_atomic(gradebook, book)
     write_atomic(run_file, run_json(run))

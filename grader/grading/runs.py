@@ -13,7 +13,10 @@ instructor's decision or a fix, and the scores that changed can be named.
       "manifest": "/abs/manifest.json",       or null
       "overrides": "/abs/overrides.yaml",     or null
       "gradebook": "/abs/grades.csv",
+      "gradebook_format": "rob1",             or moodle, canvas (optional; rob1 when absent)
       "feedback": "/abs/grades-feedback",
+      "roster": {"s001": "Ada Lovelace"},     the manifest's students, id -> name, or null (optional)
+      "ungraded": ["s007"],                   students of the roster whose files could not be graded (optional)
       "submissions": [{
         "student": "s001", "exam": "sample-midterm", "seed": 149514531797921,
         "file": "/abs/subs/s001.yaml",
@@ -39,6 +42,7 @@ from typing import Any
 from grader.bank import Bank, Exam, Variant
 
 from .grade import GradedSubmission, Problem, grade_submission
+from .gradebook import GRADEBOOK_FORMATS
 from .submission import Submission
 
 __all__ = ["FORMAT_VERSION", "PartChange", "RegradeResult", "RunEntry", "RunFileError", "RunRecord", "TotalChange",
@@ -100,6 +104,11 @@ class RunRecord:
     secret_file: str | None = None
     manifest: str | None = None
     overrides: str | None = None
+    gradebook_format: str = "rob1"
+    roster: dict[str, str] | None = None
+    """the exam's students (id -> name) when the manifest gave them: each gets a row"""
+    ungraded: tuple[str, ...] = ()
+    """students of the roster who handed in files that could not be graded"""
 
 
 def run_path(gradebook: str | Path) -> Path:
@@ -137,11 +146,14 @@ def _entry(g: GradedSubmission) -> RunEntry:
 
 def record_run(graded: Sequence[GradedSubmission], *, exam: Exam, exam_ref: str | Path, bank: Bank,
                gradebook: str | Path, feedback: str | Path, secret_file: str | Path | None = None,
-               manifest: str | Path | None = None, overrides: str | Path | None = None) -> RunRecord:
+               manifest: str | Path | None = None, overrides: str | Path | None = None,
+               gradebook_format: str = "rob1", roster: dict[str, str] | None = None,
+               ungraded: Sequence[str] = ()) -> RunRecord:
     """The record of a grading run (``graded`` after any overrides)."""
     return RunRecord(exam.id, stored_exam_ref(exam_ref), _abs(bank.root), _abs(gradebook), _abs(feedback),
                      tuple(_entry(g) for g in sorted(graded, key=lambda g: g.student)),
-                     _abs(secret_file), _abs(manifest), _abs(overrides))
+                     _abs(secret_file), _abs(manifest), _abs(overrides), gradebook_format,
+                     dict(roster) if roster else None, tuple(sorted(set(ungraded))))
 
 
 def run_json(run: RunRecord) -> str:
@@ -151,7 +163,8 @@ def run_json(run: RunRecord) -> str:
     head = {
         "rob1_run": FORMAT_VERSION, "exam": run.exam, "exam_ref": run.exam_ref, "bank": run.bank,
         "secret_file": run.secret_file, "manifest": run.manifest, "overrides": run.overrides,
-        "gradebook": run.gradebook, "feedback": run.feedback, "submissions": [],
+        "gradebook": run.gradebook, "gradebook_format": run.gradebook_format, "feedback": run.feedback,
+        "roster": run.roster, "ungraded": list(run.ungraded), "submissions": [],
     }
     lines = [json.dumps({
         "student": e.student, "exam": e.exam, "seed": e.seed, "file": e.file, "answers": e.answers,
@@ -201,7 +214,14 @@ def _record(data: Any) -> RunRecord:
     text = {k: _check(data[k], str, k) for k in ("exam", "exam_ref", "bank", "gradebook", "feedback")}
     optional = {k: _check(data.get(k), str, k, optional=True) for k in ("secret_file", "manifest", "overrides")}
     entries = tuple(_run_entry(e, i) for i, e in enumerate(_check(data["submissions"], list, "submissions")))
-    return RunRecord(**text, submissions=entries, **optional)
+    fmt = _check(data.get("gradebook_format", "rob1"), str, "gradebook_format")
+    if fmt not in GRADEBOOK_FORMATS:
+        raise ValueError(f"'gradebook_format' is {fmt!r}, not one of {', '.join(GRADEBOOK_FORMATS)}")
+    roster = _check(data.get("roster"), dict, "roster", optional=True)
+    for k, v in (roster or {}).items():
+        _check(v, str, f"roster.{k}")
+    ungraded = tuple(_check(s, str, "ungraded") for s in _check(data.get("ungraded", []), list, "ungraded"))
+    return RunRecord(**text, submissions=entries, **optional, gradebook_format=fmt, roster=roster, ungraded=ungraded)
 
 
 def _run_entry(e: Any, i: int) -> RunEntry:

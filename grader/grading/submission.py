@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import codecs
 import json
+import os
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -23,7 +24,7 @@ __all__ = ["MAX_SUBMISSION_BYTES", "Submission", "SubmissionError", "load_submis
 
 MAX_SUBMISSION_BYTES = 256_000
 MAX_ANSWERS = 500
-_FIELDS = {"student", "exam", "variant", "answers"}
+_FIELDS = {"student", "exam", "variant", "answers", "submitted"}
 _SEED = re.compile(r"^\d{1,20}$")
 _YAML_NULLS = {"", "~", "null", "Null", "NULL"}
 
@@ -41,6 +42,9 @@ class Submission:
     path: Path | None = None
     notes: tuple[str, ...] = field(default=())
     """things worth telling the instructor that did not stop grading"""
+    submitted: float | None = None
+    """when it was handed in, as the file says (``submitted:``, ISO 8601; a time without
+    a zone is taken as UTC), in seconds since 1970; None when it does not say"""
 
 
 def _decode(raw: bytes) -> str:
@@ -163,7 +167,8 @@ def parse_submission(text: str, fmt: str, path: Path | None = None) -> Submissio
     notes = []
     unknown = sorted(set(data) - _FIELDS)
     if unknown:
-        notes.append(f"unknown field(s) {', '.join(unknown)} ignored; the fields are student, exam, variant, answers")
+        notes.append(f"unknown field(s) {', '.join(unknown)} ignored; the fields are student, exam, variant, answers "
+                     "and submitted")
     for required in ("student", "exam", "answers"):
         if required not in data:
             raise SubmissionError(f"the field '{required}' is missing")
@@ -201,7 +206,24 @@ def parse_submission(text: str, fmt: str, path: Path | None = None) -> Submissio
             answers[key] = _text(v, f"the answer to {key}")
     except RecursionError:
         raise SubmissionError("an answer is nested too deeply") from None
-    return Submission(student, exam, answers, variant, path, tuple(notes))
+    return Submission(student, exam, answers, variant, path, tuple(notes), _submitted(data.get("submitted")))
+
+
+def _submitted(value: Any) -> float | None:
+    """The ``submitted`` field as seconds since 1970, or None (absent or blank)."""
+    import datetime as dt
+
+    if value in (None, ""):
+        return None
+    text = _text(value, "submitted").strip()
+    try:
+        when = dt.datetime.fromisoformat(text[:40])
+    except ValueError:
+        raise SubmissionError(f"'submitted' must be a date and time like 2027-01-20T10:15:00Z, got {text[:40]!r}"
+                              ) from None
+    if when.tzinfo is None:
+        when = when.replace(tzinfo=dt.timezone.utc)
+    return when.timestamp()
 
 
 def load_submission(path: str | Path) -> Submission:
@@ -209,15 +231,23 @@ def load_submission(path: str | Path) -> Submission:
     :class:`SubmissionError` saying what is wrong with it."""
     path = Path(path)
     fmt = {".yaml": "yaml", ".yml": "yaml", ".json": "json"}.get(path.suffix.lower())
-    if fmt is None:
+    if fmt is None and not path.is_symlink():
         raise SubmissionError("submissions are .yaml, .yml or .json files")
     try:
-        if not path.exists() and not path.is_symlink():
+        if path.is_symlink():  # never followed: a folder of submissions cannot reach outside itself
+            try:
+                target = f" to {path.readlink()}"
+            except OSError:
+                target = ""
+            what = "folder" if path.is_dir() else "file"
+            raise SubmissionError(f"the path is a symbolic link{target}; rob1 does not follow links: copy the {what} "
+                                  "itself here, or name the one it points to")
+        if not path.exists():
             raise SubmissionError("the file does not exist")
         if not path.is_file():  # a pipe, a device, a dangling link: never opened (a pipe would block)
-            what = "a broken link" if path.is_symlink() and not path.exists() else "not a regular file"
-            raise SubmissionError(f"the path is {what}; submissions are plain files")
-        with path.open("rb") as f:
+            raise SubmissionError("the path is not a regular file; submissions are plain files")
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NOFOLLOW", 0))  # a link put in its place since: refused
+        with os.fdopen(fd, "rb") as f:
             raw = f.read(MAX_SUBMISSION_BYTES + 1)  # never more than the limit, whatever stat says
         if len(raw) > MAX_SUBMISSION_BYTES:
             raise SubmissionError(f"the file is larger than {MAX_SUBMISSION_BYTES:,} bytes, the limit for a submission")

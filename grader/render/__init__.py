@@ -12,6 +12,7 @@ figures of the statements; a key shows those and the figures of the answers.
 from __future__ import annotations
 
 import datetime as _dt
+import re
 from dataclasses import dataclass
 from functools import lru_cache
 from typing import TYPE_CHECKING
@@ -30,7 +31,7 @@ if TYPE_CHECKING:
     from grader.bank.solve import Figure
 
 __all__ = ["FIGURE_FILE_TYPES", "FORMATS", "SheetFigure", "expected_markdown", "expected_plain", "figure_file",
-           "points", "render_key", "render_sheet", "sheet_figures", "unit_tex"]
+           "md_text", "points", "render_key", "render_sheet", "sheet_figures", "unit_tex"]
 
 
 @dataclass(frozen=True)
@@ -81,6 +82,7 @@ def _environment() -> jinja2.Environment:
     )
     env.filters["points"] = points
     env.filters["tex_text"] = lambda x: escape(str(x))
+    env.filters["md_text"] = md_text
     env.filters["md_tex"] = markdown_to_latex
     env.filters["expected"] = lambda part: expected_markdown(part.kind, part.expected, part.unit, part.options)
     env.filters["conventions"] = lambda variant: conventions(variant.decimal_comma)
@@ -100,7 +102,18 @@ def _alt_text(caption: str) -> str:
     return markdown_to_text(caption).replace("[", "(").replace("]", ")").strip()
 
 
-def _render(name: str, variant: Variant, key: bool, date: str | None, prefix: str) -> str:
+def md_text(text: object) -> str:
+    """Plain text (a student's name or id from a roster) that Markdown shows as typed:
+    its markup characters backslash-escaped, so a name cannot turn into emphasis, a
+    link or an HTML tag.
+
+    >>> md_text("Ada *Lovelace* <b>")
+    'Ada \\*Lovelace\\* \\<b\\>'
+    """
+    return re.sub(r"([\\`*_\[\]<>#|$])", r"\\\1", " ".join(str(text).split()))
+
+
+def _render(name: str, variant: Variant, key: bool, date: str | None, prefix: str, student_name: str = "") -> str:
     fmt = name.split(".")[1]
     if fmt not in FORMATS:
         raise ValueError(f"Expected a sheet format among {FORMATS}, got {fmt!r}")
@@ -112,7 +125,8 @@ def _render(name: str, variant: Variant, key: bool, date: str | None, prefix: st
                 check_figure(f.figure.kind, f.figure.data)
             except ValueError as exc:
                 raise ValueError(f"Question {f.question}: figure {f.figure.name!r}: {exc}") from None
-    text = _environment().get_template(name).render(variant=variant, key=key, date=date, figures=figures)
+    text = _environment().get_template(name).render(variant=variant, key=key, date=date, figures=figures,
+                                                      student_name=student_name)
     while "\n\n\n" in text:
         text = text.replace("\n\n\n", "\n\n")
     return text.rstrip() + "\n"
@@ -121,14 +135,17 @@ def _render(name: str, variant: Variant, key: bool, date: str | None, prefix: st
 FORMATS = ("md", "tex")
 
 
-def render_sheet(variant: Variant, date: str | None = None, fmt: str = "md", figure_prefix: str = "") -> str:
+def render_sheet(variant: Variant, date: str | None = None, fmt: str = "md", figure_prefix: str = "",
+                 student_name: str = "") -> str:
     """The problem sheet of a variant: ``fmt`` is ``"md"`` (Markdown with ``$...$``
     math) or ``"tex"`` (LaTeX, for pdflatex). Its figures are files beside it, named
-    ``<figure_prefix>q<n>-<name>.svg`` (``.pdf`` for LaTeX): see :func:`sheet_figures`."""
-    return _render(f"sheet.{fmt}.j2", variant, False, date, figure_prefix)
+    ``<figure_prefix>q<n>-<name>.svg`` (``.pdf`` for LaTeX): see :func:`sheet_figures`.
+    ``student_name`` (from the roster) is printed before the student's id."""
+    return _render(f"sheet.{fmt}.j2", variant, False, date, figure_prefix, student_name)
 
 
-def render_key(variant: Variant, date: str | None = None, fmt: str = "md", figure_prefix: str = "") -> str:
+def render_key(variant: Variant, date: str | None = None, fmt: str = "md", figure_prefix: str = "",
+               student_name: str = "") -> str:
     """The answer key: the sheet with each expected answer and the worked solutions,
     and the figures of the answers after the worked solution."""
-    return _render(f"sheet.{fmt}.j2", variant, True, date, figure_prefix)
+    return _render(f"sheet.{fmt}.j2", variant, True, date, figure_prefix, student_name)

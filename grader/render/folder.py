@@ -17,12 +17,12 @@ The same inputs (exam, students, secret, date) give the same files, byte for byt
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 import re
-import shutil
 import tempfile
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Collection, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -32,7 +32,7 @@ from grader.bank import Bank, Exam, Variant, student_seed
 from grader.bank.roster import Student
 from grader import __version__
 from grader.bank.keys import KEY_FORMAT, answer_key
-from grader.files import sync_all, write_atomic, write_bytes_atomic
+from grader.files import PRIVATE, PUBLIC, sync_all, write_bytes_atomic
 from grader.pool import ordered_map
 
 from . import FIGURE_FILE_TYPES, SheetFigure, render_key, render_sheet, sheet_figures
@@ -42,7 +42,7 @@ from .pdf import compile_pdf
 __all__ = ["MANIFEST", "SHEET_FORMATS", "ExamFolderError", "FolderNotEmpty", "GeneratedVariant", "ManifestError",
            "blank_submission", "manifest_entry", "manifest_students", "prepare_exam_folder", "read_manifest",
            "read_manifest_entries",
-           "write_exam_folder"]
+           "variant_names", "write_exam_folder"]
 
 MANIFEST = "manifest.json"
 """the manifest's name in an exam folder"""
@@ -133,23 +133,96 @@ def manifest_entry(name: str, student: Student | None, v: Variant, formats: Sequ
     }
 
 
-def prepare_exam_folder(out: Path, *, force: bool = False) -> None:
-    """Make ``out`` ready for a generation: created if need be; an existing folder must
-    be empty, unless ``force``, which removes the sheets, keys and submissions a
-    previous generation wrote there (the manifest is rewritten; the secret and any
-    other file are kept).
+def prepare_exam_folder(out: Path, *, force: bool = False, names: Collection[str] = ()) -> list[str]:
+    """Make ``out`` ready for a generation that writes the variants ``names``: created if
+    need be; an existing folder must be empty, unless ``force``.
+
+    ``force`` removes the files an earlier generation wrote in ``sheets/``, ``keys/`` and
+    ``submissions/`` and nobody changed since (the manifest records each file's SHA-256),
+    and the temporary files a killed run left there; nothing else. Returns the files
+    kept (paths in the folder): files rob1 did not write, or that were changed (a
+    filled-in submission). When one of them is where this generation would write (a
+    file of one of ``names``) nothing is touched and :class:`ExamFolderError` says which.
+    The manifest is rewritten; the secret and any other file are kept.
 
     Raises :class:`FolderNotEmpty`, or :class:`ExamFolderError` when ``out`` is a file.
     """
     out = Path(out)
     if out.exists() and not out.is_dir():
         raise ExamFolderError(f"{out} is a file; give a folder for the exam")
+    kept: list[str] = []
     if out.exists() and any(out.iterdir()):
         if not force:
             raise FolderNotEmpty(out)
+        ours = _written_before(out)
+        remove = []
         for sub in HANDED_OUT:
-            shutil.rmtree(out / sub, ignore_errors=True)
+            for f in sorted((out / sub).rglob("*")):
+                if f.is_dir() and not f.is_symlink():
+                    continue
+                rel = f.relative_to(out).as_posix()
+                if _leftover(f) or _unchanged(f, rel, ours):
+                    remove.append(f)
+                else:
+                    kept.append(rel)
+        kept.sort()
+        ahead = tuple(f"{n}{sep}" for n in names for sep in (".", "-"))
+        clash = [rel for rel in kept if rel.rsplit("/", 1)[-1].startswith(ahead)]
+        if clash:
+            shown = ", ".join(clash[:5]) + (f" and {len(clash) - 5} more" if len(clash) > 5 else "")
+            why = ("" if ours else " (there is no readable manifest.json saying which files an earlier generation "
+                   "wrote)")
+            raise ExamFolderError(
+                f"{out}: --force replaces only the files an earlier generation wrote and nobody changed since, and "
+                f"these were not written by rob1 or were changed after (a filled-in submission?){why}: {shown}; "
+                "move them out of the folder, or delete them yourself, then generate again")
+        for f in remove:
+            f.unlink()
     out.mkdir(parents=True, exist_ok=True)
+    return kept
+
+
+def _written_before(out: Path) -> dict[str, str | None]:
+    """The files the folder's manifest says rob1 wrote, with their SHA-256 (None for a
+    manifest from before digests were recorded); empty when there is no readable one."""
+    try:
+        _, texts = read_manifest_entries(out / MANIFEST)
+    except ManifestError:
+        return {}
+    ours: dict[str, str | None] = {}
+    for text in texts:
+        try:
+            entry = json.loads(text)
+            if isinstance(entry.get("written"), dict):
+                ours.update({str(k): str(v) for k, v in entry["written"].items()})
+                continue
+            for files in entry.get("files", {}).values():  # an older manifest: names only
+                ours.update(dict.fromkeys([files["sheet"], files["key"], *files.get("figures", [])]))
+            ours[entry["submission"]] = None
+        except (ValueError, KeyError, TypeError, AttributeError):
+            continue  # an entry that cannot be read names no file: its files are kept
+    return ours
+
+
+def _unchanged(f: Path, rel: str, ours: dict[str, str | None]) -> bool:
+    """``f`` is a regular file an earlier generation wrote, as it wrote it. Without a
+    recorded digest (an older manifest), a submission file is never taken for rob1's
+    (it may have been filled in); sheets and keys are."""
+    if rel not in ours or f.is_symlink() or not f.is_file():
+        return False
+    digest = ours[rel]
+    if digest is None:
+        return not rel.startswith("submissions/")
+    h = hashlib.sha256()
+    with f.open("rb") as data:
+        for block in iter(lambda: data.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest() == digest
+
+
+def _leftover(f: Path) -> bool:
+    """A temporary file of :func:`grader.files.write_bytes_atomic` that a killed run left."""
+    return f.is_file() and not f.is_symlink() and re.fullmatch(r"\..+\.[A-Za-z0-9_]+\.tmp", f.name) is not None
 
 
 def read_manifest(path: Path) -> dict[str, Any]:
@@ -198,13 +271,14 @@ def _entries_of(data: dict[str, Any]) -> tuple[dict[str, Any], list[str]]:
     return header, [json.dumps(v) for v in data["variants"]]
 
 
-def manifest_students(manifest: Path | dict[str, Any]) -> set[str] | None:
+def manifest_students(manifest: Path | dict[str, Any]) -> dict[str, str] | None:
     """The students of a generated exam, from its manifest (a file, or one read by
-    :func:`read_manifest`); None for an exam of anonymous variants (no roster to check
-    submissions against).
+    :func:`read_manifest`): id -> name ("" when the roster gave none), in the roster's
+    order; None for an exam of anonymous variants (no roster to check submissions
+    against).
 
-    >>> manifest_students({"variants": [{"student": "s1"}, {"student": None}]})
-    {'s1'}
+    >>> manifest_students({"variants": [{"student": "s1", "student_name": "Ada"}, {"student": None}]})
+    {'s1': 'Ada'}
     """
     path = manifest if isinstance(manifest, Path) else "the manifest"
     try:
@@ -212,10 +286,35 @@ def manifest_students(manifest: Path | dict[str, Any]) -> set[str] | None:
         variants = data["variants"]
         if any(isinstance(v, str) for v in variants):  # entries as text (read_manifest_entries)
             variants = [json.loads(v) for v in variants]
-        students = {v["student"] for v in variants if v.get("student")}
+        students = {v["student"]: str(v.get("student_name") or "") for v in variants if v.get("student")}
     except (KeyError, TypeError, AttributeError, ValueError) as exc:
         raise ManifestError(f"cannot read the manifest {path}: {exc}") from None
     return students or None
+
+
+def variant_names(students: Sequence[Student] | None, variants: int | None) -> list[tuple[str, str, Student | None]]:
+    """(file name, seed id, student) of each variant a generation writes: a student's
+    id made a safe file name (``_`` appended until it is unique), or ``variant-01``...
+
+    >>> [n for n, _, _ in variant_names([Student("a/b"), Student("a:b")], None)]
+    ['a_b', 'a_b_']
+    >>> variant_names(None, 2)
+    [('variant-01', 'variant-01', None), ('variant-02', 'variant-02', None)]
+    """
+    people: list[tuple[str, Student | None]]
+    if students is not None:
+        people = [(s.id, s) for s in students]
+    else:
+        width = max(2, len(str(variants)))
+        people = [(f"variant-{i:0{width}d}", None) for i in range(1, (variants or 0) + 1)]
+    named, names = [], set()
+    for sid, student in people:
+        name = _filename(sid)
+        while name in names:
+            name += "_"
+        names.add(name)
+        named.append((name, sid, student))
+    return named
 
 
 def write_exam_folder(
@@ -237,19 +336,7 @@ def write_exam_folder(
     unknown = [f for f in formats if f not in SHEET_FORMATS]
     if unknown or not formats:
         raise ValueError(f"Expected formats among {', '.join(SHEET_FORMATS)}, got {list(formats)}")
-    people: list[tuple[str, Student | None]]
-    if students is not None:
-        people = [(s.id, s) for s in students]
-    else:
-        width = max(2, len(str(variants)))
-        people = [(f"variant-{i:0{width}d}", None) for i in range(1, variants + 1)]
-    named, names = [], set()
-    for sid, student in people:
-        name = _filename(sid)
-        while name in names:
-            name += "_"
-        names.add(name)
-        named.append((name, sid, student))
+    named = variant_names(students, variants)
     header = {"exam": exam.id, "title": exam.title, "date": date, "rob1": __version__, "key_format": KEY_FORMAT,
               "exam_digest": exam.digest}
     job = _Generation(bank, exam, out, secret, date, tuple(formats))
@@ -280,16 +367,23 @@ def _generate_one(job: _Generation, item: tuple[str, str, Student | None]) -> tu
     name, sid, student = item
     seed = student_seed(job.secret, job.exam.id, sid)
     variant = job.bank.variant(job.exam, seed, student.id if student else None)
-    _write_variant(job.out, name, student, variant, job.date, job.formats)
-    line = json.dumps(manifest_entry(name, student, variant, job.formats), separators=(",", ":"))
+    written = _write_variant(job.out, name, student, variant, job.date, job.formats)
+    line = json.dumps({**manifest_entry(name, student, variant, job.formats), "written": written},
+                      separators=(",", ":"))
     unfair = tuple(f"question {q.number} ({q.template.id}): {reason}" for q in variant.questions for reason in q.unfair)
     return GeneratedVariant(name, student, seed, unfair), line
 
 
 def _write_variant(out: Path, name: str, student: Student | None, variant: Variant, date: str,
-                   formats: Sequence[str]) -> None:
-    """The sheet, key, figures and blank submission of one variant."""
+                   formats: Sequence[str]) -> dict[str, str]:
+    """The sheet, key, figures and blank submission of one variant; returns the SHA-256
+    of each file written, by its path in the folder (the manifest records them, so that
+    a later ``force`` removes only files rob1 wrote and nobody changed since).
+
+    Hand-outs (sheets, their figures, the blank submission) are readable by others
+    (:data:`~grader.files.PUBLIC`); keys and their figures are private."""
     drawn: dict[tuple[int, str, str], bytes] = {}  # a statement's figure is drawn once for sheet and key
+    written: dict[str, str] = {}
 
     def draw(f: SheetFigure) -> bytes:
         at = (f.question, f.figure.name, f.file.rsplit(".", 1)[1])
@@ -297,21 +391,26 @@ def _write_variant(out: Path, name: str, student: Student | None, variant: Varia
             drawn[at] = f.draw()
         return drawn[at]
 
+    def put(rel: str, data: bytes, public: bool) -> None:
+        write_bytes_atomic(out / rel, data, durable=False, mode=PUBLIC if public else PRIVATE)
+        written[rel] = hashlib.sha256(data).hexdigest()
+
     prefix = f"{name}-"
+    person = student.name if student else ""
     for fmt in formats:
         for folder, render, key in (("sheets", render_sheet, False), ("keys", render_key, True)):
             source = "md" if fmt == "md" else "tex"
-            text = render(variant, date, fmt=source, figure_prefix=prefix)
+            text = render(variant, date, fmt=source, figure_prefix=prefix, student_name=person)
             figures = sheet_figures(variant, key, source, prefix)
             if fmt == "pdf":
-                write_bytes_atomic(out / folder / f"{name}.pdf", compile_pdf(text, files={f.file: draw(f) for f in figures}),
-                                   durable=False)
+                put(f"{folder}/{name}.pdf", compile_pdf(text, files={f.file: draw(f) for f in figures}, date=date),
+                    not key)
                 continue
-            write_atomic(out / folder / f"{name}.{fmt}", text, durable=False)
+            put(f"{folder}/{name}.{fmt}", text.encode("utf-8"), not key)
             for f in figures:
-                write_bytes_atomic(out / folder / f.file, draw(f), durable=False)
-    write_atomic(out / "submissions" / f"{name}.yaml", blank_submission(variant, student.id if student else None),
-                 durable=False)
+                put(f"{folder}/{f.file}", draw(f), not key)
+    put(f"submissions/{name}.yaml", blank_submission(variant, student.id if student else None).encode("utf-8"), True)
+    return written
 
 
 class _ManifestWriter:

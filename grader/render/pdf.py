@@ -13,9 +13,25 @@ from pathlib import Path
 __all__ = ["PdfError", "compile_pdf", "have_pdflatex"]
 
 
-_FIXED_DATE = {"SOURCE_DATE_EPOCH": "0", "FORCE_SOURCE_DATE": "1"}
-"""pdfTeX writes this date (1970-01-01) instead of the time of the run, in the PDF's
-dates and its /ID, so one LaTeX text gives one PDF, byte for byte"""
+def _fixed_date(date: str | None) -> dict[str, str]:
+    """pdfTeX writes this date instead of the time of the run, in the PDF's creation
+    and modification dates and in its /ID, so that one LaTeX text gives one PDF, byte
+    for byte: the exam's date (ISO ``YYYY-MM-DD``, midnight UTC), or 1970-01-01.
+
+    >>> _fixed_date("2027-01-20")["SOURCE_DATE_EPOCH"], _fixed_date(None)["SOURCE_DATE_EPOCH"]
+    ('1800403200', '0')
+    """
+    import datetime as dt
+
+    epoch = 0
+    if date:
+        try:
+            day = dt.date.fromisoformat(date)
+            epoch = int(dt.datetime(day.year, day.month, day.day, tzinfo=dt.timezone.utc).timestamp())
+        except ValueError:  # a date printed as given ("Winter 2027"): the PDF keeps the fixed one
+            epoch = 0
+    return {"SOURCE_DATE_EPOCH": str(max(epoch, 0)), "FORCE_SOURCE_DATE": "1"}
+
 
 
 class PdfError(RuntimeError):
@@ -26,11 +42,13 @@ def have_pdflatex() -> bool:
     return shutil.which("pdflatex") is not None
 
 
-def compile_pdf(tex: str, timeout: float = 60.0, files: Mapping[str, bytes] | None = None) -> bytes:
+def compile_pdf(tex: str, timeout: float = 60.0, files: Mapping[str, bytes] | None = None,
+                date: str | None = None) -> bytes:
     """The PDF of a LaTeX document (two passes are not needed: sheets have no references).
 
     ``files``: the files it includes (figures), by name, written beside it first; plain
-    names only (no folders).
+    names only (no folders). ``date``: the exam's date, written as the PDF's dates
+    (:func:`_fixed_date`); the same text, files and date give the same bytes.
     """
     for name in files or {}:
         if not re.fullmatch(r"[A-Za-z0-9_-][A-Za-z0-9._-]*", name) or name == "sheet.tex":
@@ -47,7 +65,7 @@ def compile_pdf(tex: str, timeout: float = 60.0, files: Mapping[str, bytes] | No
         cmd = [exe, "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape", "sheet.tex"]
         try:
             run = subprocess.run(cmd, cwd=tmp, capture_output=True, text=True, timeout=timeout,
-                                 env={"PATH": "/usr/bin:/bin", "HOME": tmp, "openout_any": "p", **_FIXED_DATE})
+                                 env={"PATH": "/usr/bin:/bin", "HOME": tmp, "openout_any": "p", **_fixed_date(date)})
         except subprocess.TimeoutExpired:
             raise PdfError(f"pdflatex did not finish in {timeout:g} s") from None
         pdf = Path(tmp) / "sheet.pdf"

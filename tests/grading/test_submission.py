@@ -109,8 +109,12 @@ def test_files(tmp_path):
     with pytest.raises(SubmissionError, match="not a regular file"):
         load_submission(tmp_path / "pipe.yaml")
     (tmp_path / "dangling.json").symlink_to(tmp_path / "nowhere.json")
-    with pytest.raises(SubmissionError, match="broken link"):
+    with pytest.raises(SubmissionError, match="symbolic link to .*nowhere.json; rob1 does not follow links"):
         load_submission(tmp_path / "dangling.json")
+    (tmp_path / "real.yaml").write_text(BASE)
+    (tmp_path / "link.yaml").symlink_to(tmp_path / "real.yaml")  # a good file behind it: still not followed
+    with pytest.raises(SubmissionError, match="symbolic link .*copy the file itself"):
+        load_submission(tmp_path / "link.yaml")
 
 
 @pytest.mark.parametrize("value", ["~", "null", "Null", "NULL", ""])
