@@ -20,12 +20,16 @@ instructor's decision or a fix, and the scores that changed can be named.
         "answers": {"1.a": "2*pi/2048"},      every answer exactly as typed (strings)
         "notes": [],                          what reading the file noted (unknown fields)
         "total": 45, "max": 45,
-        "parts": {"1.a": {"points": 2, "earned": 2, "automatic": 2, "override": null}}
+        "parts": {"1.a": {"points": 2, "earned": 2, "automatic": 2, "override": null,
+                          "mistake": null, "unreadable": false}}
       }]
     }
 
 ``earned`` is after the instructor's decision (``override``: points, accept, note),
-``automatic`` before it.
+``automatic`` before it. ``mistake`` is the feedback of the predicted mistake the
+answer matched (null: none), ``unreadable`` whether the student wrote something that
+could not be read; run files written before rob1 recorded them lack both fields, and
+read back with None (unknown) there (``rob1 regrade`` writes them).
 """
 
 from __future__ import annotations
@@ -59,6 +63,10 @@ class PartRecord:
     automatic: float
     override: dict | None = None
     """the decision applied: {"points", "accept", "note"}"""
+    mistake: str | None = None
+    """the feedback of the predicted mistake the answer matched (None: none, or not recorded)"""
+    unreadable: bool | None = None
+    """the answer could not be read (None: not recorded, a run file of an older rob1)"""
 
 
 @dataclass(frozen=True)
@@ -131,7 +139,7 @@ def _entry(g: GradedSubmission) -> RunEntry:
     answers = dict(sub.answers) if sub is not None else {p.key: p.answer for p in g.parts if p.answer is not None}
     notes = tuple(sub.notes) if sub is not None else ()
     parts = {p.key: PartRecord(p.points, p.earned, p.earned if p.override is None else (p.automatic or 0.0),
-                               _decision(p)) for p in g.parts}
+                               _decision(p), p.mistake, p.unreadable) for p in g.parts}
     return RunEntry(g.student, g.exam, g.seed, _abs(g.path), answers, notes, parts)
 
 
@@ -156,7 +164,8 @@ def run_json(run: RunRecord) -> str:
     lines = [json.dumps({
         "student": e.student, "exam": e.exam, "seed": e.seed, "file": e.file, "answers": e.answers,
         "notes": list(e.notes), "total": e.total, "max": e.max_points,
-        "parts": {k: {"points": p.points, "earned": p.earned, "automatic": p.automatic, "override": p.override}
+        "parts": {k: {"points": p.points, "earned": p.earned, "automatic": p.automatic, "override": p.override,
+                      "mistake": p.mistake, "unreadable": p.unreadable}
                   for k, p in e.parts.items()},
     }, ensure_ascii=False) for e in run.submissions]
     text = json.dumps(head, indent=1, ensure_ascii=False)
@@ -214,7 +223,9 @@ def _run_entry(e: Any, i: int) -> RunEntry:
     for k, p in _check(e["parts"], dict, f"{where}.parts").items():
         _check(p, dict, f"{where}.parts.{k}")
         nums = [float(_check(p[n], (int, float), f"{where}.parts.{k}.{n}")) for n in ("points", "earned", "automatic")]
-        parts[k] = PartRecord(*nums, _check(p.get("override"), dict, f"{where}.parts.{k}.override", optional=True))
+        parts[k] = PartRecord(*nums, _check(p.get("override"), dict, f"{where}.parts.{k}.override", optional=True),
+                              _check(p.get("mistake"), str, f"{where}.parts.{k}.mistake", optional=True),
+                              _check(p.get("unreadable"), bool, f"{where}.parts.{k}.unreadable", optional=True))
     notes = tuple(_check(n, str, f"{where}.notes") for n in _check(e.get("notes", []), list, f"{where}.notes"))
     return RunEntry(_check(e["student"], str, f"{where}.student"), _check(e["exam"], str, f"{where}.exam"),
                     _check(e["seed"], int, f"{where}.seed"), _check(e.get("file"), str, f"{where}.file", True),

@@ -57,6 +57,23 @@ def test_a_stored_run_comes_back_as_it_was(tmp_path, bank, exam):
     assert data["submissions"][0]["total"] == g.total and "0123456789abcdef" not in path.read_text()
 
 
+def test_the_run_records_each_parts_predicted_mistake_and_whether_it_was_readable(tmp_path, bank, exam):
+    variant = bank.variant(exam, 3)
+    part = next(p for p in variant.parts if p.mistakes)
+    g = graded(bank, exam, "s1", 3, **{part.key.replace(".", "_"): repr(part.mistakes[0][0]), "2_a": "2*(3"})
+    _, path = stored(tmp_path, bank, exam, [g])
+    parts = load_run(path).submissions[0].parts
+    assert parts[part.key].mistake == part.mistakes[0][1] and parts[part.key].unreadable is False
+    assert parts["2.a"].unreadable is True and parts["2.a"].mistake is None
+    # a run file of an older rob1 has neither field: unknown, not "no mistake"
+    data = json.loads(path.read_text())
+    for p in data["submissions"][0]["parts"].values():
+        del p["mistake"], p["unreadable"]
+    path.write_text(json.dumps(data))
+    old = load_run(path).submissions[0].parts[part.key]
+    assert old.mistake is None and old.unreadable is None
+
+
 def test_regrading_an_unchanged_run_changes_nothing(tmp_path, bank, exam):
     gs = [graded(bank, exam, "s1", 3, **{"2_a": "2*(3"}), graded(bank, exam, "s2", 4, **{"1_a": "0"})]
     run, path = stored(tmp_path, bank, exam, gs)
