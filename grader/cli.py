@@ -639,6 +639,103 @@ def _validate(paths, samples, bank_path, json_, only=(), jobs=None):
         raise typer.Exit(1)
 
 
+# -- stats ---------------------------------------------------------------------------
+
+@app.command()
+def stats(
+    gradebook: Annotated[Path, typer.Argument(
+        help="The gradebook CSV rob1 grade wrote, its run file (<name>.run.json), or their folder.")],
+    discrimination: Annotated[str, typer.Option(
+        help="The discrimination shown and flagged: corrected (item-rest correlation, as classical test theory "
+             "recommends) or plain (item-total, the point-biserial). --json gives both.")] = "corrected",
+    top: Annotated[int, typer.Option(help="Predicted mistakes listed per item, most frequent first.",
+                                     min=0, max=100)] = 3,
+    json_: JsonOpt = False,
+) -> None:
+    """Item analysis of a graded exam: for each question and part, the mean score and
+    its spread, the facility (mean as a fraction of the points), the discrimination
+    (correlation with the total), blank and unreadable answers, and the predicted
+    mistakes most often made; Cronbach's alpha of the exam; and the items worth a look
+    (discrimination below 0.2 or negative, facility 0.9 or more or 0.1 or less, many
+    blank answers).
+
+    Reads the run file beside the gradebook (mistakes, blanks and part maxima come from
+    it); with a gradebook alone only the points are known, and it says so. Absent
+    students (status column, or no points) are left out. See docs/stats.md.
+    Exit code 0 when it ran (flags are advice); 1 when gradebook rows could not be
+    read (listed, and left out); 2 for usage errors.
+
+    Example: rob1 stats midterm/gradebook.csv
+    """
+    _run(_stats, gradebook, discrimination, top, json_)
+
+
+def _stats(path, shown, top, json_):
+    from grader.grading.scores import ScoresError, read_scores
+    from grader.grading.stats import item_analysis
+    from grader.output import emit_json, warn
+
+    if shown not in ("corrected", "plain"):
+        raise UsageError(f"--discrimination takes corrected or plain, got {shown!r}")
+    try:
+        sheet = read_scores(path)
+    except ScoresError as exc:
+        raise UsageError(str(exc)) from None
+    if not sheet.rows:
+        for problem in sheet.problems:
+            warn(f"problem: {problem}")
+        raise UsageError(f"{path}: no graded student to analyse"
+                         + (f" ({len(sheet.left_out)} left out as absent)" if sheet.left_out else ""))
+    result = item_analysis(sheet, top=top, shown=shown)
+    if json_:
+        emit_json(result.to_dict(shown))
+    else:
+        _print_stats(result, shown)
+    if sheet.problems:
+        raise typer.Exit(1)
+
+
+def _stat(x, digits: int = 2) -> str:
+    return "—" if x is None else f"{x:.{digits}f}"
+
+
+def _print_stats(result, shown: str) -> None:
+    from grader.output import table, warn
+
+    sheet = result.sheet
+    items = [i for q in result.questions for i in (q, *(p for p in result.parts if p.item.split(".")[0] == q.item))]
+    where = sheet.source.get("run_file") or sheet.source.get("gradebook")
+    left = f", {len(sheet.left_out)} absent left out" if sheet.left_out else ""
+    table(["item", "n", "points", "mean", "sd", "facility", f"disc ({'item-rest' if shown == 'corrected' else 'item-total'})",
+           "blank", "unreadable", "look"],
+          [(i.item if i.level == "question" else "  " + i.item, i.n, "—" if i.points is None else f"{i.points:g}",
+            _stat(i.mean), _stat(i.sd), _stat(i.facility), _stat(i.shown_discrimination(shown)),
+            "—" if i.blank is None else i.blank, "—" if i.unreadable is None else i.unreadable,
+            "!" if i.flags else "") for i in items],
+          title=f"item analysis of {result.students} student(s){left} from {where}")
+    alpha = (f"Cronbach's alpha {_stat(result.alpha)} over {result.alpha_k} {result.alpha_items}"
+             if result.alpha_items else "Cronbach's alpha undefined (students have different questions)")
+    print(f"total: mean {_stat(result.mean_total)}, sd {_stat(result.sd_total)}"
+          + ("" if result.max_total is None else f" of {result.max_total:g}") + f"; {alpha}")
+    mistakes = sorted(((p.item, f, c, c / p.n) for p in result.parts for _, f, c in p.mistakes),
+                      key=lambda m: (-m[2], m[0]))
+    if mistakes:
+        print()
+        table(["part", "students", "share", "predicted mistake"],
+              [(k, c, f"{share:.0%}", _shown(f, 100)) for k, f, c, share in mistakes],
+              title="predicted mistakes most often made")
+    flagged = [i for i in items if i.flags]
+    if flagged:
+        print()
+        print("worth a look:")
+        for i in flagged:
+            print(f"  {i.item}: " + "; ".join(i.flags))
+    for note in sheet.notes:
+        warn(f"note: {note}")
+    for problem in sheet.problems:
+        warn(f"problem: {problem}")
+
+
 def main() -> None:
     app()
 
