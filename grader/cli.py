@@ -722,7 +722,7 @@ def _print_stats(result, shown: str) -> None:
     if mistakes:
         print()
         table(["part", "students", "share", "predicted mistake"],
-              [(k, c, f"{share:.0%}", _shown(f, 100)) for k, f, c, share in mistakes],
+              [(k, c, f"{share:.0%}", _shown(f, 120)) for k, f, c, share in mistakes],
               title="predicted mistakes most often made")
     flagged = [i for i in items if i.flags]
     if flagged:
