@@ -703,7 +703,7 @@ def _print_stats(result, shown: str) -> None:
     from grader.output import table, warn
 
     sheet = result.sheet
-    items = [i for q in result.questions for i in (q, *(p for p in result.parts if p.item.split(".")[0] == q.item))]
+    items = result.items
     where = sheet.source.get("run_file") or sheet.source.get("gradebook")
     left = f", {len(sheet.left_out)} absent left out" if sheet.left_out else ""
     table(["item", "n", "points", "mean", "sd", "facility", f"disc ({'item-rest' if shown == 'corrected' else 'item-total'})",
@@ -724,7 +724,7 @@ def _print_stats(result, shown: str) -> None:
         table(["part", "students", "share", "predicted mistake"],
               [(k, c, f"{share:.0%}", _shown(f, 120)) for k, f, c, share in mistakes],
               title="predicted mistakes most often made")
-    flagged = [i for i in items if i.flags]
+    flagged = result.flagged
     if flagged:
         print()
         print("worth a look:")

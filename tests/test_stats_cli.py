@@ -167,6 +167,10 @@ def test_a_run_file_of_an_older_rob1_says_mistakes_are_unavailable(graded, tmp_p
     code, stdout, stderr = run("stats", tmp_path / "old.run.json")
     assert code == 0 and "mistakes and unreadable answers unavailable" in stderr and "rob1 regrade" in stderr
     assert "predicted mistakes most often made" not in stdout
+    code, _, stderr = run("regrade", tmp_path / "old.run.json", "--out", tmp_path / "new.csv")
+    assert code == 0, stderr
+    code, stdout, _ = run("stats", tmp_path / "new.csv", "--json")
+    assert code == 0 and json.loads(stdout)["mistakes_available"]  # rob1 regrade recorded them
 
 
 def test_unusable_input_is_a_usage_error_and_a_bad_row_a_problem(tmp_path):

@@ -207,8 +207,14 @@ class ExamStats:
     sheet: ScoreSheet
 
     @property
+    def items(self) -> list[ItemStats]:
+        """Every question, each followed by its parts."""
+        return [i for q in self.questions for i in (q, *(p for p in self.parts if question_of(p.item) == q.item))]
+
+    @property
     def flagged(self) -> list[ItemStats]:
-        return [i for i in (*self.questions, *self.parts) if i.flags]
+        """The items worth a look, in the order of :attr:`items`."""
+        return [i for i in self.items if i.flags]
 
     def to_dict(self, shown: str = "corrected") -> dict:
         return {

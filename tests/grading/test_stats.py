@@ -114,6 +114,7 @@ def test_item_analysis_worked_by_hand():
     assert stats.alpha_items == "parts" and stats.alpha_k == 3
     assert stats.alpha == pytest.approx(cronbach_alpha([[2, 1, 2], [2, 0, 1], [0, 0, 2], [0, 0, 0]]))
     assert (stats.mean_total, stats.max_total) == (2.5, 5)
+    assert [i.item for i in stats.items] == ["1", "1.a", "1.b", "2", "2.a"]
     data = stats.to_dict()
     assert data["questions"][0]["mistakes"][0] == {"part": "1.b", "feedback": "swapped", "count": 2, "share": 0.5}
     assert data["parts"][0]["blank_or_unreadable_share"] == 0.25
