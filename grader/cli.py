@@ -706,7 +706,8 @@ def _print_stats(result, shown: str) -> None:
     items = result.items
     where = sheet.source.get("run_file") or sheet.source.get("gradebook")
     left = f", {len(sheet.left_out)} absent left out" if sheet.left_out else ""
-    table(["item", "n", "points", "mean", "sd", "facility", f"disc ({'item-rest' if shown == 'corrected' else 'item-total'})",
+    disc = "disc (item-rest)" if shown == "corrected" else "disc (item-total)"
+    table(["item", "n", "points", "mean", "sd", "facility", disc,
            "blank", "unreadable", "look"],
           [(i.item if i.level == "question" else "  " + i.item, i.n, "—" if i.points is None else f"{i.points:g}",
             _stat(i.mean), _stat(i.sd), _stat(i.facility), _stat(i.shown_discrimination(shown)),

@@ -181,7 +181,7 @@ def test_unusable_input_is_a_usage_error_and_a_bad_row_a_problem(tmp_path):
     assert code == 2 and "corrected or plain" in stderr
     code, stdout, stderr = run("stats", tmp_path / "g.csv", "--json")
     assert code == 1 and json.loads(stdout)["students"] == 2
-    assert "row 3, column 1.a: 'x' is not a number" in json.loads(stdout)["problems"][0]
+    assert "row 3, column 1.a: 'x' is not a number of points" in json.loads(stdout)["problems"][0]
     (tmp_path / "empty.csv").write_text("student,1.a\ns1,\n")
     code, _, stderr = run("stats", tmp_path / "empty.csv")
     assert code == 2 and "no graded student" in stderr and "1 left out" in stderr

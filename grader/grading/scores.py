@@ -17,10 +17,12 @@ from pathlib import Path
 from .runs import RunFileError, RunRecord, load_run, run_path
 from .stats import ItemScore, ScoreSheet
 
-__all__ = ["ABSENT", "MAX_GRADEBOOK_BYTES", "ScoresError", "find_sources", "read_scores", "sheet_from_gradebook",
-           "sheet_from_run"]
+__all__ = ["ABSENT", "MAX_GRADEBOOK_BYTES", "MAX_POINTS", "ScoresError", "find_sources", "read_scores",
+           "sheet_from_gradebook", "sheet_from_run"]
 
 MAX_GRADEBOOK_BYTES = 50_000_000
+MAX_POINTS = 1e6
+"""the largest points a gradebook cell may hold (beyond it, sums of squares lose all precision)"""
 ABSENT = frozenset({"absent", "missing", "no submission", "not submitted", "no-submission", "excused", "no show",
                     "no-show"})
 """``status`` values (any case) of a gradebook row with no submission"""
@@ -37,10 +39,10 @@ def find_sources(path: str | Path) -> tuple[Path | None, Path | None]:
     it), a gradebook CSV (its run file beside it, if there is one), or a folder holding
     one run file or one gradebook. A source that does not exist is None.
 
-    >>> find_sources("nowhere/grades.csv")
+    >>> find_sources("nowhere/grades.csv")  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    grader.grading.scores.ScoresError: no gradebook at nowhere/grades.csv; give the gradebook CSV that rob1 grade wrote, its run file (<name>.run.json) or their folder
+    grader.grading.scores.ScoresError: no gradebook at nowhere/grades.csv; give the gradebook CSV that rob1 grade ...
     """
     path = Path(path)
     how = "give the gradebook CSV that rob1 grade wrote, its run file (<name>.run.json) or their folder"
@@ -105,11 +107,17 @@ def sheet_from_run(run: RunRecord, absent: set[str] = frozenset()) -> ScoreSheet
     """The scores of a stored run: each part's points, maximum, whether its answer was
     blank, and (in a run file of this rob1) unreadable answers and predicted mistakes.
     A stored submission with no parts, or a student in ``absent``, is left out."""
-    students, rows, left_out = [], [], []
+    students, rows, left_out, problems = [], [], [], []
     recorded = True
     for e in run.submissions:
         if not e.parts or e.student in absent:
             left_out.append(e.student)
+            continue
+        odd = next((k for k, p in e.parts.items() if not (abs(p.earned) <= MAX_POINTS and abs(p.points) <= MAX_POINTS)),
+                   None)
+        if odd is not None:
+            problems.append(f"the run file's points for student {e.student!r}, part {odd}, are not a number of "
+                            f"points (at most {MAX_POINTS:g}); the student was left out")
             continue
         row = {}
         for key, p in e.parts.items():
@@ -123,7 +131,7 @@ def sheet_from_run(run: RunRecord, absent: set[str] = frozenset()) -> ScoreSheet
         "mistakes and unreadable answers unavailable: the run file was written by an older rob1 that did not "
         "record them; rob1 regrade RUN_FILE writes them"]
     return ScoreSheet(tuple(students), tuple(rows), mistakes_known=recorded and bool(rows), blanks_known=True,
-                      left_out=tuple(left_out), notes=tuple(notes),
+                      left_out=tuple(left_out), notes=tuple(notes), problems=tuple(problems),
                       source={"run_file": None, "gradebook": run.gradebook})
 
 
@@ -146,6 +154,13 @@ def sheet_from_gradebook(text: str, source: str = "<gradebook>") -> ScoreSheet:
     (('s1',), 0.5, ('s2',))
     """
     reader = csv.reader(io.StringIO(text))
+    try:
+        return _read_gradebook(reader, source)
+    except csv.Error as exc:
+        raise ScoresError(f"{source} is not a readable CSV file (line {reader.line_num}: {exc})") from None
+
+
+def _read_gradebook(reader, source: str) -> ScoreSheet:
     header = next(reader, None)
     if not header or "student" not in (h.strip() for h in header):
         raise ScoresError(f"{source} is not a gradebook: its first row has no 'student' column")
@@ -173,8 +188,9 @@ def sheet_from_gradebook(text: str, source: str = "<gradebook>") -> ScoreSheet:
                 value = float(cell)
             except ValueError:
                 value = float("nan")
-            if value != value or value in (float("inf"), float("-inf")):
-                bad = f"{source}, row {line}, column {key}: {cell[:40]!r} is not a number; the row was skipped"
+            if not abs(value) <= MAX_POINTS:  # NaN fails this too
+                bad = (f"{source}, row {line}, column {key}: {cell[:40]!r} is not a number of points (at most "
+                       f"{MAX_POINTS:g}); the row was skipped")
                 break
             row[key] = ItemScore(value, None)
         if bad:

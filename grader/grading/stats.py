@@ -240,7 +240,8 @@ def item_flags(item: ItemStats, shown: str = "corrected") -> tuple[str, ...]:
     fewer than two students.
 
     >>> item_flags(ItemStats("1.a", "part", 10, 2.0, 1.9, 0.3, 0.95, -0.1, 0.1, 10, 0, 0))
-    ('negative discrimination (-0.10): stronger students scored lower; check the key and its tolerance', 'very easy (facility 0.95)')
+    ('negative discrimination (-0.10): stronger students scored lower; check the key and its tolerance',
+     'very easy (facility 0.95)')
     """
     if item.n < 2:
         return ()

@@ -21,7 +21,8 @@ def sheet(*rows, mistakes=True):
         earned, points, *rest = v
         mistake = next((r for r in rest if r not in ("blank", "unreadable")), None)
         return ItemScore(earned, points, "blank" in rest, "unreadable" in rest, mistake)
-    return ScoreSheet(tuple(f"s{i}" for i in range(len(rows))), tuple({k: score(v) for k, v in r.items()} for r in rows),
+    return ScoreSheet(tuple(f"s{i}" for i in range(len(rows))),
+                      tuple({k: score(v) for k, v in r.items()} for r in rows),
                       mistakes_known=mistakes, blanks_known=True)
 
 
@@ -176,7 +177,11 @@ def test_a_gradebook_alone_gives_points_and_leaves_absent_students_out():
             "s6,e,6,1,1,1,3,5,60,Absent\n")
     s = sheet_from_gradebook(text, "g.csv")
     assert s.students == ("s1", "=x") and s.left_out == ("s3", "s4", "s6")
-    assert s.problems == ("g.csv, row 6, column 1.b: 'oops' is not a number; the row was skipped",)
+    assert s.problems == ("g.csv, row 6, column 1.b: 'oops' is not a number of points (at most 1e+06); the row "
+                          "was skipped",)
+    for cell in ("nan", "inf", "-1e300"):
+        assert sheet_from_gradebook(f"student,1.a\ns1,{cell}\n").problems[0].startswith(
+            "<gradebook>, row 2, column 1.a: ")
     assert s.rows[0]["1.b"] == ItemScore(1.0, None) and not s.mistakes_known and not s.blanks_known
     stats = item_analysis(s)
     assert stats.parts[0].facility is None and stats.parts[0].points is None and stats.parts[0].blank is None
@@ -184,7 +189,8 @@ def test_a_gradebook_alone_gives_points_and_leaves_absent_students_out():
 
 
 @pytest.mark.parametrize("text, words", [("", "no 'student' column"), ("name,1.a\nx,1\n", "no 'student' column"),
-                                         ("student,total\ns1,3\n", "no column is a part key")])
+                                         ("student,total\ns1,3\n", "no column is a part key"),
+                                         ("student,1.a\ns1," + "9" * 200_000 + "\n", "line 2: field larger")])
 def test_a_file_that_is_no_gradebook_is_refused(text, words):
     with pytest.raises(ScoresError, match=words):
         sheet_from_gradebook(text)
@@ -196,7 +202,8 @@ def run_of(*entries):
 
 def test_a_run_gives_maxima_blanks_and_mistakes():
     e1 = RunEntry("s1", "e", 1, None, {"1.a": "3", "1.b": "  "},
-                  parts={"1.a": PartRecord(2, 0, 0, None, "swapped", False), "1.b": PartRecord(1, 0, 0, None, None, False)})
+                  parts={"1.a": PartRecord(2, 0, 0, None, "swapped", False),
+                         "1.b": PartRecord(1, 0, 0, None, None, False)})
     e2 = RunEntry("s2", "e", 2, None, {"1.a": "2*(3"},
                   parts={"1.a": PartRecord(2, 0, 0, None, None, True), "1.b": PartRecord(1, 0, 0, None, None, False)})
     absent = RunEntry("s3", "e", 3, None, {}, parts={})
@@ -205,6 +212,9 @@ def test_a_run_gives_maxima_blanks_and_mistakes():
     assert s.rows[0]["1.b"].blank and s.rows[1]["1.b"].blank and not s.rows[0]["1.a"].blank
     assert s.rows[1]["1.a"].unreadable and s.rows[0]["1.a"].mistake == "swapped"
     assert sheet_from_run(run_of(e1, e2), {"s2", "s9"}).left_out == ("s2", "s9")
+    odd = RunEntry("s4", "e", 4, None, {}, parts={"1.a": PartRecord(2, math.inf, 0)})
+    s = sheet_from_run(run_of(e1, odd))
+    assert s.students == ("s1",) and s.problems[0].startswith("the run file's points for student 's4', part 1.a")
 
 
 def test_a_run_of_an_older_rob1_says_mistakes_are_unavailable():
