@@ -713,7 +713,8 @@ def _print_stats(result, shown: str) -> None:
             _stat(i.mean), _stat(i.sd), _stat(i.facility), _stat(i.shown_discrimination(shown)),
             "—" if i.blank is None else i.blank, "—" if i.unreadable is None else i.unreadable,
             "!" if i.flags else "") for i in items],
-          title=f"item analysis of {result.students} student(s){left} from {where}")
+          title=f"item analysis of {sheet.source.get('exam') or 'the exam'}: {result.students} student(s){left}, "
+                f"from {where}")
     alpha = (f"Cronbach's alpha {_stat(result.alpha)} over {result.alpha_k} {result.alpha_items}"
              if result.alpha_items else "Cronbach's alpha undefined (students have different questions)")
     print(f"total: mean {_stat(result.mean_total)}, sd {_stat(result.sd_total)}"

@@ -80,7 +80,8 @@ def test_every_statistic_agrees_with_an_independent_computation(graded):
     rows, parts, x = gradebook(book)
     total = x.sum(axis=1)
     assert data["students"] == STUDENTS and data["left_out"] == [] and data["mistakes_available"]
-    assert data["source"]["run_file"].endswith("grades.run.json")
+    assert data["source"] == {"exam": "sample-midterm", "run_file": str(book.with_name("grades.run.json")),
+                              "gradebook": str(book)}
     assert data["mean_total"] == pytest.approx(total.mean(), abs=1e-4)
     assert data["sd_total"] == pytest.approx(total.std(), abs=1e-4) and data["max_total"] == sum(points.values())
     assert [p["item"] for p in data["parts"]] == parts
@@ -121,7 +122,8 @@ def test_the_table_names_what_it_shows(graded):
     code, stdout, stderr = run("stats", book.parent)  # the folder: its run file is found
     assert code == 0, stderr
     lines = stdout.splitlines()
-    assert lines[0] == f"# item analysis of {STUDENTS} student(s) from {book.parent / 'grades.run.json'}"
+    assert lines[0] == (f"# item analysis of sample-midterm: {STUDENTS} student(s), "
+                        f"from {book.parent / 'grades.run.json'}")
     assert lines[1].split("\t") == ["item", "n", "points", "mean", "sd", "facility", "disc (item-rest)", "blank",
                                     "unreadable", "look"]
     assert lines[2].startswith("1\t") and lines[3].startswith("  1.a\t")

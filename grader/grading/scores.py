@@ -91,7 +91,8 @@ def read_scores(path: str | Path) -> ScoreSheet:
                          "the run file has no parts for")
     sheet = sheet_from_run(run, set(absent))
     return replace(sheet, notes=(*sheet.notes, *notes),
-                   source={"run_file": str(run_file), "gradebook": None if book is None else str(book)})
+                   source={"exam": run.exam, "run_file": str(run_file),
+                           "gradebook": None if book is None else str(book)})
 
 
 def _read_text(path: Path) -> str:
@@ -132,7 +133,7 @@ def sheet_from_run(run: RunRecord, absent: set[str] = frozenset()) -> ScoreSheet
         "record them; rob1 regrade RUN_FILE writes them"]
     return ScoreSheet(tuple(students), tuple(rows), mistakes_known=recorded and bool(rows), blanks_known=True,
                       left_out=tuple(left_out), notes=tuple(notes), problems=tuple(problems),
-                      source={"run_file": None, "gradebook": run.gradebook})
+                      source={"exam": run.exam, "run_file": None, "gradebook": run.gradebook})
 
 
 def _student(cell: str) -> str:
@@ -167,6 +168,8 @@ def _read_gradebook(reader, source: str) -> ScoreSheet:
     header = [h.strip() for h in header]
     who = header.index("student")
     status = header.index("status") if "status" in header else None
+    exam_column = header.index("exam") if "exam" in header else None
+    exam = None
     parts = [(i, h) for i, h in enumerate(header) if _PART.match(h)]
     if not parts:
         raise ScoresError(f"{source} is not a gradebook of parts: no column is a part key such as 1.a")
@@ -176,6 +179,8 @@ def _read_gradebook(reader, source: str) -> ScoreSheet:
             continue
         cells += [""] * (len(header) - len(cells))
         student = _student(cells[who].strip())
+        if exam is None and exam_column is not None:
+            exam = cells[exam_column].strip() or None
         if status is not None and cells[status].strip().lower() in ABSENT:
             left_out.append(student)
             continue
@@ -203,4 +208,4 @@ def _read_gradebook(reader, source: str) -> ScoreSheet:
     notes = ("read from the gradebook alone (no run file beside it): the part maxima (so facility), blank "
              "answers and predicted mistakes are unavailable",)
     return ScoreSheet(tuple(students), tuple(rows), left_out=tuple(left_out), notes=notes, problems=tuple(problems),
-                      source={"run_file": None, "gradebook": source})
+                      source={"exam": exam, "run_file": None, "gradebook": source})

@@ -78,7 +78,7 @@ class ScoreSheet:
     problems: tuple[str, ...] = ()
     """rows that could not be read and were skipped, each with its row and column"""
     source: dict = field(default_factory=dict)
-    """where the scores came from: {"run_file", "gradebook"} (paths or None)"""
+    """where the scores came from: {"exam", "run_file", "gradebook"} (an id, paths; None when not known)"""
 
 
 def mean_sd(xs: Sequence[float]) -> tuple[float | None, float | None]:
