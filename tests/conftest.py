@@ -11,11 +11,22 @@ Test file names stay unique across folders, for the same reason.
 from __future__ import annotations
 
 import functools
+import os
+import sys
 
-import pytest
+# Bytecode caches are written even where the environment says not to
+# (PYTHONDONTWRITEBYTECODE, set on this machine): without them every xdist worker, and
+# every rob1 process a test starts, compiles the project and rewrites the asserts of
+# every test module from source again: collection took 13 s a worker, against 4.7 s
+# (docs/benchmarks.md, issue 14). Set before the project is imported; the caches go to
+# __pycache__/, which git ignores.
+sys.dont_write_bytecode = False
+os.environ.pop("PYTHONDONTWRITEBYTECODE", None)
 
-import grader.bank
-import helpers
+import pytest  # noqa: E402 -- after the bytecode setting, which must come first
+
+import grader.bank  # noqa: E402
+import helpers  # noqa: E402
 
 
 @pytest.fixture(scope="session")

@@ -107,8 +107,8 @@ def md_text(text: object) -> str:
     its markup characters backslash-escaped, so a name cannot turn into emphasis, a
     link or an HTML tag.
 
-    >>> md_text("Ada *Lovelace* <b>")
-    'Ada \\*Lovelace\\* \\<b\\>'
+    >>> print(md_text("Ada *Lovelace* <b>"))
+    Ada \\*Lovelace\\* \\<b\\>
     """
     return re.sub(r"([\\`*_\[\]<>#|$])", r"\\\1", " ".join(str(text).split()))
 
