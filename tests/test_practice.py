@@ -42,7 +42,7 @@ def test_commands_and_a_parse_error_that_asks_again():
     assert "Write a number or an exact form" in text
     assert "Could not read that" in text and "Try again" in text
     assert "((\n  ^" in text  # the caret under the column
-    assert "Hint: " in text and "Skipped. The answer is" in text and "Expected: " in text
+    assert "Hint 1 of " in text and "Skipped. The answer is" in text and "Expected: " in text
 
 
 def test_quit_and_end_of_input_stop_the_session():
