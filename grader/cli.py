@@ -449,6 +449,11 @@ def _print_regrade(report) -> None:
 
 # -- quiz ----------------------------------------------------------------------------
 
+HistoryOpt = Annotated[Optional[Path], typer.Option(
+    "--history", envvar="ROB1_HISTORY", help="The practice history (SQLite) to use (default: history.sqlite3 in "
+    "your data folder, e.g. ~/.local/share/rob1/).", show_default=False)]
+
+
 @app.command()
 def quiz(
     topic: Annotated[Optional[str], typer.Option(help="Only questions of this topic (see rob1 list).")] = None,
@@ -456,41 +461,89 @@ def quiz(
     difficulty: Annotated[Optional[int], typer.Option(help="Only this difficulty: 1, 2 or 3.", min=1, max=3)] = None,
     count: Annotated[int, typer.Option(help="Number of questions.", min=1, max=100)] = 1,
     seed: Annotated[Optional[int], typer.Option(help="Seed of the session (default: random, printed).")] = None,
+    review: Annotated[bool, typer.Option(
+        "--review", help="Choose the questions by spaced repetition over your history: templates (and topics) "
+        "answered wrongly come back sooner, those answered right less and less often (Leitner boxes; "
+        "see docs/practice.md).")] = False,
     decimal_comma: Annotated[bool, typer.Option(
         "--decimal-comma", help="Read 1,5 as 1.5 everywhere, also inside brackets (then separate entries "
         "with ';', spaces or ', ').")] = False,
+    history: HistoryOpt = None,
+    no_history: Annotated[bool, typer.Option("--no-history", help="Record nothing of this session.")] = False,
     bank: BankOpt = None,
     json_: JsonOpt = False,
 ) -> None:
     """Practise: questions asked part by part, each answer graded at once with the
-    reason, then the worked solution; a score per topic at the end.
+    reason, then the worked solution; a score per topic at the end. Every attempt is
+    recorded in your practice history (rob1 progress shows it) unless --no-history.
 
-    At any prompt: help (how to write the answer), hint, skip, solution, quit.
-    Reads answers from standard input, so it can be scripted:
-    printf '0.0015\n12\n' | rob1 quiz --template multiturn-encoder-sizing --seed 1
+    At any prompt: help (how to write this part's answer), hint (the next worked step
+    of this part), skip, solution (shows the worked solution; the question's
+    remaining parts are then not asked and score 0), quit. The numbers of the
+    statement can be pasted back as answers (1.2 × 10⁻³, 0.5 m, π/4).
 
-    Example: rob1 quiz --topic encoders --count 3
+    Ctrl-C ends the session with its summary (exit code 130); quit or the end of the
+    input ends it with exit code 0. Reads answers from standard input, so it can be
+    scripted:
+
+    \b
+    printf '9\\n189\\n8\\n17\\n' | rob1 quiz --template multiturn-encoder-sizing --seed 1 --no-history
+
+    Example: rob1 quiz --topic encoders --count 3, then rob1 quiz --review --count 5
     """
-    _run(_quiz, topic, template, difficulty, count, seed, decimal_comma, bank, json_)
+    _run(_quiz, topic, template, difficulty, count, seed, decimal_comma, bank, json_, review, history, no_history)
 
 
-def _quiz(topic, template, difficulty, count, seed, decimal_comma, bank_path, json_):
+def _open_history(path, warn):
+    """The practice history at ``path`` (default: ROB1_HISTORY or the data folder), or
+    None with a warning when it cannot be used: a quiz never stops for its history."""
+    from grader.practice.history import History, HistoryError, default_path
+
+    try:
+        return History.open(path or default_path())
+    except HistoryError as exc:
+        warn(f"{exc}; the quiz goes on without recording (--no-history to skip it)")
+        return None
+
+
+def _quiz(topic, template, difficulty, count, seed, decimal_comma, bank_path, json_, review=False,
+          history_path=None, no_history=False):
     import secrets
     import sys
 
-    from grader.output import emit_json, table
-    from grader.practice import PracticeSession, choose_questions
+    from grader.bank import template_variant
+    from grader.output import emit_json, table, warn
+    from grader.practice import PracticeSession, choose_draws
+    from grader.practice.history import HistoryError, Recorder
     from grader.workflow import templates_of
 
+    if review and template:
+        raise UsageError("--review chooses the templates itself: give --topic or --difficulty, not --template")
+    if no_history and history_path:
+        raise UsageError("give --history PATH or --no-history, not both")
     bank = _bank(bank_path)
     if topic:
         templates_of(bank, topic)  # an unknown topic is a usage error
     seed = secrets.randbelow(10**6) if seed is None else seed
+    history = None if no_history else _open_history(history_path, warn)
+    reasons = []
     try:
-        questions = choose_questions(bank, topic=topic, template=template, difficulty=difficulty, count=count,
-                                     seed=seed)
+        if review:
+            from grader.practice.review import choose_review
+
+            try:
+                records = history.records() if history else []
+            except HistoryError as exc:
+                warn(f"{exc}; the review cannot read your history and chooses as if it were empty")
+                records = []
+            chosen = choose_review(bank, records, topic=topic, difficulty=difficulty, count=count, seed=seed)
+            draws = [(t, s) for t, s, _ in chosen]
+            reasons = [{"template": t.id, "why": why} for t, _, why in chosen]
+        else:
+            draws = choose_draws(bank, topic=topic, template=template, difficulty=difficulty, count=count, seed=seed)
     except ValueError as exc:
         raise UsageError(str(exc)) from None
+    questions = [template_variant(t, s) for t, s in draws]
     stream = sys.stderr if json_ else sys.stdout
     interactive = sys.stdin.isatty()
 
@@ -513,17 +566,27 @@ def _quiz(topic, template, difficulty, count, seed, decimal_comma, bank_path, js
             print(shown if len(shown) <= 200 else shown[:200] + f"... ({len(shown)} characters)", file=stream)
         return line.rstrip("\n")
 
+    recorder = Recorder(history, secrets.token_hex(8), warn)
+    recorder.start(seed, "review" if review else "quiz")
     panel = _rich_panel() if interactive and not json_ and sys.stdout.isatty() else None
-    say(f"Practice session, seed {seed} (repeat it with --seed {seed}).")
-    session = PracticeSession(questions, ask, say, panel, decimal_comma=decimal_comma)
+    say(f"Practice session, seed {seed} (repeat it with --seed {seed}{' --review' if review else ''}).")
+    if reasons:
+        say("Review: " + "; ".join(f"{r['template']} ({r['why']})" for r in reasons))
+    session = PracticeSession(questions, ask, say, panel, decimal_comma=decimal_comma, seeds=[s for _, s in draws],
+                              record=recorder)
     session.run()
+    if history is not None:
+        history.close()
     if json_:
-        emit_json({"seed": seed, **session.to_dict()})
-        return
-    totals = session.by_topic()
-    table(["topic", "score", "points", "percent"],
-          [(k, f"{e:g}", f"{p:g}", f"{100 * e / p:.0f}%" if p else "-") for k, (e, p) in totals.items()],
-          title="Summary")
+        emit_json({"seed": seed, **session.to_dict(), "review": reasons if review else None,
+                   "history": None if history is None or recorder.failed else str(history.path)})
+    else:
+        totals = session.by_topic()
+        table(["topic", "score", "points", "percent"],
+              [(k, f"{e:g}", f"{p:g}", f"{100 * e / p:.0f}%" if p else "-") for k, (e, p) in totals.items()],
+              title="Summary")
+    if session.interrupted:
+        raise typer.Exit(130)
 
 
 def _rich_panel():
@@ -637,6 +700,73 @@ def _validate(paths, samples, bank_path, json_, only=(), jobs=None):
         print("bank is valid" if report.ok else "bank has problems (see above)")
     if not report.ok:
         raise typer.Exit(1)
+
+
+# -- progress --------------------------------------------------------------------------
+
+@app.command()
+def progress(
+    topic: Annotated[Optional[str], typer.Option(help="Only this topic.")] = None,
+    recent: Annotated[int, typer.Option(help="How many recent attempts to list.", min=0, max=1000)] = 10,
+    history: HistoryOpt = None,
+    json_: JsonOpt = False,
+) -> None:
+    """Your practice so far, from the history rob1 quiz records: accuracy by topic
+    (overall, in the last 7 days and by week), your streak of consecutive days
+    practised, and the recent attempts.
+
+    Accuracy is the mean score of the parts decided (skipped or revealed parts count
+    0; an unreadable answer asked again does not count). Exit code 1 when the history
+    cannot be read (it says how to fix it).
+
+    Example: rob1 progress --topic encoders
+    """
+    _run(_progress, topic, recent, history, json_)
+
+
+def _progress(topic, recent, history_path, json_):
+    from grader.output import emit_json, table
+    from grader.practice.history import History, HistoryError, default_path
+    from grader.practice.progress import progress as progress_of
+
+    path = history_path or default_path()
+    if not path.exists():
+        summary = progress_of([], recent=recent)
+        if json_:
+            emit_json({"history": str(path), **summary.to_dict()})
+        else:
+            print(f"No practice history at {path} yet: start with rob1 quiz (or give --history PATH).")
+        return
+    try:
+        h = History.open(path, create=False)
+        try:
+            records = h.records()
+        finally:
+            h.close()
+    except HistoryError as exc:
+        raise _fail(1, str(exc)) from None
+    summary = progress_of(records, recent=recent, topic=topic)
+    if json_:
+        emit_json({"history": str(path), **summary.to_dict()})
+        return
+    last = summary.last_day.isoformat() if summary.last_day else "never"
+    print(f"Streak: {summary.streak} day(s) in a row (longest {summary.longest_streak}); "
+          f"{summary.days} day(s) practised in {summary.sessions} session(s), last on {last}.")
+    if not summary.topics:
+        print("No answered part yet" + (f" in topic {topic}." if topic else "."))
+        return
+    print()
+    table(["topic", "parts", "right", "accuracy", "last 7 days", "by week"],
+          [(t.topic, t.parts, t.correct, f"{100 * t.accuracy:.0f}%",
+            "-" if t.last_week is None else f"{100 * t.last_week:.0f}%",
+            ", ".join(f"{w[5:]} {100 * a:.0f}%" for w, a in list(t.weeks.items())[-4:])) for t in summary.topics],
+          title=f"Accuracy by topic ({path})")
+    if summary.recent:
+        print()
+        table(["when", "template", "part", "answer", "verdict"],
+              [(r.at.astimezone().strftime("%Y-%m-%d %H:%M"), r.template, r.part, _shown(r.answer, 40), r.verdict)
+               for r in summary.recent],
+              title=f"The last {len(summary.recent)} attempt(s)")
 
 
 def main() -> None:

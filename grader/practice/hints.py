@@ -22,17 +22,17 @@ _SUPERSCRIPT = "⁰¹²³⁴⁵⁶⁷⁸⁹"
 _MANTISSA = r"(?:\d(?:[\d\u2009\u202f]*\d)?(?:[.,]\d+)?)"
 _ATOM = rf"(?:{_MANTISSA}\s?π?|π|\({_MANTISSA}\)|\({_MANTISSA}?\s?π\))"
 _SCIENTIFIC = rf"(?:\s?[×·]\s?10[⁻⁺]?[{_SUPERSCRIPT}]+|[eE][-+]?\d+)"
-_UNIT = (r"(?:°/s²|°/s|°|\s?(?:mm|cm|km|m/s²|m/s|m|mrad|rad/s²|rad/s|rad|deg|ms|s|kg|N ?m|N|V|A|W|Hz|rpm|"
-         r"bits|bit|pulses|counts)(?![\w/]))")
-_NUMBER = re.compile(rf"(?<![\w.)^_])[−-]?{_ATOM}{_SCIENTIFIC}?(?:\s?/\s?{_ATOM})?{_UNIT}?(?![\w(])")
+_SYMBOL = r"(?:mm|cm|km|m|mrad|rad|deg|ms|s|kg|N|V|A|W|Hz|rpm|bits|bit|pulses|counts)(?:[²³]|⁻[¹²³])?(?![\w])"
+_UNIT = rf"(?:°/s²|°/s|°|\s?{_SYMBOL}(?:(?: |/|·){_SYMBOL})*)"
+_NUMBER = re.compile(rf"(?<![\w.)^_\u0307\u0308\u0304])[−-]?{_ATOM}{_SCIENTIFIC}?(?:\s?/\s?{_ATOM})?{_UNIT}?(?![\w(])")
 
 
 def numbers_in(text: str) -> list[str]:
     """The numbers a plain-text statement shows, each as printed, with its unit when one
     follows (what a student may copy and paste back as an answer).
 
-    >>> numbers_in("L = 0.5 m, J = 1.2 × 10⁻³ kg, q = (π)/(2), v = −2 rad/s at 30°.")
-    ['0.5 m', '1.2 × 10⁻³ kg', '(π)/(2)', '−2 rad/s', '30°']
+    >>> numbers_in("L = 0.5 m, I = 1.2 × 10⁻³ kg m², q = (π)/(2), v = −2 rad/s at 30°, k = 0.1 N m/A.")
+    ['0.5 m', '1.2 × 10⁻³ kg m²', '(π)/(2)', '−2 rad/s', '30°', '0.1 N m/A']
     >>> numbers_in("q_1 and J⁻¹ and s⁻¹ are not numbers; 12 bits is.")
     ['12 bits']
     """
