@@ -450,7 +450,7 @@ def _print_regrade(report) -> None:
 # -- quiz ----------------------------------------------------------------------------
 
 HistoryOpt = Annotated[Optional[Path], typer.Option(
-    "--history", envvar="ROB1_HISTORY", help="The practice history (SQLite) to use (default: history.sqlite3 in "
+    "--history", help="The practice history (SQLite) to use (default: $ROB1_HISTORY, else history.sqlite3 in "
     "your data folder, e.g. ~/.local/share/rob1/).", show_default=False)]
 
 

@@ -11,6 +11,10 @@ Test file names stay unique across folders, for the same reason.
 from __future__ import annotations
 
 import functools
+import os
+import shutil
+import tempfile
+from pathlib import Path
 
 import pytest
 
@@ -25,6 +29,7 @@ def bank():
 
 
 _PATCH = pytest.MonkeyPatch()
+_HISTORY_DIR: list[str] = []
 
 
 def pytest_configure(config):
@@ -38,6 +43,10 @@ def pytest_configure(config):
     Tests that import ``parse_template`` themselves call the real function. Set from
     the start, so the bank the test files load while being collected counts too.
     """
+    # rob1 quiz records every attempt: never in the real home folder (each test process
+    # has a history of its own; the history tests give their own --history)
+    _HISTORY_DIR.append(tempfile.mkdtemp(prefix="rob1-test-history-"))
+    os.environ["ROB1_HISTORY"] = str(Path(_HISTORY_DIR[0]) / "history.sqlite3")
     real = grader.bank.parse_template
 
     @functools.lru_cache(maxsize=None)
@@ -54,6 +63,8 @@ def pytest_configure(config):
 
 def pytest_unconfigure(config):
     _PATCH.undo()
+    for folder in _HISTORY_DIR:
+        shutil.rmtree(folder, ignore_errors=True)
 
 
 # The files that draw variants of the bank's templates by seed run on one worker, so that
