@@ -166,8 +166,8 @@ class History:
         except (OSError, sqlite3.Error) as exc:
             raise HistoryError(f"cannot open the practice history {path}: {exc}") from None
         try:
+            migrate(conn)  # refuses a newer or foreign database before anything is written to it
             conn.execute("PRAGMA journal_mode=WAL")
-            migrate(conn)
         except HistoryError as exc:
             conn.close()
             raise HistoryError(f"cannot use the practice history {path}: {exc}") from None
