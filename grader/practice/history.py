@@ -102,14 +102,16 @@ def _parse_time(text: str) -> datetime:
     return datetime.fromisoformat(text.replace("Z", "+00:00"))
 
 
-def default_path() -> Path:
-    """``$ROB1_HISTORY`` if set, else ``history.sqlite3`` in the user's data folder.
+def default_path(environ=None) -> Path:
+    """``$ROB1_HISTORY`` if set (in ``environ``, default ``os.environ``), else
+    ``history.sqlite3`` in the user's data folder.
 
-    >>> import os; os.environ["ROB1_HISTORY"] = "/tmp/h.sqlite3"; str(default_path())
+    >>> str(default_path({"ROB1_HISTORY": "/tmp/h.sqlite3"}))
     '/tmp/h.sqlite3'
-    >>> del os.environ["ROB1_HISTORY"]
+    >>> default_path({}).name
+    'history.sqlite3'
     """
-    env = os.environ.get(ENV_VAR)
+    env = (os.environ if environ is None else environ).get(ENV_VAR)
     if env:
         return Path(env).expanduser()
     import platformdirs

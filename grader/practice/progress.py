@@ -87,7 +87,15 @@ def streaks(days: set[date], today: date) -> tuple[int, int]:
 
 def progress(records: Sequence, *, now: datetime | None = None, recent: int = 10,
              topic: str | None = None) -> Progress:
-    """The figures of ``rob1 progress`` (``topic``: only that topic)."""
+    """The figures of ``rob1 progress`` (``topic``: only that topic).
+
+    >>> from grader.practice.history import Record
+    >>> t = datetime(2026, 1, 5, 12, tzinfo=UTC)
+    >>> rs = [Record(t, "s", "enc", "encoders", 1, "a", "1", "correct", 1, 2),
+    ...       Record(t, "s", "enc", "encoders", 1, "b", "7", "wrong", 0, 2)]
+    >>> p = progress(rs, now=t); p.topics[0].accuracy, p.streak, [r.answer for r in p.recent]
+    (0.5, 1, ['7', '1'])
+    """
     now = now or datetime.now(UTC)
     records = [r for r in records if topic is None or r.topic == topic]
     results = part_results(records)

@@ -118,7 +118,11 @@ def choose_draws(bank: Bank, *, topic: str | None = None, template: str | None =
 
 
 def choose_questions(bank: Bank, **filters) -> list[Question]:
-    """The questions of :func:`choose_draws` (same arguments), drawn."""
+    """The questions of :func:`choose_draws` (same arguments), drawn.
+
+    >>> [q.template.id for q in choose_questions(Bank.bundled(), template="gray-code-multiturn", count=2)]
+    ['gray-code-multiturn', 'gray-code-multiturn']
+    """
     return [template_variant(t, s) for t, s in choose_draws(bank, **filters)]
 
 
@@ -200,7 +204,8 @@ class PracticeSession:
                 self.question(number, q)
             except KeyboardInterrupt:  # Ctrl-C while an answer was graded or the solution shown
                 self.stopped = self.interrupted = True
-                self._close(q)
+                if len(self.outcomes) == number:
+                    self._close(q)
         self.say("")
         if self.interrupted:
             self.say("Interrupted: the session ends here.")
@@ -219,7 +224,7 @@ class PracticeSession:
                   markdown_to_text(q.statement))
         outcome = QuestionOutcome(t.id, t.topic, t.title, self.seeds[number - 1])
         self.outcomes.append(outcome)
-        steps = part_steps(q.steps, q.parts)
+        steps: dict = {}  # the steps of each part, found at the first hint
         revealed = False
         for i, part in enumerate(q.parts):
             if self.stopped:
@@ -228,7 +233,7 @@ class PracticeSession:
             if revealed:  # the solution was shown: the rest is not asked, and not scored
                 outcome.parts.append(PartOutcome(part.label, part.points, 0.0, "revealed"))
                 continue
-            result = self.part(q, part, self._hints_for(steps, q.parts, i), outcome)
+            result = self.part(q, part, lambda i=i: self._hints_for(steps, q, i), outcome)
             revealed = result.status == "revealed"
             outcome.parts.append(result)
             if revealed and i + 1 < len(q.parts):
@@ -239,9 +244,13 @@ class PracticeSession:
         self.say(f"Score: {outcome.earned:g} / {outcome.points:g}")
 
     @staticmethod
-    def _hints_for(steps: dict, parts, i: int) -> list:
-        """The steps of part ``i``; for a part with none of its own (its answer is shown
-        in a step of an earlier part), the last step before it."""
+    def _hints_for(steps: dict, q: Question, i: int) -> list:
+        """The steps of part ``i`` (``steps`` caches :func:`part_steps`); for a part with
+        none of its own (its answer is shown in a step of an earlier part), the last step
+        before it."""
+        if not steps:
+            steps.update(part_steps(q.steps, q.parts))
+        parts = q.parts
         own = list(steps.get(parts[i].label, ()))
         if own:
             return own
@@ -250,7 +259,7 @@ class PracticeSession:
                 return [steps[parts[j].label][-1]]
         return []
 
-    def part(self, q: Question, part, hints: list, outcome: QuestionOutcome) -> PartOutcome:
+    def part(self, q: Question, part, hints_of: Callable[[], list], outcome: QuestionOutcome) -> PartOutcome:
         unit = f" [{part.unit}]" if part.unit else ""
         self.say("")
         self.say(f"{part.label}) ({part.points:g} points) {markdown_to_text(part.prompt)}{unit}")
@@ -281,6 +290,7 @@ class PracticeSession:
                 self.say(part_help(part, self.decimal_comma))
                 continue
             if word == "hint":
+                hints = hints_of()
                 if given < len(hints):
                     step = hints[given]
                     given += 1

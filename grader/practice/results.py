@@ -65,7 +65,16 @@ def part_results(records: Iterable) -> list[PartResult]:
 
 
 def question_results(records: Iterable) -> list[QuestionResult]:
-    """The questions asked (one per session, template and seed), oldest first."""
+    """The questions asked (one per session, template and seed), oldest first.
+
+    >>> from datetime import UTC
+    >>> from grader.practice.history import Record
+    >>> t = datetime(2026, 1, 5, tzinfo=UTC)
+    >>> rs = [Record(t, "s", "enc", "encoders", 1, "a", "1", "correct", 1, 2),
+    ...       Record(t, "s", "enc", "encoders", 1, "b", "skip", "skipped", 0, 2)]
+    >>> [(q.template, len(q.parts), q.right) for q in question_results(rs)]
+    [('enc', 2, False)]
+    """
     groups: dict[tuple, list[PartResult]] = {}
     for p in part_results(records):
         groups.setdefault((p.session, p.template, p.seed), []).append(p)
