@@ -222,3 +222,22 @@ def test_progress_command(tmp_path):
 def test_history_error_names_the_file(tmp_path):
     with pytest.raises(HistoryError, match="no practice history at"):
         History.open(tmp_path / "none.sqlite3", create=False)
+
+
+def test_rob1_reads_and_extends_a_version_1_history(tmp_path):
+    path = tmp_path / "old.sqlite3"
+    conn = _database_at(path, 1)
+    conn.execute("INSERT INTO attempts (at, session, template, topic, seed, part, answer, verdict, score, points) "
+                 "VALUES ('2026-01-05T10:00:00.000000Z', 'old', ?, 'encoders', 3, 'a', '9 bits', 'correct', 1, 2)",
+                 (TEMPLATE,))
+    conn.commit()
+    conn.close()
+    data = json.loads(runner.invoke(app, ["progress", "--history", str(path), "--json"]).stdout)
+    assert [(r["answer"], r["session"]) for r in data["recent"]] == [("9 bits", "old")]
+    a = right_answers()[0]
+    result = runner.invoke(app, ["quiz", "--template", TEMPLATE, "--seed", "1", "--history", str(path)],
+                           input=f"{a}\nquit\n")
+    assert result.exit_code == 0 and "rob1:" not in result.stderr
+    data = json.loads(runner.invoke(app, ["progress", "--history", str(path), "--json"]).stdout)
+    assert data["sessions"] == 2 and data["topics"][0]["parts"] == 2
+    assert rows(path, "PRAGMA user_version") == [(SCHEMA_VERSION,)]
