@@ -244,7 +244,8 @@ OverridesOpt = Annotated[Optional[Path], typer.Option(
 @app.command()
 def grade(
     exam: Annotated[str, typer.Argument(help="Exam id in the bank, or the path of an exam .yaml file.")],
-    paths: Annotated[list[Path], typer.Argument(help="Submission files or folders (searched recursively).")],
+    paths: Annotated[list[Path], typer.Argument(help="Submission files or folders (searched recursively), or a "
+                                                "Moodle responses report (.csv) of an exam rob1 export wrote.")],
     secret_file: Annotated[Optional[Path], typer.Option(
         help="The exam secret the sheets were generated with (checks each student's variant).")] = None,
     out: Annotated[Path, typer.Option("--out", "-o", help="Gradebook CSV to write.")] = Path("gradebook.csv"),
@@ -274,6 +275,10 @@ def grade(
 
     Example: rob1 grade sample-midterm midterm/submissions --secret-file midterm/exam.secret
     --overrides midterm/overrides.yaml
+
+    A Moodle responses report (Quiz > Results > Responses, CSV, with the question
+    text) of an exam exported by rob1 export is graded with the export's manifest,
+    every part by rob1: rob1 grade sample-midterm responses.csv --manifest quiz/manifest.json
     """
     _run(_grade, exam, paths, secret_file, out, feedback, jobs, manifest, overrides, bank, json_, solve_again)
 
@@ -637,6 +642,59 @@ def _validate(paths, samples, bank_path, json_, only=(), jobs=None):
         print("bank is valid" if report.ok else "bank has problems (see above)")
     if not report.ok:
         raise typer.Exit(1)
+
+
+# -- export ---------------------------------------------------------------------------
+
+@app.command()
+def export(
+    exam: Annotated[str, typer.Argument(help="Exam id in the bank, or the path of an exam .yaml file.")],
+    out: Annotated[Path, typer.Option("--out", "-o", help="Output folder (must be empty, unless --force).")],
+    format_: Annotated[str, typer.Option("--format", "-f", help="moodle (Moodle XML) or qti (IMS QTI 2.1 zip, "
+                                                                 "for Canvas, Blackboard, ILIAS...).")] = "moodle",
+    variants: Annotated[int, typer.Option(help="Number of variants in the file.", min=1, max=5000)] = 20,
+    secret_file: Annotated[Optional[Path], typer.Option(
+        help="Exam secret the variants are seeded from; created if the file does not exist. "
+             "Default: OUT/exam.secret.")] = None,
+    date: Annotated[Optional[str], typer.Option(help="Date recorded in the manifest (default: today).")] = None,
+    force: Annotated[bool, typer.Option(help="Replace the quiz file and manifest in an existing folder.")] = False,
+    bank: BankOpt = None,
+    json_: JsonOpt = False,
+) -> None:
+    """Export variants of an exam for an LMS: Moodle XML (one Cloze question per
+    variant, in a category of its own: add one random question from it to a quiz)
+    or a QTI 2.1 package (one item per variant), and the manifest rob1 grade reads
+    the LMS's responses with.
+
+    Numbers, vectors and matrices become numeric boxes with the part's tolerance
+    (absolute), choices and yes/no become menus; what an LMS cannot grade
+    (expressions, symbolic matrices, sets, subspaces, rotations) is a free-text box
+    of weight 0 that rob1 grades. The worked solution is the feedback.
+
+    Example: rob1 export sample-midterm --format moodle --variants 30 --out quiz
+    """
+    _run(_export, exam, out, format_, variants, secret_file, date, force, bank, json_)
+
+
+def _export(exam_ref, out, fmt, n_variants, secret_file, date, force, bank_path, json_):
+    from grader.output import Progress, emit_json
+    from grader.render.export import EXPORT_FORMATS
+    from grader.workflow import export_exam
+
+    if fmt not in EXPORT_FORMATS:
+        raise UsageError(f"--format takes {' or '.join(EXPORT_FORMATS)}, got {fmt!r}")
+    exported = export_exam(_bank(bank_path), exam_ref, out, fmt=fmt, variants=n_variants, secret_file=secret_file,
+                           date=date, force=force, progress=Progress("exporting"))
+    if json_:
+        emit_json(exported.to_dict())
+        return
+    print(f"{len(exported.seeds)} variants of {exported.exam.id} written to {exported.file} (and {exported.manifest})")
+    new = " (new: keep it private)" if exported.secret_created else ""
+    print(f"exam secret: {exported.secret_file}{new}")
+    how = ("Moodle: Question bank > Import > Moodle XML format; then add one random question from the category "
+           f"rob1/{exported.exam.id} to a quiz" if fmt == "moodle" else
+           "import the zip as a QTI 2.1 content package; each item is one whole variant")
+    print(f"{how}. Grade the responses with: rob1 grade {exported.exam.id} RESPONSES.csv --manifest {exported.manifest}")
 
 
 def main() -> None:

@@ -42,7 +42,8 @@ from grader.render.folder import (MANIFEST, SHEET_FORMATS, GeneratedVariant, Man
                                   prepare_exam_folder, read_manifest_entries,
                                   write_exam_folder)
 
-__all__ = ["GeneratedExam", "GradingReport", "InputError", "RegradingReport", "generate_exam", "grade_exam",
+__all__ = ["ExportedQuiz", "GeneratedExam", "GradingReport", "InputError", "RegradingReport", "export_exam",
+           "generate_exam", "grade_exam",
            "regrade_run", "solve_template", "templates_of", "variant_of"]
 
 Progress = Callable[[int, int], None]
@@ -172,6 +173,68 @@ def generate_exam(bank: Bank, exam_ref: str | Path, out: str | Path, *, roster: 
     return GeneratedExam(exam, out, generated, secret_path, created)
 
 
+@dataclass(frozen=True)
+class ExportedQuiz:
+    """What :func:`export_exam` wrote."""
+
+    exam: Exam
+    out: Path
+    format: str
+    file: Path
+    seeds: dict[str, int]
+    secret_file: Path
+    secret_created: bool
+
+    @property
+    def manifest(self) -> Path:
+        return self.out / MANIFEST
+
+    def to_dict(self) -> dict[str, Any]:
+        """``rob1 export --json``."""
+        return {"exam": self.exam.id, "format": self.format, "out": str(self.out), "file": str(self.file),
+                "manifest": str(self.manifest), "variants": len(self.seeds), "seeds": self.seeds,
+                "secret": str(self.secret_file), "secret_created": self.secret_created}
+
+
+def export_exam(bank: Bank, exam_ref: str | Path, out: str | Path, *, fmt: str, variants: int,
+                secret_file: str | Path | None = None, date: str | None = None, force: bool = False,
+                progress: Progress | None = None) -> ExportedQuiz:
+    """Export ``variants`` variants of an exam for an LMS (``fmt``: ``moodle`` or
+    ``qti``) into the folder ``out``, with the manifest ``rob1 grade`` reads the LMS's
+    responses report with (:mod:`grader.render.export`). The secret is read from
+    ``secret_file`` (default ``out/exam.secret``), or created there. An existing folder
+    must be empty unless ``force`` (which replaces the quiz file and the manifest)."""
+    from grader.render.export import EXPORT_FORMATS, write_export
+
+    if fmt not in EXPORT_FORMATS:
+        raise InputError(f"export formats are {', '.join(EXPORT_FORMATS)}; got {fmt!r}")
+    if not 1 <= variants <= 5000:
+        raise InputError(f"--variants must be between 1 and 5000, got {variants}")
+    exam = bank.exam(exam_ref)
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise InputError(f"{out} is a file; give a folder for the export")
+    secret_path = Path(secret_file) if secret_file is not None else out / "exam.secret"
+    if secret_path.is_dir():
+        raise InputError(f"the secret file {secret_path} is a folder; give a file")
+    if out.is_dir() and not force and any(p.name != secret_path.name for p in out.iterdir()):
+        raise InputError(f"{out} exists and is not empty; choose another folder, or replace its quiz file and "
+                         "manifest (--force)")
+    try:
+        if secret_path.exists():
+            load_secret(secret_path)
+        out.mkdir(parents=True, exist_ok=True)
+        secret, created = ensure_secret(secret_path)
+    except ValueError as exc:
+        raise InputError(str(exc)) from exc
+    try:
+        written = write_export(bank, exam, out, secret=secret, variants=variants, fmt=fmt,
+                               date=date or _dt.date.today().isoformat(), progress=progress)
+    except ConstraintError as exc:
+        raise InputError(f"the exam's data cannot be used: {exc}") from exc
+    return ExportedQuiz(exam, out, fmt, written.file, written.seeds, secret_path, created)
+
+
 # -- grade ----------------------------------------------------------------------------
 
 def _read_overrides(path: str | Path | None) -> list:
@@ -275,7 +338,7 @@ def grade_exam(bank: Bank, exam_ref: str | Path, paths: Sequence[str | Path], *,
     outputs = _checked(output_paths(gradebook, feedback))
     if manifest is None and secret_file is not None and (secret_file.parent / MANIFEST).is_file():
         manifest = secret_file.parent / MANIFEST
-    roster, keys, keys_unused = None, None, None
+    roster, keys, keys_unused, entries = None, None, None, None
     if manifest is not None:
         try:
             header, entries = read_manifest_entries(Path(manifest))
@@ -285,7 +348,12 @@ def grade_exam(bank: Bank, exam_ref: str | Path, paths: Sequence[str | Path], *,
         if use_keys:
             keys, keys_unused = manifest_keys({**header, "variants": entries}, exam, secret, __version__)
     files = submission_files(paths)
-    result = grade_batch(bank, exam, files, secret, jobs=jobs, progress=progress, roster=roster, keys=keys)
+    reports = [f for f in files if f.suffix.lower() == ".csv"]  # an LMS's responses report, given by name
+    lms = _lms_submissions(reports, exam, entries, secret is not None)
+    files = [f for f in files if f.suffix.lower() != ".csv"]
+    result = grade_batch(bank, exam, files, secret, jobs=jobs, progress=progress, roster=roster, keys=keys,
+                         submissions=lms.submissions)
+    result.problems[:0] = lms.problems
     decided = _decide(result.graded, decisions)
     run = record_run(decided.graded, exam=exam, exam_ref=exam_ref, bank=bank, gradebook=outputs.gradebook,
                      feedback=outputs.feedback, secret_file=secret_file, manifest=manifest, overrides=overrides)
@@ -294,6 +362,27 @@ def grade_exam(bank: Bank, exam_ref: str | Path, paths: Sequence[str | Path], *,
     return GradingReport(exam, files, outputs, decided, result.problems + decided.unmatched,
                          summarise(decided.graded), Path(overrides) if overrides is not None else None,
                          {**result.variants, "keys_unused": keys_unused})
+
+
+def _lms_submissions(reports: Sequence[Path], exam: Exam, entries: list[str] | None, secret: bool):
+    """The attempts of Moodle responses reports, as submissions (:mod:`grader.grading.lms`)."""
+    from grader.grading.lms import LmsReport, layouts_of, read_moodle_responses
+
+    out = LmsReport([], [])
+    if not reports:
+        return out
+    if secret:
+        raise InputError(f"{reports[0]} is read as an LMS responses report: its variants were drawn by the LMS, not "
+                         "derived from the secret; grade it without --secret-file, with --manifest EXPORT/manifest.json")
+    layouts = layouts_of(entries) if entries is not None else {}
+    if not layouts:
+        raise InputError(f"{reports[0]} is read as an LMS responses report, which needs the manifest of "
+                         "'rob1 export' (--manifest EXPORT/manifest.json)")
+    for report in reports:
+        read = read_moodle_responses(report, exam.id, layouts, exam.decimal_comma)
+        out.submissions += read.submissions
+        out.problems += read.problems
+    return out
 
 
 # -- regrade --------------------------------------------------------------------------

@@ -278,11 +278,12 @@ def _seed_for(sub: Submission, exam: Exam, secret: bytes | None) -> int:
     return sub.variant
 
 
-def _grade_one(path: Path, exam: Exam, variants: _Variants, secret: bytes | None,
+def _grade_one(item: Path | Submission, exam: Exam, variants: _Variants, secret: bytes | None,
                roster: set[str] | None = None) -> GradedSubmission | Problem:
     student = None
+    path = item.path if isinstance(item, Submission) else item
     try:
-        sub = load_submission(path)
+        sub = item if isinstance(item, Submission) else load_submission(item)  # read already (an LMS report's row)
         student = sub.student
         if sub.exam != exam.id:
             raise SubmissionError(f"this submission is for exam '{sub.exam}', not '{exam.id}'")
@@ -306,16 +307,20 @@ class _Batch:
     roster: set[str] | None
 
 
-def _grade_item(batch: _Batch, path: Path) -> tuple[GradedSubmission | Problem, dict[str, int]]:
+def _grade_item(batch: _Batch, item: Path | Submission) -> tuple[GradedSubmission | Problem, dict[str, int]]:
     before = batch.variants.counts()
-    outcome = _grade_one(path, batch.exam, batch.variants, batch.secret, batch.roster)
+    outcome = _grade_one(item, batch.exam, batch.variants, batch.secret, batch.roster)
     return outcome, {k: v - before[k] for k, v in batch.variants.counts().items()}
 
 
 def grade_batch(bank: Bank, exam: Exam, files: Iterable[str | Path], secret: bytes | None = None, *,
                 jobs: int | None = 1, progress: Callable[[int, int], None] | None = None,
-                roster: set[str] | None = None, keys: dict[int, dict] | None = None) -> BatchResult:
+                roster: set[str] | None = None, keys: dict[int, dict] | None = None,
+                submissions: Iterable[Submission] = ()) -> BatchResult:
     """Grade every file; a bad file becomes a :class:`Problem` and never stops the batch.
+
+    ``submissions`` read already (the attempts of an LMS's responses report,
+    :mod:`.lms`) are graded after the files, in their order, as files are.
 
     With ``roster`` (the students of the generated exam), a student not on it is a
     problem and is not graded: a mistyped id would otherwise get a variant nobody was
@@ -330,7 +335,7 @@ def grade_batch(bank: Bank, exam: Exam, files: Iterable[str | Path], secret: byt
     """
     from grader.pool import no_cycle_collection, ordered_map
 
-    paths = sorted(Path(f) for f in files)
+    paths: list[Path | Submission] = [*sorted(Path(f) for f in files), *submissions]
     outcomes: list[GradedSubmission | Problem] = []
     batch = _Batch(exam, _Variants(bank, exam, keys), secret, roster)
     counts = dict.fromkeys(batch.variants.counts(), 0)

@@ -19,7 +19,7 @@ import yaml
 
 from grader.bank.yamlsafe import SafeLoader
 
-__all__ = ["MAX_SUBMISSION_BYTES", "Submission", "SubmissionError", "load_submission", "parse_submission"]
+__all__ = ["MAX_SUBMISSION_BYTES", "Submission", "SubmissionError", "decode_text", "load_submission", "parse_submission"]
 
 MAX_SUBMISSION_BYTES = 256_000
 MAX_ANSWERS = 500
@@ -61,6 +61,16 @@ def _decode(raw: bytes) -> str:
         raise SubmissionError(
             f"the file is not UTF-8 text (byte {exc.start} cannot be read); save it as UTF-8"
         ) from None
+
+
+def decode_text(raw: bytes) -> str:
+    """The text of a file students or an LMS wrote: UTF-8 (with or without a byte-order
+    mark), or UTF-16/32 with one; :class:`SubmissionError` saying how to save it otherwise.
+
+    >>> decode_text(b"\\xef\\xbb\\xbfstudent: s1")
+    'student: s1'
+    """
+    return _decode(raw)
 
 
 def _raw_yaml(node: yaml.Node, depth: int = 0, seen: set[int] | None = None, source: str = "") -> Any:

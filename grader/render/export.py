@@ -1,0 +1,102 @@
+"""An LMS export folder: the quiz file an LMS imports, and the manifest grading reads.
+
+::
+
+    OUT/
+      <exam>-moodle.xml      import in Moodle (Question bank > Import > Moodle XML format)
+      <exam>-qti.zip         or: import in Canvas, Blackboard, ILIAS... (IMS QTI 2.1 package)
+      manifest.json          keep: seeds, answer keys, and each variant's LMS inputs (``lms``)
+      exam.secret            keep: the exam secret, when it was created here
+
+The variants are anonymous, ``variant-01``..., seeded from the exam secret as
+``rob1 generate --variants`` seeds them (the same secret and count give the same
+variants as a paper exam). The manifest has the layout of :mod:`.folder`'s, so that
+``rob1 grade`` takes its answer keys; each entry adds ``lms``, the inputs of the
+variant's LMS question in order (:func:`.lms.lms_layout`).
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+from grader import __version__
+from grader.bank import Bank, Exam, student_seed
+from grader.bank.keys import KEY_FORMAT
+from grader.files import write_atomic, write_bytes_atomic
+
+from .folder import MANIFEST, manifest_entry
+from .lms import lms_layout
+
+__all__ = ["EXPORT_FORMATS", "ExportedExam", "export_file_name", "write_export"]
+
+EXPORT_FORMATS = ("moodle", "qti")
+"""``moodle``: Moodle XML; ``qti``: an IMS QTI 2.1 content package (zip)"""
+
+
+@dataclass(frozen=True)
+class ExportedExam:
+    """What :func:`write_export` wrote."""
+
+    file: Path
+    manifest: Path
+    seeds: dict[str, int]
+    """variant name -> seed"""
+
+
+def export_file_name(exam_id: str, fmt: str) -> str:
+    """The quiz file's name in the export folder.
+
+    >>> export_file_name("sample-midterm", "moodle"), export_file_name("sample-midterm", "qti")
+    ('sample-midterm-moodle.xml', 'sample-midterm-qti.zip')
+    """
+    return f"{exam_id}-moodle.xml" if fmt == "moodle" else f"{exam_id}-qti.zip"
+
+
+def _manifest_text(header: dict, lines: list[str]) -> str:
+    """The manifest in :mod:`.folder`'s layout: the header indented, one variant a line."""
+    head = json.dumps({**header, "variants": []}, indent=2)
+    head = head[:head.rindex("[") + 1]
+    if not lines:
+        return head + "]\n}\n"
+    return head + ",".join("\n    " + line for line in lines) + "\n  ]\n}\n"
+
+
+def write_export(bank: Bank, exam: Exam, out: Path, *, secret: bytes, variants: int, fmt: str, date: str,
+                 progress: Callable[[int, int], None] | None = None) -> ExportedExam:
+    """Draw ``variants`` anonymous variants of ``exam`` and write the LMS file of format
+    ``fmt`` (:data:`EXPORT_FORMATS`) and the manifest into ``out`` (see the module
+    docstring). Both are written atomically; the manifest last."""
+    if fmt not in EXPORT_FORMATS:
+        raise ValueError(f"Expected a format among {', '.join(EXPORT_FORMATS)}, got {fmt!r}")
+    width = max(2, len(str(variants)))
+    drawn, lines, seeds = [], [], {}
+    for i in range(1, variants + 1):
+        name = f"variant-{i:0{width}d}"
+        seed = student_seed(secret, exam.id, name)
+        variant = bank.variant(exam, seed)
+        entry = manifest_entry(name, None, variant)
+        for gone in ("sheet", "key", "files", "submission"):
+            entry.pop(gone, None)
+        entry["lms"] = lms_layout(variant)
+        lines.append(json.dumps(entry, separators=(",", ":")))
+        drawn.append(variant)
+        seeds[name] = seed
+        if progress:
+            progress(i, variants)
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / export_file_name(exam.id, fmt)
+    if fmt == "moodle":
+        from .moodle import moodle_xml
+
+        write_atomic(path, moodle_xml(exam.id, exam.title, drawn))
+    else:
+        from .qti import qti_package
+
+        write_bytes_atomic(path, qti_package(exam.id, exam.title, drawn))
+    header = {"exam": exam.id, "title": exam.title, "date": date, "rob1": __version__, "key_format": KEY_FORMAT,
+              "exam_digest": exam.digest, "export": fmt}
+    write_atomic(out / MANIFEST, _manifest_text(header, lines))
+    return ExportedExam(path, out / MANIFEST, seeds)

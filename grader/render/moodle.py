@@ -1,0 +1,215 @@
+r"""Moodle XML of exam variants: one Embedded answers (Cloze) question per variant.
+
+The file holds a category question (``$course$/top/rob1/<exam id>``) and then one
+``<question type="cloze">`` per variant, the whole exam in one question: a quiz slot
+"random question from this category" gives each student one whole variant, which is
+what rob1's gradebook knows (one variant per student: DESIGN.md contract 3). Within
+the question, each part is a Cloze subquestion (:mod:`.lms` decides which):
+
+- a number, integer, vector or matrix of numbers: ``{w:NUMERICAL:=value:tolerance}``,
+  one per entry, the tolerance absolute (:func:`.lms.absolute_tolerance`), the part's
+  unit written after the box;
+- a choice or yes/no part: ``{w:MULTICHOICE:=right~wrong}`` with the options as text;
+- anything else (expressions, symbolic matrices, sets, subspaces, rotations):
+  ``{0:SHORTANSWER:=*#...}``, a box whose answer Moodle records and accepts with
+  weight 0, so that it neither counts in Moodle's grade nor is marked wrong; rob1 grades
+  it from the responses report (:mod:`grader.grading.lms`).
+
+Weights ``w`` are the parts' points shared over their boxes, as small integers in the
+same proportion. Text is HTML in CDATA, math MathJax-ready between ``\( \)``; answer
+texts inside Cloze markers have ``\ { } # ~ / "`` as HTML character references, which
+Moodle's Cloze parser passes over and decodes. The worked solution and expected
+answers are the general feedback. Figures are PNG files inside the XML, base64, shown
+through ``@@PLUGINFILE@@``. The question text ends with ``[rob1 <exam> variant <seed>]``,
+which Moodle's responses report shows in its "Question" column: grading reads the
+variant from it.
+"""
+
+from __future__ import annotations
+
+import base64
+import html
+import math
+import re
+from collections.abc import Callable, Sequence
+from functools import reduce
+
+from grader.answers import KINDS, expected_markdown
+from grader.bank import Question, Variant
+from grader.formatting import points as points_text
+
+from .lms import LmsInput, markdown_to_html, number_text, part_input
+
+__all__ = ["FREE_TEXT_FEEDBACK", "cdata", "cloze_answer_text", "moodle_question", "moodle_xml", "variant_tag"]
+
+FREE_TEXT_FEEDBACK = "Recorded. Your instructor grades this answer after the quiz."
+_CLOZE_SPECIAL = {"\\": "&#92;", "{": "&#123;", "}": "&#125;", "#": "&#35;", "~": "&#126;", "/": "&#47;",
+                  '"': "&quot;"}
+
+
+def variant_tag(exam_id: str, seed: int) -> str:
+    """The tag that ends each question's text, which grading finds in the responses report.
+
+    >>> variant_tag("sample-midterm", 42)
+    '[rob1 sample-midterm variant 42]'
+    """
+    return f"[rob1 {exam_id} variant {seed}]"
+
+
+def cdata(text: str) -> str:
+    """``text`` as XML CDATA, a ``]]>`` inside split across two sections.
+
+    >>> cdata("a ]]> b")
+    '<![CDATA[a ]]]]><![CDATA[> b]]>'
+    """
+    return "<![CDATA[" + text.replace("]]>", "]]]]><![CDATA[>") + "]]>"
+
+
+def cloze_answer_text(html_text: str) -> str:
+    r"""HTML for inside a Cloze marker: the characters that end or escape an answer
+    there (``\ { } # ~``, and ``/ "``) as character references, which Moodle decodes
+    after reading the marker (its reader does not stop at a ``#`` after ``&``).
+
+    >>> cloze_answer_text(r"a) \(x^{2}\) #1")
+    'a) &#92;(x^&#123;2&#125;&#92;) &#35;1'
+    """
+    return re.sub(r'[\\{}#~/"]', lambda m: _CLOZE_SPECIAL[m.group(0)], html_text)
+
+
+def _inline_html(markdown: str) -> str:
+    text = markdown_to_html(markdown)
+    if text.startswith("<p>") and text.endswith("</p>") and text.count("<p>") == 1:
+        text = text[3:-4]
+    return text
+
+
+def _weights(inputs: Sequence[LmsInput], part_points: Sequence[float]) -> list[int]:
+    """Integer weights per box in proportion to the points, free-text boxes 0 (unless
+    nothing else is graded: a Cloze question needs a weight above 0)."""
+    graded = [inp.input != "text" for inp in inputs]
+    raw = [max(1, round(100 * pts / inp.inputs)) if (g or not any(graded)) else 0
+           for inp, pts, g in zip(inputs, part_points, graded)]
+    common = reduce(math.gcd, [w for w in raw if w], 0) or 1
+    return [w // common for w in raw]
+
+
+def _marker(inp: LmsInput, weight: int, index: int = 0) -> str:
+    if inp.input == "numerical":
+        return f"{{{weight}:NUMERICAL:={number_text(inp.values[index])}:{number_text(inp.tolerances[index])}}}"
+    if inp.input == "choice":
+        options = [("=" if i == inp.right else "") + cloze_answer_text(_inline_html(label))
+                   for i, label in enumerate(inp.labels)]
+        return f"{{{weight}:MULTICHOICE:{'~'.join(options)}}}"
+    return f"{{{weight}:SHORTANSWER:=*#{FREE_TEXT_FEEDBACK}}}"
+
+
+def _boxes(inp: LmsInput, weight: int) -> str:
+    """The Cloze markers of one part, laid out as its value is: a row for a vector, a
+    table for a matrix."""
+    if inp.input != "numerical" or not inp.shape:
+        return _marker(inp, weight)
+    if len(inp.shape) == 1:
+        return "[ " + ", ".join(_marker(inp, weight, i) for i in range(inp.inputs)) + " ]"
+    rows, cols = inp.shape
+    cells = "".join("<tr>" + "".join(f"<td>{_marker(inp, weight, r * cols + c)}</td>" for c in range(cols)) + "</tr>"
+                    for r in range(rows))
+    return f'<table class="rob1-matrix">{cells}</table>'
+
+
+def _figure_html(files: dict[str, bytes], question: Question, where: str, draw: Callable) -> str:
+    out = []
+    for f in question.figures:
+        if f.where != where:
+            continue
+        name = f"q{question.number}-{re.sub(r'[^A-Za-z0-9_-]+', '_', f.name)}.png"
+        files[name] = draw(f)
+        alt = html.escape(re.sub(r"[$\\{}]", "", f.caption or f.name))
+        caption = f"<br><em>{_inline_html(f.caption)}</em>" if f.caption else ""
+        out.append(f'<p><img src="@@PLUGINFILE@@/{name}" alt="{alt}">{caption}</p>')
+    return "".join(out)
+
+
+def _file_elements(files: dict[str, bytes]) -> str:
+    return "".join(f'<file name="{html.escape(name)}" path="/" encoding="base64">'
+                   f"{base64.b64encode(data).decode('ascii')}</file>" for name, data in files.items())
+
+
+def _draw_png(figure) -> bytes:
+    from .figures import figure_bytes
+
+    return figure_bytes(figure.kind, figure.data, "png", figure.caption)
+
+
+def moodle_question(variant: Variant, draw: Callable | None = None) -> str:
+    """One variant as a ``<question type="cloze">`` element (see the module docstring).
+    ``draw`` turns a figure into PNG bytes (default: :func:`.figures.figure_bytes`)."""
+    draw = draw or _draw_png
+    parts = list(variant.parts)
+    inputs = [part_input(p) for p in parts]
+    weights = dict(zip((p.key for p in parts), _weights(inputs, [p.points for p in parts])))
+    by_key = dict(zip((p.key for p in parts), inputs))
+    text_files: dict[str, bytes] = {}
+    key_files: dict[str, bytes] = {}
+    body = [f"<p><strong>{html.escape(variant.title)}</strong> ({points_text(variant.points)} points)</p>"]
+    if variant.instructions:
+        body.append(markdown_to_html(variant.instructions))
+    feedback = []
+    for q in variant.questions:
+        body.append(f"<h4>Question {q.number}: {html.escape(q.template.title)} ({points_text(q.points)} points)</h4>")
+        body.append(markdown_to_html(q.statement))
+        body.append(_figure_html(text_files, q, "statement", draw))
+        items = []
+        answers = []
+        for p in q.parts:
+            inp = by_key[p.key]
+            unit = f" {html.escape(p.unit)}" if p.unit and inp.input == "numerical" else ""
+            hint = ""
+            if inp.input == "text":
+                kind = KINDS[p.kind]
+                hint = f" <small>(type {html.escape(kind.help)}{', in ' + html.escape(p.unit) if p.unit else ''})</small>"
+            items.append(f"<li><strong>{p.key}</strong> ({points_text(p.points)}) {_inline_html(p.prompt)}<br>"
+                         f"{_boxes(inp, weights[p.key])}{unit}{hint}</li>")
+            answers.append(f"<li><strong>{p.key}</strong>: "
+                           f"{_inline_html(expected_markdown(p.kind, p.expected, p.unit, p.options))}</li>")
+        body.append("<ul>" + "".join(items) + "</ul>")
+        steps = "".join(
+            f"<li>{_inline_html(s.title)}"
+            + (": \\(" + html.escape(f"{s.formula} {s.result}".strip(), quote=False) + "\\)"
+               if (s.formula or s.result) else "")
+            + (f" <em>{_inline_html(s.note)}</em>" if s.note else "") + "</li>"
+            for s in q.steps)
+        feedback.append(f"<h4>Question {q.number}</h4><ul>{''.join(answers)}</ul>"
+                        + (f"<p><strong>Worked solution</strong></p><ol>{steps}</ol>" if steps else "")
+                        + _figure_html(key_files, q, "key", draw))
+    body.append(f"<p><small>{html.escape(variant_tag(variant.exam_id, variant.seed))}</small></p>")
+    name = f"{variant.exam_id} variant {variant.seed}"
+    return (
+        '  <question type="cloze">\n'
+        f"    <name><text>{html.escape(name)}</text></name>\n"
+        f'    <questiontext format="html"><text>{cdata("".join(body))}</text>{_file_elements(text_files)}'
+        "</questiontext>\n"
+        f'    <generalfeedback format="html"><text>{cdata("".join(feedback))}</text>{_file_elements(key_files)}'
+        "</generalfeedback>\n"
+        "    <penalty>0</penalty>\n"
+        "    <hidden>0</hidden>\n"
+        f"    <idnumber>{html.escape(f'rob1-{variant.exam_id}-{variant.seed}')}</idnumber>\n"
+        "  </question>\n"
+    )
+
+
+def moodle_xml(exam_id: str, title: str, variants: Sequence[Variant], draw: Callable | None = None) -> str:
+    """The Moodle XML file of ``variants`` of one exam: the category
+    ``$course$/top/rob1/<exam_id>``, then one Cloze question per variant
+    (:func:`moodle_question`). Import it in Moodle under Question bank > Import, format
+    "Moodle XML format"."""
+    category = f"$course$/top/rob1/{exam_id}"
+    info = (f"<p>{html.escape(title)}: {len(variants)} variants generated by rob1. Add one "
+            "random question from this category to a quiz: each student gets one whole variant.</p>")
+    head = (
+        '<?xml version="1.0" encoding="UTF-8"?>\n<quiz>\n'
+        '  <question type="category">\n'
+        f"    <category><text>{html.escape(category)}</text></category>\n"
+        f'    <info format="html"><text>{cdata(info)}</text></info>\n'
+        "  </question>\n"
+    )
+    return head + "".join(moodle_question(v, draw) for v in variants) + "</quiz>\n"
