@@ -347,7 +347,7 @@ def grade_exam(bank: Bank, exam_ref: str | Path, paths: Sequence[str | Path], *,
             raise InputError(str(exc)) from exc
         if use_keys:
             keys, keys_unused = manifest_keys({**header, "variants": entries}, exam, secret, __version__)
-    files = submission_files(paths)
+    files = all_files = submission_files(paths)
     reports = [f for f in files if f.suffix.lower() == ".csv"]  # an LMS's responses report, given by name
     lms = _lms_submissions(reports, exam, entries, secret is not None)
     files = [f for f in files if f.suffix.lower() != ".csv"]
@@ -359,7 +359,7 @@ def grade_exam(bank: Bank, exam_ref: str | Path, paths: Sequence[str | Path], *,
                      feedback=outputs.feedback, secret_file=secret_file, manifest=manifest, overrides=overrides)
     write_outputs(decided.graded, title=exam.title, reference=bank.part_keys(exam, 0),
                   gradebook=outputs.gradebook, feedback=outputs.feedback, run=run, run_file=outputs.run_file)
-    return GradingReport(exam, files, outputs, decided, result.problems + decided.unmatched,
+    return GradingReport(exam, all_files, outputs, decided, result.problems + decided.unmatched,
                          summarise(decided.graded), Path(overrides) if overrides is not None else None,
                          {**result.variants, "keys_unused": keys_unused})
 

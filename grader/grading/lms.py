@@ -44,7 +44,8 @@ from typing import Any
 from .grade import Problem
 from .submission import Submission, SubmissionError, decode_text
 
-__all__ = ["MAX_REPORT_BYTES", "LmsReport", "layouts_of", "read_moodle_responses", "split_cloze_summary"]
+__all__ = ["MAX_REPORT_BYTES", "LmsReport", "answers_from_boxes", "layouts_of", "read_moodle_responses",
+           "split_cloze_summary"]
 
 MAX_REPORT_BYTES = 50_000_000
 MAX_CELL = 20_000
@@ -120,33 +121,33 @@ def split_cloze_summary(text: str, count: int) -> list[str]:
     return [text[a:b].strip() for a, b in zip(starts, ends)]
 
 
-def _number(text: str, decimal_comma: bool, notes: list[str], key: str) -> str:
+def _number(text: str, decimal_comma: bool) -> str:
+    """A number box's response: ``3,14`` read as ``3.14`` (an LMS takes either; the
+    vector it is part of separates entries with commas), unless the exam writes decimal
+    commas (rob1 then reads the comma itself)."""
     if not decimal_comma and _DECIMAL_COMMA.match(text):
-        notes.append(f"{key}: the decimal comma of '{text}' read as a point")
         return text.replace(",", ".")
     return text
 
 
 def answers_from_boxes(layout: list[dict[str, Any]], boxes: list[str], decimal_comma: bool = False
-                       ) -> tuple[dict[str, str], list[str]]:
-    """The answers by part key from the responses of the boxes in layout order, and
-    notes on what was read otherwise than typed.
+                       ) -> dict[str, str]:
+    """The answers by part key from the responses of the boxes, in layout order.
 
     >>> layout = [{"key": "1.a", "input": "numerical", "shape": [], "inputs": 1},
     ...           {"key": "1.b", "input": "numerical", "shape": [2, 2], "inputs": 4},
     ...           {"key": "1.c", "input": "choice", "shape": [], "inputs": 1}]
-    >>> answers_from_boxes(layout, ["2,5", "1", "0", "0", "1", "b) elbow down"])[0]
+    >>> answers_from_boxes(layout, ["2,5", "1", "0", "0", "1", "b) elbow down"])
     {'1.a': '2.5', '1.b': '[1, 0; 0, 1]', '1.c': 'b'}
     """
     answers: dict[str, str] = {}
-    notes: list[str] = []
     at = 0
     for part in layout:
         key, kind, count = part["key"], part["input"], int(part["inputs"])
         got = boxes[at:at + count]
         at += count
         if kind == "numerical":
-            entries = [_number(g, decimal_comma, notes, key) for g in got]
+            entries = [_number(g, decimal_comma) for g in got]
             shape = part.get("shape") or []
             if not any(entries):
                 answers[key] = ""
@@ -162,7 +163,7 @@ def answers_from_boxes(layout: list[dict[str, Any]], boxes: list[str], decimal_c
             answers[key] = m.group(1) if m else got[0]
         else:
             answers[key] = got[0]
-    return answers, notes
+    return answers
 
 
 def _columns(header: list[str], name: str) -> dict[int, int]:
@@ -283,5 +284,4 @@ def _attempt(path: Path, number: int, row: list[str], exam_id: str, layouts: Map
         boxes = split_cloze_summary(_cell(row, responses[slot]), sum(int(p["inputs"]) for p in layout))
     except ValueError as exc:
         return Problem(path, f"{where}, Response {slot}: {exc}", student)
-    answers, notes = answers_from_boxes(layout, boxes, decimal_comma)
-    return Submission(student, exam_id, answers, seed, path, tuple(f"{where}: {n}" for n in notes))
+    return Submission(student, exam_id, answers_from_boxes(layout, boxes, decimal_comma), seed, path)

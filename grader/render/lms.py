@@ -28,8 +28,8 @@ import numpy as np
 
 from grader.bank import Part
 
-__all__ = ["LmsInput", "absolute_tolerance", "choice_labels", "lms_layout", "markdown_to_html", "number_text",
-           "part_input"]
+__all__ = ["LmsInput", "absolute_tolerance", "choice_labels", "figure_png", "inline_html", "lms_layout", "markdown_to_html",
+           "number_text", "part_input"]
 
 _NUMERIC = {"number", "integer", "vector", "matrix"}
 _MATH = re.compile(r"(\$\$.+?\$\$|\$[^$\n]+\$)", re.S)
@@ -196,3 +196,24 @@ def markdown_to_html(text: str) -> str:
         return r"\(" + html.escape(math_text[1:-1].strip(), quote=False) + r"\)"
 
     return re.sub(r"rob1math(\d+)x", give, rendered)
+
+
+def inline_html(markdown: str) -> str:
+    """:func:`markdown_to_html` of one paragraph without its ``<p>`` (a prompt, a
+    caption, a step's title), for inside a list item or a sentence.
+
+    >>> inline_html("The angle $q_1$.")
+    'The angle \\\\(q_1\\\\).'
+    """
+    text = markdown_to_html(markdown)
+    if text.startswith("<p>") and text.endswith("</p>") and text.count("<p>") == 1:
+        text = text[3:-4]
+    return text
+
+
+def figure_png(figure) -> bytes:
+    """A question's figure as PNG bytes, as an LMS file holds it (reproducible:
+    :func:`.figures.figure_bytes`)."""
+    from .figures import figure_bytes
+
+    return figure_bytes(figure.kind, figure.data, "png", figure.caption)

@@ -38,7 +38,7 @@ from grader.answers import KINDS, expected_markdown
 from grader.bank import Question, Variant
 from grader.formatting import points as points_text
 
-from .lms import LmsInput, markdown_to_html, number_text, part_input
+from .lms import LmsInput, figure_png, inline_html, markdown_to_html, number_text, part_input
 
 __all__ = ["FREE_TEXT_FEEDBACK", "cdata", "cloze_answer_text", "moodle_question", "moodle_xml", "variant_tag"]
 
@@ -70,17 +70,16 @@ def cloze_answer_text(html_text: str) -> str:
     there (``\ { } # ~``, and ``/ "``) as character references, which Moodle decodes
     after reading the marker (its reader does not stop at a ``#`` after ``&``).
 
+    Moodle then turns ``\}`` and ``\#`` into ``}`` and ``#``: a backslash right before
+    them (LaTeX's ``\}``) is doubled, so that one is left.
+
     >>> cloze_answer_text(r"a) \(x^{2}\) #1")
     'a) &#92;(x^&#123;2&#125;&#92;) &#35;1'
+    >>> cloze_answer_text(r"\{1\}")
+    '&#92;&#123;1&#92;&#92;&#125;'
     """
+    html_text = re.sub(r"\\(?=[}#])", r"\\\\", html_text)
     return re.sub(r'[\\{}#~/"]', lambda m: _CLOZE_SPECIAL[m.group(0)], html_text)
-
-
-def _inline_html(markdown: str) -> str:
-    text = markdown_to_html(markdown)
-    if text.startswith("<p>") and text.endswith("</p>") and text.count("<p>") == 1:
-        text = text[3:-4]
-    return text
 
 
 def _weights(inputs: Sequence[LmsInput], part_points: Sequence[float]) -> list[int]:
@@ -97,7 +96,7 @@ def _marker(inp: LmsInput, weight: int, index: int = 0) -> str:
     if inp.input == "numerical":
         return f"{{{weight}:NUMERICAL:={number_text(inp.values[index])}:{number_text(inp.tolerances[index])}}}"
     if inp.input == "choice":
-        options = [("=" if i == inp.right else "") + cloze_answer_text(_inline_html(label))
+        options = [("=" if i == inp.right else "") + cloze_answer_text(inline_html(label))
                    for i, label in enumerate(inp.labels)]
         return f"{{{weight}:MULTICHOICE:{'~'.join(options)}}}"
     return f"{{{weight}:SHORTANSWER:=*#{FREE_TEXT_FEEDBACK}}}"
@@ -124,7 +123,7 @@ def _figure_html(files: dict[str, bytes], question: Question, where: str, draw: 
         name = f"q{question.number}-{re.sub(r'[^A-Za-z0-9_-]+', '_', f.name)}.png"
         files[name] = draw(f)
         alt = html.escape(re.sub(r"[$\\{}]", "", f.caption or f.name))
-        caption = f"<br><em>{_inline_html(f.caption)}</em>" if f.caption else ""
+        caption = f"<br><em>{inline_html(f.caption)}</em>" if f.caption else ""
         out.append(f'<p><img src="@@PLUGINFILE@@/{name}" alt="{alt}">{caption}</p>')
     return "".join(out)
 
@@ -134,16 +133,10 @@ def _file_elements(files: dict[str, bytes]) -> str:
                    f"{base64.b64encode(data).decode('ascii')}</file>" for name, data in files.items())
 
 
-def _draw_png(figure) -> bytes:
-    from .figures import figure_bytes
-
-    return figure_bytes(figure.kind, figure.data, "png", figure.caption)
-
-
 def moodle_question(variant: Variant, draw: Callable | None = None) -> str:
     """One variant as a ``<question type="cloze">`` element (see the module docstring).
-    ``draw`` turns a figure into PNG bytes (default: :func:`.figures.figure_bytes`)."""
-    draw = draw or _draw_png
+    ``draw`` turns a figure into PNG bytes (default: :func:`.lms.figure_png`)."""
+    draw = draw or figure_png
     parts = list(variant.parts)
     inputs = [part_input(p) for p in parts]
     weights = dict(zip((p.key for p in parts), _weights(inputs, [p.points for p in parts])))
@@ -167,16 +160,16 @@ def moodle_question(variant: Variant, draw: Callable | None = None) -> str:
             if inp.input == "text":
                 kind = KINDS[p.kind]
                 hint = f" <small>(type {html.escape(kind.help)}{', in ' + html.escape(p.unit) if p.unit else ''})</small>"
-            items.append(f"<li><strong>{p.key}</strong> ({points_text(p.points)}) {_inline_html(p.prompt)}<br>"
+            items.append(f"<li><strong>{p.key}</strong> ({points_text(p.points)}) {inline_html(p.prompt)}<br>"
                          f"{_boxes(inp, weights[p.key])}{unit}{hint}</li>")
             answers.append(f"<li><strong>{p.key}</strong>: "
-                           f"{_inline_html(expected_markdown(p.kind, p.expected, p.unit, p.options))}</li>")
+                           f"{inline_html(expected_markdown(p.kind, p.expected, p.unit, p.options))}</li>")
         body.append("<ul>" + "".join(items) + "</ul>")
         steps = "".join(
-            f"<li>{_inline_html(s.title)}"
+            f"<li>{inline_html(s.title)}"
             + (": \\(" + html.escape(f"{s.formula} {s.result}".strip(), quote=False) + "\\)"
                if (s.formula or s.result) else "")
-            + (f" <em>{_inline_html(s.note)}</em>" if s.note else "") + "</li>"
+            + (f" <em>{inline_html(s.note)}</em>" if s.note else "") + "</li>"
             for s in q.steps)
         feedback.append(f"<h4>Question {q.number}</h4><ul>{''.join(answers)}</ul>"
                         + (f"<p><strong>Worked solution</strong></p><ol>{steps}</ol>" if steps else "")
