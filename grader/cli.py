@@ -658,6 +658,9 @@ def export(
              "Default: OUT/exam.secret.")] = None,
     date: Annotated[Optional[str], typer.Option(help="Date recorded in the manifest (default: today).")] = None,
     force: Annotated[bool, typer.Option(help="Replace the quiz file and manifest in an existing folder.")] = False,
+    jobs: Annotated[Optional[int], typer.Option("--jobs", "-j", help="Worker processes (default: one per core when "
+                                                "the export is large enough for them to pay). The files are the same.",
+                                                min=1, max=256)] = None,
     bank: BankOpt = None,
     json_: JsonOpt = False,
 ) -> None:
@@ -673,10 +676,10 @@ def export(
 
     Example: rob1 export sample-midterm --format moodle --variants 30 --out quiz
     """
-    _run(_export, exam, out, format_, variants, secret_file, date, force, bank, json_)
+    _run(_export, exam, out, format_, variants, secret_file, date, force, bank, json_, jobs)
 
 
-def _export(exam_ref, out, fmt, n_variants, secret_file, date, force, bank_path, json_):
+def _export(exam_ref, out, fmt, n_variants, secret_file, date, force, bank_path, json_, jobs=None):
     from grader.output import Progress, emit_json
     from grader.render.export import EXPORT_FORMATS
     from grader.workflow import export_exam
@@ -684,7 +687,7 @@ def _export(exam_ref, out, fmt, n_variants, secret_file, date, force, bank_path,
     if fmt not in EXPORT_FORMATS:
         raise UsageError(f"--format takes {' or '.join(EXPORT_FORMATS)}, got {fmt!r}")
     exported = export_exam(_bank(bank_path), exam_ref, out, fmt=fmt, variants=n_variants, secret_file=secret_file,
-                           date=date, force=force, progress=Progress("exporting"))
+                           date=date, force=force, progress=Progress("exporting"), jobs=jobs)
     if json_:
         emit_json(exported.to_dict())
         return

@@ -198,12 +198,13 @@ class ExportedQuiz:
 
 def export_exam(bank: Bank, exam_ref: str | Path, out: str | Path, *, fmt: str, variants: int,
                 secret_file: str | Path | None = None, date: str | None = None, force: bool = False,
-                progress: Progress | None = None) -> ExportedQuiz:
+                progress: Progress | None = None, jobs: int | None = None) -> ExportedQuiz:
     """Export ``variants`` variants of an exam for an LMS (``fmt``: ``moodle`` or
     ``qti``) into the folder ``out``, with the manifest ``rob1 grade`` reads the LMS's
     responses report with (:mod:`grader.render.export`). The secret is read from
     ``secret_file`` (default ``out/exam.secret``), or created there. An existing folder
-    must be empty unless ``force`` (which replaces the quiz file and the manifest)."""
+    must be empty unless ``force`` (which replaces the quiz file and the manifest).
+    ``jobs``: worker processes (:func:`grader.render.export.write_export`)."""
     from grader.render.export import EXPORT_FORMATS, write_export
 
     if fmt not in EXPORT_FORMATS:
@@ -229,7 +230,7 @@ def export_exam(bank: Bank, exam_ref: str | Path, out: str | Path, *, fmt: str, 
         raise InputError(str(exc)) from exc
     try:
         written = write_export(bank, exam, out, secret=secret, variants=variants, fmt=fmt,
-                               date=date or _dt.date.today().isoformat(), progress=progress)
+                               date=date or _dt.date.today().isoformat(), progress=progress, jobs=jobs)
     except ConstraintError as exc:
         raise InputError(f"the exam's data cannot be used: {exc}") from exc
     return ExportedQuiz(exam, out, fmt, written.file, written.seeds, secret_path, created)

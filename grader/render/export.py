@@ -21,6 +21,7 @@ import json
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from grader import __version__
 from grader.bank import Bank, Exam, student_seed
@@ -65,38 +66,64 @@ def _manifest_text(header: dict, lines: list[str]) -> str:
 
 
 def write_export(bank: Bank, exam: Exam, out: Path, *, secret: bytes, variants: int, fmt: str, date: str,
-                 progress: Callable[[int, int], None] | None = None) -> ExportedExam:
+                 progress: Callable[[int, int], None] | None = None, jobs: int | None = None) -> ExportedExam:
     """Draw ``variants`` anonymous variants of ``exam`` and write the LMS file of format
     ``fmt`` (:data:`EXPORT_FORMATS`) and the manifest into ``out`` (see the module
-    docstring). Both are written atomically; the manifest last."""
+    docstring). ``jobs`` worker processes draw and render the variants (None: when the
+    first ones show that they pay, :func:`grader.pool.ordered_map`); the files are the
+    same whatever their number. Both files are written atomically, the manifest last."""
+    from grader.pool import ordered_map
+
     if fmt not in EXPORT_FORMATS:
         raise ValueError(f"Expected a format among {', '.join(EXPORT_FORMATS)}, got {fmt!r}")
     width = max(2, len(str(variants)))
-    drawn, lines, seeds = [], [], {}
-    for i in range(1, variants + 1):
-        name = f"variant-{i:0{width}d}"
-        seed = student_seed(secret, exam.id, name)
-        variant = bank.variant(exam, seed)
-        entry = manifest_entry(name, None, variant)
-        for gone in ("sheet", "key", "files", "submission"):
-            entry.pop(gone, None)
-        entry["lms"] = lms_layout(variant)
-        lines.append(json.dumps(entry, separators=(",", ":")))
-        drawn.append(variant)
+    names = [f"variant-{i:0{width}d}" for i in range(1, variants + 1)]
+    pieces, lines, seeds = [], [], {}
+    for name, seed, line, piece in ordered_map(_export_one, names, state=_Export(bank, exam, secret, fmt), jobs=jobs):
         seeds[name] = seed
+        lines.append(line)
+        pieces.append(piece)
         if progress:
-            progress(i, variants)
+            progress(len(seeds), variants)
     out.mkdir(parents=True, exist_ok=True)
     path = out / export_file_name(exam.id, fmt)
     if fmt == "moodle":
-        from .moodle import moodle_xml
+        from .moodle import moodle_file
 
-        write_atomic(path, moodle_xml(exam.id, exam.title, drawn))
+        write_atomic(path, moodle_file(exam.id, exam.title, pieces))
     else:
-        from .qti import qti_package
+        from .qti import qti_zip
 
-        write_bytes_atomic(path, qti_package(exam.id, exam.title, drawn))
+        write_bytes_atomic(path, qti_zip(exam.id, exam.title, pieces))
     header = {"exam": exam.id, "title": exam.title, "date": date, "rob1": __version__, "key_format": KEY_FORMAT,
               "exam_digest": exam.digest, "export": fmt}
     write_atomic(out / MANIFEST, _manifest_text(header, lines))
     return ExportedExam(path, out / MANIFEST, seeds)
+
+
+@dataclass(frozen=True)
+class _Export:
+    bank: Bank
+    exam: Exam
+    secret: bytes
+    fmt: str
+
+
+def _export_one(job: _Export, name: str) -> tuple[str, int, str, Any]:
+    """One variant drawn: its name, seed, manifest line, and its Moodle question (XML
+    text) or QTI item (identifier, XML text, files), in a worker when there are several."""
+    seed = student_seed(job.secret, job.exam.id, name)
+    variant = job.bank.variant(job.exam, seed)
+    entry = manifest_entry(name, None, variant)
+    for gone in ("sheet", "key", "files", "submission"):  # no paper files are written
+        entry.pop(gone, None)
+    entry["lms"] = lms_layout(variant)
+    if job.fmt == "moodle":
+        from .moodle import moodle_question
+
+        piece: Any = moodle_question(variant)
+    else:
+        from .qti import item_identifier, qti_item
+
+        piece = (item_identifier(job.exam.id, seed), *qti_item(variant))
+    return name, seed, json.dumps(entry, separators=(",", ":")), piece

@@ -22,6 +22,7 @@ import math
 import re
 import string
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
@@ -170,6 +171,13 @@ def lms_layout(variant) -> list[dict[str, Any]]:
     return [part_input(p).to_dict() for p in variant.parts]
 
 
+@lru_cache(maxsize=1)
+def _markdown():
+    from markdown_it import MarkdownIt
+
+    return MarkdownIt("commonmark", {"html": False}).enable("table")
+
+
 def markdown_to_html(text: str) -> str:
     r"""Markdown with ``$...$`` math as HTML for an LMS: the math as MathJax-ready
     LaTeX between ``\( \)`` (``$$...$$`` between ``\[ \]``), HTML-escaped, and kept
@@ -178,8 +186,6 @@ def markdown_to_html(text: str) -> str:
     >>> markdown_to_html("An encoder with $N = 12$ **bits** and $\\theta_{1} < \\pi$.")
     '<p>An encoder with \\(N = 12\\) <strong>bits</strong> and \\(\\theta_{1} &lt; \\pi\\).</p>'
     """
-    from markdown_it import MarkdownIt
-
     maths: list[str] = []
 
     def hold(m: re.Match) -> str:
@@ -187,7 +193,7 @@ def markdown_to_html(text: str) -> str:
         return f"rob1math{len(maths) - 1}x"
 
     held = _MATH.sub(hold, text)
-    rendered = MarkdownIt("commonmark", {"html": False}).enable("table").render(held).strip()
+    rendered = _markdown().render(held).strip()
 
     def give(m: re.Match) -> str:
         math_text = maths[int(m.group(1))]

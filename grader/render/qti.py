@@ -34,7 +34,7 @@ from grader.formatting import points as points_text
 
 from .lms import LmsInput, figure_png, inline_html, markdown_to_html, number_text, part_input
 
-__all__ = ["QTI_NS", "item_identifier", "qti_item", "qti_manifest", "qti_package"]
+__all__ = ["QTI_NS", "item_identifier", "qti_item", "qti_manifest", "qti_package", "qti_zip"]
 
 QTI_NS = "http://www.imsglobal.org/xsd/imsqti_v2p1"
 CP_NS = "http://www.imsglobal.org/xsd/imscp_v1p1"
@@ -208,6 +208,12 @@ def qti_manifest(exam_id: str, title: str, items: Sequence[tuple[str, Sequence[s
 def qti_package(exam_id: str, title: str, variants: Sequence[Variant], draw: Callable | None = None) -> bytes:
     """The zip of a QTI 2.1 content package of ``variants`` (see the module docstring),
     the same bytes for the same variants."""
+    return qti_zip(exam_id, title, [(item_identifier(v.exam_id, v.seed), *qti_item(v, draw)) for v in variants])
+
+
+def qti_zip(exam_id: str, title: str, items: Sequence[tuple[str, str, dict[str, bytes]]]) -> bytes:
+    """The package of ``items``, each ``(identifier, item XML, its files)`` as
+    :func:`item_identifier` and :func:`qti_item` give them."""
     buf = io.BytesIO()
     listed = []
     with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as z:
@@ -217,9 +223,7 @@ def qti_package(exam_id: str, title: str, variants: Sequence[Variant], draw: Cal
             info.external_attr = 0o644 << 16
             z.writestr(info, data)
 
-        for v in variants:
-            text, files = qti_item(v, draw)
-            ident = item_identifier(v.exam_id, v.seed)
+        for ident, text, files in items:
             put(f"items/{ident}.xml", text.encode("utf-8"))
             for name, data in files.items():
                 put(f"items/{name}", data)
