@@ -51,7 +51,7 @@ MAX_REPORT_BYTES = 50_000_000
 MAX_CELL = 20_000
 """the longest response read (the answer parser reads at most 5,000 characters of an answer)"""
 MAX_ROWS = 100_000
-_TAG = re.compile(r"\[rob1 (\S+) variant (\d{1,20})\]")
+_TAG = re.compile(r"\[rob1\s+(\S+)\s+variant\s+(\d{1,20})\]")  # any white space: a summary may wrap lines
 _STUDENT_COLUMNS = ("ID number", "Username", "Email address")
 _DECIMAL_COMMA = re.compile(r"^[+-]?\d+,\d+(?:[eE][+-]?\d+)?$")
 _CHOICE = re.compile(r"^\(?([a-z])\)")

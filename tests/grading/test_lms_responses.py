@@ -73,6 +73,8 @@ def test_reader_reads_a_good_report_with_bom_and_semicolons(tmp_path):
     assert (first.student, first.exam, first.variant) == ("s1", "quiz", 42)
     assert first.answers == {"1.a": "1", "1.b": "[1, 2, 3]", "1.c": "a", "1.d": "q1 + q2"}
     assert report.submissions[1].variant == 43
+    wrapped = read(tmp_path, HEADER + row(question="text [rob1 quiz\nvariant 43] more"))
+    assert wrapped.submissions[0].variant == 43  # the question text's summary wrapped inside the tag
     semicolons = read(tmp_path, text.replace('"', ""))
     assert semicolons.rows == 1 and "Response 1" in semicolons.problems[0].message  # 'x' is no summary
 

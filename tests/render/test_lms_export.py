@@ -232,3 +232,60 @@ def test_qti_scores_numbers_with_the_absolute_tolerance(fixture_variants):
     ns = {"q": "http://www.imsglobal.org/xsd/imsqti_v2p1"}
     maximum = root.find("q:outcomeDeclaration[@identifier='MAXSCORE']/q:defaultValue/q:value", ns).text
     assert float(maximum) == fixture_variants[1][0].points
+
+
+def qti_score(item: ElementTree.Element, responses: dict[str, str]) -> float:
+    """SCORE after the item's responseProcessing on ``responses`` (by identifier), for
+    the QTI operators rob1 writes: responseCondition/responseIf, equal with an absolute
+    tolerance, match, sum, variable, correct, baseValue, setOutcomeValue."""
+    q = "{http://www.imsglobal.org/xsd/imsqti_v2p1}"
+    correct = {d.get("identifier"): d.findtext(f"{q}correctResponse/{q}value") for d in item.iter(f"{q}responseDeclaration")}
+    outcomes = {"SCORE": 0.0}
+
+    def value(e):
+        tag = e.tag.removeprefix(q)
+        if tag == "variable":
+            return outcomes.get(e.get("identifier"), responses.get(e.get("identifier")))
+        if tag == "correct":
+            return correct[e.get("identifier")]
+        if tag == "baseValue":
+            return e.text
+        if tag == "sum":
+            return sum(float(value(c)) for c in e)
+        if tag == "equal":
+            a, b = (value(c) for c in e)
+            low, high = (float(t) for t in e.get("tolerance").split())
+            return a is not None and float(b) - low <= float(a) <= float(b) + high
+        if tag == "match":
+            a, b = (value(c) for c in e)
+            return a is not None and a == b
+        raise AssertionError(f"operator {tag} is not read here")
+
+    for rule in item.find(f"{q}responseProcessing"):
+        if rule.tag == f"{q}responseCondition":
+            branch = rule.find(f"{q}responseIf")
+            condition, *actions = list(branch)
+            if value(condition):
+                for action in actions:
+                    outcomes[action.get("identifier")] = value(action[0])
+        else:
+            outcomes[rule.get("identifier")] = value(rule[0])
+    return outcomes["SCORE"]
+
+
+def test_qti_response_processing_scores_what_an_lms_can_grade(fixture_variants):
+    variant = fixture_variants[1][0]
+    item = ElementTree.fromstring(qti_item(variant, draw=_no_figure)[0].encode())
+    q = "{http://www.imsglobal.org/xsd/imsqti_v2p1}"
+    right = {d.get("identifier"): d.findtext(f"{q}correctResponse/{q}value") for d in item.iter(f"{q}responseDeclaration")}
+    right = {k: v for k, v in right.items() if v is not None}
+    gradable = sum(p.points for p in variant.parts if part_input(p).input != "text")
+    assert qti_score(item, right) == pytest.approx(gradable)
+    assert qti_score(item, {}) == 0.0  # nothing answered: nothing scored
+    a = part_input(variant.part("1.a"))
+    near = {**right, "R_1_a_1": repr(a.values[0] + 0.5 * a.tolerances[0])}
+    far = {**right, "R_1_a_1": repr(a.values[0] + 2 * a.tolerances[0])}
+    assert qti_score(item, near) == pytest.approx(gradable)
+    assert qti_score(item, far) == pytest.approx(gradable - variant.part("1.a").points)
+    wrong_choice = {**right, "R_2_c": "C1" if right["R_2_c"] != "C1" else "C2"}
+    assert qti_score(item, wrong_choice) == pytest.approx(gradable - variant.part("2.c").points)
