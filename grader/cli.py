@@ -672,9 +672,13 @@ def export(
     Numbers, vectors and matrices become numeric boxes with the part's tolerance
     (absolute), choices and yes/no become menus; what an LMS cannot grade
     (expressions, symbolic matrices, sets, subspaces, rotations) is a free-text box
-    of weight 0 that rob1 grades. The worked solution is the feedback.
+    of weight 0 that rob1 grades. The worked solution is the feedback. Grade
+    Moodle's responses report (CSV) with the manifest: every part is graded by
+    rob1 into the usual gradebook (docs/lms.md).
 
     Example: rob1 export sample-midterm --format moodle --variants 30 --out quiz
+
+    Then: rob1 grade sample-midterm responses.csv --manifest quiz/manifest.json
     """
     _run(_export, exam, out, format_, variants, secret_file, date, force, bank, json_, jobs)
 

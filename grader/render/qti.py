@@ -160,7 +160,8 @@ def qti_item(variant: Variant, draw: Callable | None = None) -> tuple[str, dict[
         body.append("<ul>" + "".join(items) + "</ul>")
         steps = "".join(f"<li>{_xhtml(inline_html(s.title))}"
                         + (": \\(" + html.escape(f"{s.formula} {s.result}".strip(), quote=False) + "\\)"
-                           if (s.formula or s.result) else "") + "</li>" for s in q.steps)
+                           if (s.formula or s.result) else "")
+                        + (f" <em>{_xhtml(inline_html(s.note))}</em>" if s.note else "") + "</li>" for s in q.steps)
         feedback.append(f"<h4>Question {q.number}</h4><ul>{''.join(answers)}</ul>"
                         + (f"<p><strong>Worked solution</strong></p><ol>{steps}</ol>" if steps else "")
                         + _figures(files, ident, q, "key", draw))
