@@ -9,7 +9,9 @@ the question, each part is a Cloze subquestion (:mod:`.lms` decides which):
 - a number, integer, vector or matrix of numbers: ``{w:NUMERICAL:=value:tolerance}``,
   one per entry, the tolerance absolute (:func:`.lms.absolute_tolerance`), the part's
   unit written after the box;
-- a choice or yes/no part: ``{w:MULTICHOICE:=right~wrong}`` with the options as text;
+- a choice or yes/no part: ``{w:MULTICHOICE:=right~wrong}`` with the options as text
+  (a drop-down menu; ``MULTICHOICE_V``, radio buttons, when an option has math or
+  markup, which a menu cannot show);
 - anything else (expressions, symbolic matrices, sets, subspaces, rotations):
   ``{0:SHORTANSWER:=*#...}``, a box whose answer Moodle records and accepts with
   weight 0, so that it neither counts in Moodle's grade nor is marked wrong; rob1 grades
@@ -97,9 +99,11 @@ def _marker(inp: LmsInput, weight: int, index: int = 0) -> str:
     if inp.input == "numerical":
         return f"{{{weight}:NUMERICAL:={number_text(inp.values[index])}:{number_text(inp.tolerances[index])}}}"
     if inp.input == "choice":
-        options = [("=" if i == inp.right else "") + cloze_answer_text(inline_html(label))
-                   for i, label in enumerate(inp.labels)]
-        return f"{{{weight}:MULTICHOICE:{'~'.join(options)}}}"
+        labels = [inline_html(label) for label in inp.labels]
+        options = [("=" if i == inp.right else "") + cloze_answer_text(label) for i, label in enumerate(labels)]
+        # a drop-down menu shows text only: options with math are radio buttons, which MathJax renders
+        menu = "MULTICHOICE_V" if any("\\(" in label or "<" in label for label in labels) else "MULTICHOICE"
+        return f"{{{weight}:{menu}:{'~'.join(options)}}}"
     return f"{{{weight}:SHORTANSWER:=*#{FREE_TEXT_FEEDBACK}}}"
 
 

@@ -94,6 +94,25 @@ def test_cloze_answer_text_is_read_back_whole_by_moodle():
     assert [a["fraction"] for a in sub["alternatives"]] == [1.0, 0.0]
 
 
+def test_choices_with_math_are_radio_buttons():
+    from grader.render.moodle import moodle_question
+
+    math = Part("1.a", "a", "", "choice", "a", 1.0, options={"choices": ["$x_S$", "$y_S$"]})
+    words = Part("1.b", "b", "", "boolean", True, 1.0)
+    text = moodle_question(_one_question_variant(math, words))
+    assert "{1:MULTICHOICE_V:=a) &#92;(x_S&#92;)~b) &#92;(y_S&#92;)}" in text
+    assert "{1:MULTICHOICE:=yes~no}" in text
+
+
+def _one_question_variant(*parts):
+    from types import SimpleNamespace
+
+    from grader.bank import Question, Variant
+
+    template = SimpleNamespace(title="T", id="t")
+    return Variant("quiz", "Quiz", 1, (Question(1, template, {}, "A statement.", parts, ()),))
+
+
 # -- Moodle XML -----------------------------------------------------------------------------------
 
 def check_moodle_xml(text: str, variants) -> list[list[dict]]:
