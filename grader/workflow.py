@@ -221,6 +221,14 @@ def export_exam(bank: Bank, exam_ref: str | Path, out: str | Path, *, fmt: str, 
     if out.is_dir() and not force and any(p.name != secret_path.name for p in out.iterdir()):
         raise InputError(f"{out} exists and is not empty; choose another folder, or replace its quiz file and "
                          "manifest (--force)")
+    if (out / MANIFEST).is_file():
+        try:
+            header, _ = read_manifest_entries(out / MANIFEST)
+        except ManifestError:
+            header = {}
+        if "export" not in header:  # a paper exam's manifest: its keys grade the paper submissions
+            raise InputError(f"{out / MANIFEST} is not the manifest of an export (rob1 generate wrote it, or it "
+                             "cannot be read); export into another folder")
     try:
         if secret_path.exists():
             load_secret(secret_path)

@@ -158,6 +158,14 @@ def test_export_and_grade_usage_errors(moodle_export, tmp_path):
     assert code == 2 and "not empty" in stderr and "--force" in stderr
     code, _, stderr = run("export", "no-such-exam", "--out", tmp_path / "y")
     assert code == 2
+    paper = tmp_path / "paper"
+    paper.mkdir()
+    (paper / "manifest.json").write_text('{"exam": "sample-midterm", "variants": []}')
+    code, _, stderr = run("export", "sample-midterm", "--out", paper, "--force")
+    assert code == 2 and "not the manifest of an export" in stderr  # --force never replaces a paper exam's keys
+    code, _, stderr = run("export", EXAM, "--out", out, "--secret-file", SECRET, "--force", "--variants", 2,
+                          "--date", "2026-12-17")
+    assert code == 0, stderr  # an export is replaced
     code, _, stderr = run("grade", EXAM, RESPONSES, "--out", tmp_path / "g.csv")
     assert code == 2 and "--manifest" in stderr
     code, _, stderr = run("grade", EXAM, RESPONSES, "--manifest", out / "manifest.json", "--secret-file", SECRET,
