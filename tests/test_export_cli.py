@@ -183,3 +183,15 @@ def test_a_csv_that_is_not_a_responses_report_is_a_problem(moodle_export, tmp_pa
     assert code == 1
     [problem] = json.loads(stdout)["problems"]
     assert "not a Moodle responses report" in problem["message"] and "Response 1" in problem["message"]
+
+
+def test_overrides_apply_to_lms_attempts(moodle_export, tmp_path):
+    """The instructor's decisions work on a responses report as on submission files."""
+    out, _ = moodle_export
+    decisions = tmp_path / "overrides.yaml"
+    decisions.write_text('- student: s1002\n  part: "3.d"\n  accept: true\n  note: the span is right\n')
+    code, stdout, _ = run("grade", EXAM, RESPONSES, "--manifest", out / "manifest.json", "--out", tmp_path / "g.csv",
+                          "--overrides", decisions, "--json")
+    assert code == 1  # the unfinished and unreadable rows are still problems
+    book = _gradebook(tmp_path / "g.csv")
+    assert book["s1002"]["3.d"] == "2.5" and book["s1002"]["total"] == "27.22"
