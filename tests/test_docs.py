@@ -29,6 +29,26 @@ def test_every_command_has_help_with_an_example_and_a_readme_section():
         assert re.search(rf"^rob1 {name}\b", README, re.M), f"README has no example of rob1 {name}"
 
 
+def test_every_rob1_line_of_the_readme_is_a_command_line_rob1_accepts():
+    """Each ``rob1 ...`` line of the README's shell blocks names a command and options
+    that exist, with values of the right type (parsed as rob1 would, not run)."""
+    import shlex
+
+    usage_error = typer.BadParameter.__mro__[1]  # click's UsageError (typer vendors click)
+    lines = [line.strip() for block in re.findall(r"```bash\n(.+?)\n```", README, re.S)
+             for line in block.splitlines() if line.strip().startswith("rob1 ")]
+    assert len(lines) > 20
+    for line in lines:
+        words = shlex.split(line.split(" | ")[0].split(" > ")[0])[1:]
+        if words[0].startswith("-"):
+            continue  # rob1 --help
+        command = commands()[words[0]]
+        try:
+            command.make_context(words[0], words[1:])
+        except usage_error as exc:
+            raise AssertionError(f"README: {line!r}: {exc}") from None
+
+
 def test_every_option_has_help():
     for name, command in commands().items():
         for param in command.params:
@@ -37,7 +57,7 @@ def test_every_option_has_help():
 
 
 def test_quick_start_is_two_commands_and_ci_runs_them():
-    block = README.split("## Quick start", 1)[1].split("## Commands", 1)[0]
+    block = README.split("## Quick start", 1)[1].split("\n## ", 1)[0]
     commands_ = re.findall(r"```bash\n(.+?)\n```", block, re.S)
     assert len(commands_) == 2 and all("\n" not in c for c in commands_)
     run, test = commands_
