@@ -908,16 +908,21 @@ def export(
              "Default: OUT/exam.secret.")] = None,
     date: Annotated[Optional[str], typer.Option(help="Date recorded in the manifest (default: today).")] = None,
     force: Annotated[bool, typer.Option(help="Replace the quiz file and manifest in an existing folder.")] = False,
+    questions: Annotated[str, typer.Option(
+        "--questions", help="question: one LMS question per exam question of each variant, in a category per exam "
+                            "question (a quiz with one random question from each mixes the variants, as R/exams "
+                            "does); variant: one LMS question per whole variant, in one category.")] = "question",
     jobs: Annotated[Optional[int], typer.Option("--jobs", "-j", help="Worker processes (default: one per core when "
                                                 "the export is large enough for them to pay). The files are the same.",
                                                 min=1, max=256)] = None,
     bank: BankOpt = None,
     json_: JsonOpt = False,
 ) -> None:
-    """Export variants of an exam for an LMS: Moodle XML (one Cloze question per
-    variant, in a category of its own: add one random question from it to a quiz)
-    or a QTI 2.1 package (one item per variant), and the manifest rob1 grade reads
-    the LMS's responses with.
+    """Export variants of an exam for an LMS: Moodle XML (Cloze questions: by default
+    one per exam question of each variant, in a category per exam question: add one
+    random question from each category to a quiz; --questions variant makes each a
+    whole variant) or a QTI 2.1 package (the same, as items), and the manifest rob1
+    grade reads the LMS's responses with.
 
     Numbers, vectors and matrices become numeric boxes with the part's tolerance
     (absolute), choices and yes/no become menus; what an LMS cannot grade
@@ -930,27 +935,36 @@ def export(
 
     Then: rob1 grade sample-midterm responses.csv --manifest quiz/manifest.json
     """
-    _run(_export, exam, out, format_, variants, secret_file, date, force, bank, json_, jobs)
+    _run(_export, exam, out, format_, variants, secret_file, date, force, bank, json_, jobs, questions)
 
 
-def _export(exam_ref, out, fmt, n_variants, secret_file, date, force, bank_path, json_, jobs=None):
+def _export(exam_ref, out, fmt, n_variants, secret_file, date, force, bank_path, json_, jobs=None,
+            questions="question"):
     from grader.output import Progress, emit_json
     from grader.render.export import EXPORT_FORMATS
     from grader.workflow import export_exam
 
     if fmt not in EXPORT_FORMATS:
         raise UsageError(f"--format takes {' or '.join(EXPORT_FORMATS)}, got {fmt!r}")
+    if questions not in ("question", "variant"):
+        raise UsageError(f"--questions takes question or variant, got {questions!r}")
     exported = export_exam(_bank(bank_path), exam_ref, out, fmt=fmt, variants=n_variants, secret_file=secret_file,
-                           date=date, force=force, progress=Progress("exporting"), jobs=jobs)
+                           date=date, force=force, progress=Progress("exporting"), jobs=jobs,
+                           by_question=questions == "question")
     if json_:
         emit_json(exported.to_dict())
         return
     print(f"{len(exported.seeds)} variants of {exported.exam.id} written to {exported.file} (and {exported.manifest})")
     new = " (new: keep it private)" if exported.secret_created else ""
     print(f"exam secret: {exported.secret_file}{new}")
-    how = ("Moodle: Question bank > Import > Moodle XML format; then add one random question from the category "
-           f"rob1/{exported.exam.id} to a quiz" if fmt == "moodle" else
-           "import the zip as a QTI 2.1 content package; each item is one whole variant")
+    if exported.by_question:
+        how = ("Moodle: Question bank > Import > Moodle XML format; then add to a quiz one random question from each "
+               f"category rob1/{exported.exam.id}/question-N, in order" if fmt == "moodle" else
+               "import the zip as a QTI 2.1 content package; each item is one exam question of one variant")
+    else:
+        how = ("Moodle: Question bank > Import > Moodle XML format; then add one random question from the category "
+               f"rob1/{exported.exam.id} to a quiz" if fmt == "moodle" else
+               "import the zip as a QTI 2.1 content package; each item is one whole variant")
     print(f"{how}. Grade the responses with: rob1 grade {exported.exam.id} RESPONSES.csv --manifest {exported.manifest}")
 
 

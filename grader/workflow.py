@@ -187,6 +187,8 @@ class ExportedQuiz:
     seeds: dict[str, int]
     secret_file: Path
     secret_created: bool
+    by_question: bool = True
+    """one LMS question per exam question (in a category per exam question), else per variant"""
 
     @property
     def manifest(self) -> Path:
@@ -196,15 +198,18 @@ class ExportedQuiz:
         """``rob1 export --json``."""
         return {"exam": self.exam.id, "format": self.format, "out": str(self.out), "file": str(self.file),
                 "manifest": str(self.manifest), "variants": len(self.seeds), "seeds": self.seeds,
-                "secret": str(self.secret_file), "secret_created": self.secret_created}
+                "secret": str(self.secret_file), "secret_created": self.secret_created,
+                "questions": "question" if self.by_question else "variant"}
 
 
 def export_exam(bank: Bank, exam_ref: str | Path, out: str | Path, *, fmt: str, variants: int,
                 secret_file: str | Path | None = None, date: str | None = None, force: bool = False,
-                progress: Progress | None = None, jobs: int | None = None) -> ExportedQuiz:
+                progress: Progress | None = None, jobs: int | None = None, by_question: bool = True) -> ExportedQuiz:
     """Export ``variants`` variants of an exam for an LMS (``fmt``: ``moodle`` or
     ``qti``) into the folder ``out``, with the manifest ``rob1 grade`` reads the LMS's
-    responses report with (:mod:`grader.render.export`). The secret is read from
+    responses report with (:mod:`grader.render.export`): one LMS question per exam
+    question of each variant, in a category per exam question (``by_question``), or one
+    per whole variant. The secret is read from
     ``secret_file`` (default ``out/exam.secret``), or created there. An existing folder
     must be empty unless ``force`` (which replaces the quiz file and the manifest).
     ``jobs``: worker processes (:func:`grader.render.export.write_export`)."""
@@ -241,10 +246,11 @@ def export_exam(bank: Bank, exam_ref: str | Path, out: str | Path, *, fmt: str, 
         raise InputError(str(exc)) from exc
     try:
         written = write_export(bank, exam, out, secret=secret, variants=variants, fmt=fmt,
-                               date=date or _dt.date.today().isoformat(), progress=progress, jobs=jobs)
+                               date=date or _dt.date.today().isoformat(), progress=progress, jobs=jobs,
+                               by_question=by_question)
     except ConstraintError as exc:
         raise InputError(f"the exam's data cannot be used: {exc}") from exc
-    return ExportedQuiz(exam, out, fmt, written.file, written.seeds, secret_path, created)
+    return ExportedQuiz(exam, out, fmt, written.file, written.seeds, secret_path, created, by_question)
 
 
 # -- grade ----------------------------------------------------------------------------

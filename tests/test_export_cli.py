@@ -40,7 +40,7 @@ def run(*args):
 def moodle_export(tmp_path_factory):
     out = tmp_path_factory.mktemp("lms") / "quiz"
     code, stdout, stderr = run("export", EXAM, "--variants", 2, "--out", out, "--secret-file", SECRET,
-                               "--date", "2026-12-17", "--json")
+                               "--date", "2026-12-17", "--questions", "variant", "--json")
     assert code == 0, stderr
     return out, json.loads(stdout)
 
@@ -135,11 +135,61 @@ def test_moodle_import_round_trip_grades_the_right_answers_right(moodle_export, 
                                                                          ("st2@example.edu", 100.0)]
 
 
+def test_export_by_question_mixes_variants_and_grades_them_back_together(tmp_path):
+    """The default export: a category per exam question, each with that question of
+    every variant (as R/exams does); a quiz of one random question per category gives
+    a student questions of different variants, which grading puts together again."""
+    out = tmp_path / "quiz"
+    code, stdout, stderr = run("export", EXAM, "--variants", 3, "--out", out, "--secret-file", SECRET,
+                               "--date", "2026-12-17", "--json")
+    assert code == 0, stderr
+    assert json.loads(stdout)["questions"] == "question"
+    manifest = json.loads((out / "manifest.json").read_text())
+    numbers = [q["number"] for q in manifest["variants"][0]["questions"]]
+    root = ElementTree.parse(out / "lms-quiz-moodle.xml").getroot()
+    elements = root.findall("question")
+    categories = [q.findtext("category/text") for q in elements if q.get("type") == "category"]
+    assert categories == [f"$course$/top/rob1/lms-quiz/question-{n}" for n in numbers]
+    clozes = [q for q in elements if q.get("type") == "cloze"]
+    assert len(clozes) == 3 * len(numbers)
+    by_tag = {}
+    for q in clozes:
+        m = re.search(r"\[rob1 lms-quiz variant (\d+) question (\d+)\]", q.findtext("questiontext/text"))
+        by_tag[int(m.group(1)), int(m.group(2))] = q
+    points = {q["number"]: sum(p["points"] for p in q["parts"]) for q in manifest["variants"][0]["questions"]}
+    assert all(float(q.findtext("defaultgrade")) == points[n] for (_, n), q in by_tag.items())
+    # a student gets question n from variant n mod 3: answered right, box by box, as Moodle holds the answers
+    entries = manifest["variants"]
+    header = ["Surname", "First name", "ID number", "State", "Completed"]
+    row = ["Mix", "Ed", "s7", "Finished", "17 December 2026, 10:15 AM"]
+    for slot, n in enumerate(numbers, start=1):
+        entry = entries[slot % 3]
+        question = by_tag[entry["seed"], n]
+        layout = [b for b in entry["lms"] if b["key"].split(".")[0] == str(n)]
+        header += [f"Question {slot}", f"Response {slot}"]
+        row += [html.unescape(re.sub(r"<[^>]+>", " ", question.findtext("questiontext/text"))),
+                _summary_of_right_answers(question, layout, entry)]
+    buf = io.StringIO()
+    csv.writer(buf).writerows([header, row])
+    (tmp_path / "responses.csv").write_text(buf.getvalue(), encoding="utf-8")
+    code, stdout, stderr = run("grade", EXAM, tmp_path / "responses.csv", "--manifest", out / "manifest.json",
+                               "--out", tmp_path / "g.csv", "--json")
+    report = json.loads(stdout)
+    assert code == 0, report["problems"]
+    [graded] = report["graded"]
+    assert graded["percent"] == 100.0
+    mixed = " ".join(f"{n}:{entries[slot % 3]['seed']}" for slot, n in enumerate(numbers, start=1))
+    assert _gradebook(tmp_path / "g.csv")["s7"]["variant"] == mixed
+    code, _, stderr = run("regrade", tmp_path / "g.run.json", "--out", tmp_path / "again.csv")
+    assert code == 0, stderr
+    assert _gradebook(tmp_path / "again.csv") == _gradebook(tmp_path / "g.csv")
+
+
 def test_export_qti_package(tmp_path):
     out = tmp_path / "qti"
     shutil.copy(SECRET, tmp_path / "exam.secret")
     code, stdout, stderr = run("export", "sample-midterm", "--format", "qti", "--variants", 2, "--out", out,
-                               "--secret-file", tmp_path / "exam.secret")
+                               "--secret-file", tmp_path / "exam.secret", "--questions", "variant")
     assert code == 0, stderr
     assert "sample-midterm-qti.zip" in stdout and "rob1 grade" in stdout
     with zipfile.ZipFile(out / "sample-midterm-qti.zip") as z:
@@ -164,7 +214,7 @@ def test_export_and_grade_usage_errors(moodle_export, tmp_path):
     code, _, stderr = run("export", "sample-midterm", "--out", paper, "--force")
     assert code == 2 and "not the manifest of an export" in stderr  # --force never replaces a paper exam's keys
     code, _, stderr = run("export", EXAM, "--out", out, "--secret-file", SECRET, "--force", "--variants", 2,
-                          "--date", "2026-12-17")
+                          "--date", "2026-12-17", "--questions", "variant")
     assert code == 0, stderr  # an export is replaced
     code, _, stderr = run("grade", EXAM, RESPONSES, "--out", tmp_path / "g.csv")
     assert code == 2 and "--manifest" in stderr

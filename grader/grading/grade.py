@@ -16,7 +16,7 @@ if TYPE_CHECKING:
     from .overrides import Override
 
 __all__ = ["BatchResult", "GradedSubmission", "PartResult", "Problem", "grade_batch", "grade_submission",
-           "handed_in", "submission_files"]
+           "handed_in", "mixed_variant", "submission_files", "variant_text"]
 
 SUFFIXES = (".yaml", ".yml", ".json")
 
@@ -221,6 +221,21 @@ def submission_files(paths: Iterable[str | Path]) -> list[Path]:
     return found
 
 
+def variant_text(graded: GradedSubmission) -> str:
+    """The variant a gradebook or a feedback file names: the seed, or for a submission
+    whose questions come from several variants, each question's (``1:seed 2:seed``).
+
+    >>> variant_text(GradedSubmission("s1", "e", 42, ()))
+    '42'
+    """
+    mixed = graded.submission.questions if graded.submission is not None else ()
+    if not mixed or all(s == graded.seed for _, s in mixed):
+        return str(graded.seed)
+    seeds = dict(mixed)
+    numbers = sorted({int(p.key.split(".")[0]) for p in graded.parts if p.key.split(".")[0].isdigit()} | set(seeds))
+    return " ".join(f"{n}:{seeds.get(n, graded.seed)}" for n in numbers)
+
+
 def handed_in(graded: GradedSubmission) -> float:
     """When a submission was handed in, which decides between two of one student (the
     newest is graded): the time the file gives (``submitted:``, as an LMS export
@@ -301,6 +316,30 @@ class _Variants:
         return {"from_keys": self.keyed, "built": self.built, "questions_solved": self.solved}
 
 
+def mixed_variant(variant_of: Callable[[int], Variant], seed: int, questions: Iterable[tuple[int, int]]) -> Variant:
+    """The variant a submission answered: ``seed``'s, with each question of ``questions``
+    (question number, seed) taken from that seed's variant instead (an LMS quiz that
+    drew each exam question from its own category). ``variant_of`` gives a variant by
+    seed.
+
+    >>> from grader.bank import Bank
+    >>> bank = Bank.bundled()
+    >>> def of(seed): return bank.variant(bank.exam("sample-midterm"), seed, render=False)
+    >>> v = mixed_variant(of, 1, [(2, 7)])
+    >>> v.seed, [v.questions[i].params == of(s).questions[i].params for i, s in enumerate([1, 7, 1, 1, 1, 1])]
+    (1, [True, True, True, True, True, True])
+    """
+    base = variant_of(seed)
+    swap = dict(questions)
+    if not swap or all(s == seed for s in swap.values()):
+        return base
+    chosen = []
+    for q in base.questions:
+        other = swap.get(q.number, seed)
+        chosen.append(q if other == seed else next(x for x in variant_of(other).questions if x.number == q.number))
+    return replace(base, questions=tuple(chosen))
+
+
 class VariantMismatch(SubmissionError):
     """A submission's variant is not the one the exam secret gives its student."""
 
@@ -331,7 +370,10 @@ def _grade_one(item: Path | Submission, exam: Exam, variants: _Variants, secret:
         if roster is not None and sub.student not in roster:  # before any work on a variant nobody was given
             return Problem(path, f"student '{sub.student}' is not on this exam's roster (manifest.json); check the "
                            "id: the file was not graded", sub.student)
-        return grade_submission(sub, variants.get(_seed_for(sub, exam, secret), sub.student))
+        seed = _seed_for(sub, exam, secret)
+        if sub.questions:
+            return grade_submission(sub, mixed_variant(lambda s: variants.get(s, sub.student), seed, sub.questions))
+        return grade_submission(sub, variants.get(seed, sub.student))
     except VariantMismatch as exc:
         return Problem(path, str(exc), student, mismatch=True)
     except SubmissionError as exc:

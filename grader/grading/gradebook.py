@@ -8,7 +8,7 @@ from collections.abc import Iterable, Mapping, Sequence
 
 from grader.files import write_atomic, write_bytes_atomic
 
-from .grade import GradedSubmission
+from .grade import GradedSubmission, variant_text
 
 __all__ = ["GRADEBOOK_FORMATS", "STATUSES", "absent_students", "gradebook_csv", "lms_gradebook_csv", "part_columns",
            "write_atomic", "write_bytes_atomic"]
@@ -75,7 +75,7 @@ def gradebook_csv(graded: Sequence[GradedSubmission], part_keys: Sequence[str],
             w.writerow([_cell(sid), _cell(roster.get(sid, "")), status, "", "", *([""] * len(part_keys)), "", "", ""])
             continue
         earned = {p.key: p.earned for p in g.parts}
-        w.writerow([_cell(g.student), _cell(roster.get(g.student, "")), "graded", g.exam, g.seed,
+        w.writerow([_cell(g.student), _cell(roster.get(g.student, "")), "graded", g.exam, variant_text(g),
                     *(_num(earned[k]) if k in earned else "" for k in part_keys),
                     _num(g.total), _num(g.max_points), f"{g.percent:.2f}"])
     return buf.getvalue()

@@ -12,7 +12,10 @@ question's text as plain text: with "Question text" ticked in the report's optio
   fills in;
 - the variant: the tag ``[rob1 <exam> variant <seed>]`` that ends the question text,
   found in the first ``Question N`` that has one (when the report has no question
-  text, only an export of a single variant can be graded);
+  text, only an export of a single variant can be graded); in an export by question
+  each slot's tag is ``[rob1 <exam> variant <seed> question <n>]``, and the attempt is
+  put together from the exam question of each slot, whatever variant each came from
+  (:attr:`grader.grading.submission.Submission.questions`);
 - the answers: Moodle summarises a Cloze response as ``part 1: 3.14; part 2: b) up;
   part 3: `` (the subquestions' responses in order, joined by ``"; "``, the word
   "part" in the report's language; a blank box is ``part k: `` and a question not
@@ -51,7 +54,7 @@ MAX_REPORT_BYTES = 50_000_000
 MAX_CELL = 20_000
 """the longest response read (the answer parser reads at most 5,000 characters of an answer)"""
 MAX_ROWS = 100_000
-_TAG = re.compile(r"\[rob1\s+(\S+)\s+variant\s+(\d{1,20})\]")  # any white space: a summary may wrap lines
+_TAG = re.compile(r"\[rob1\s+(\S+)\s+variant\s+(\d{1,20})(?:\s+question\s+(\d{1,4}))?\]")  # any white space: text may wrap
 _STUDENT_COLUMNS = ("ID number", "Username", "Email address")
 _DECIMAL_COMMA = re.compile(r"^[+-]?\d+,\d+(?:[eE][+-]?\d+)?$")
 _CHOICE = re.compile(r"^\(?([a-z])\)")
@@ -260,14 +263,17 @@ def _attempt(path: Path, number: int, row: list[str], exam_id: str, layouts: Map
         return Problem(path, f"{where}: the attempt is '{state or 'empty'}', not finished: not graded", student)
     if any(len(cell) > MAX_CELL for cell in row):
         return Problem(path, f"{where}: a cell is longer than {MAX_CELL:,} characters", student)
-    slot, seed = None, None
+    tags = {}
     for n in sorted(questions):
         m = _TAG.search(_cell(row, questions[n]))
         if m:
             if m.group(1) != exam_id:
                 return Problem(path, f"{where}: the question is of exam '{m.group(1)}', not '{exam_id}'", student)
-            slot, seed = n, int(m.group(2))
-            break
+            tags[n] = (int(m.group(2)), None if m.group(3) is None else int(m.group(3)))
+    submitted = completed_time(_cell(row, completed_column))
+    if any(number is not None for _, number in tags.values()):
+        return _mixed_attempt(path, where, row, student, exam_id, layouts, decimal_comma, responses, tags, submitted)
+    slot, seed = (min(tags), tags[min(tags)][0]) if tags else (None, None)
     if seed is None:
         if len(layouts) != 1 or questions:
             return Problem(path, f"{where}: no question text with a '[rob1 {exam_id} variant ...]' tag; download the "
@@ -286,8 +292,40 @@ def _attempt(path: Path, number: int, row: list[str], exam_id: str, layouts: Map
     except ValueError as exc:
         return Problem(path, f"{where}, Response {slot}: {exc}", student)
     return Submission(student, exam_id, answers_from_boxes(layout, boxes, decimal_comma), seed, path,
-                      submitted=completed_time(_cell(row, completed_column)))
+                      submitted=submitted)
 
+
+def _mixed_attempt(path: Path, where: str, row: list[str], student: str, exam_id: str,
+                   layouts: Mapping[int, list[dict[str, Any]]], decimal_comma: bool, responses: dict[int, int],
+                   tags: dict[int, tuple[int, int | None]], submitted: float | None) -> Submission | Problem:
+    """An attempt whose quiz slots each hold one exam question of some variant (an export
+    by question): the answers of every slot, and which variant each question came from."""
+    answers: dict[str, str] = {}
+    chosen: dict[int, int] = {}
+    for slot, (seed, number) in sorted(tags.items()):
+        if number is None:
+            return Problem(path, f"{where}: the quiz mixes whole variants and single questions (slot {slot}); "
+                                 "build it from one export", student)
+        if seed not in layouts:
+            return Problem(path, f"{where}: variant {seed} is not in the export's manifest (is it this exam's "
+                                 "manifest?)", student)
+        if number in chosen:
+            return Problem(path, f"{where}: question {number} is asked twice (slots of the same category); add one "
+                                 "random question from each category", student)
+        layout = [p for p in layouts[seed] if str(p["key"]).split(".")[0] == str(number)]
+        if not layout:
+            return Problem(path, f"{where}: variant {seed} has no question {number}", student)
+        if slot not in responses:
+            return Problem(path, f"{where}: no column 'Response {slot}'", student)
+        try:
+            boxes = split_cloze_summary(_cell(row, responses[slot]), sum(int(p["inputs"]) for p in layout))
+        except ValueError as exc:
+            return Problem(path, f"{where}, Response {slot}: {exc}", student)
+        answers.update(answers_from_boxes(layout, boxes, decimal_comma))
+        chosen[number] = seed
+    first = chosen[min(chosen)]
+    return Submission(student, exam_id, answers, first, path, submitted=submitted,
+                      questions=tuple(sorted(chosen.items())))
 
 _COMPLETED = ("%d %B %Y, %I:%M %p", "%d %B %Y %I:%M %p", "%d %B %Y, %H:%M", "%d %B %Y %H:%M", "%Y-%m-%d %H:%M:%S",
               "%Y-%m-%d %H:%M")

@@ -12,7 +12,7 @@ from pathlib import Path
 
 from grader.answers import expected_plain
 
-from .grade import GradedSubmission, PartResult
+from .grade import GradedSubmission, PartResult, variant_text
 
 __all__ = ["PartSummary", "Summary", "UnreadableAnswer", "feedback_filenames", "feedback_markdown", "summarise",
            "unreadable_answers"]
@@ -41,7 +41,7 @@ def feedback_markdown(g: GradedSubmission, title: str = "") -> str:
     """A student's feedback: for each part, their answer as written and as understood,
     the verdict, the expected answer and the message."""
     lines = [f"# Feedback: {title or g.exam}", "",
-             f"**Student:** {g.student} · **Variant:** {g.seed} · **Score:** {g.total:g} / {g.max_points:g} "
+             f"**Student:** {g.student} · **Variant:** {variant_text(g)} · **Score:** {g.total:g} / {g.max_points:g} "
              f"({g.percent:.1f}%)", ""]
     for p in g.parts:
         lines.append(f"## `{p.key}`: {p.earned:g} / {p.points:g} ({_mark(p)})")

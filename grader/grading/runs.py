@@ -22,6 +22,7 @@ instructor's decision or a fix, and the scores that changed can be named.
         "file": "/abs/subs/s001.yaml",
         "answers": {"1.a": "2*pi/2048"},      every answer exactly as typed (strings)
         "notes": [],                          what reading the file noted (unknown fields)
+        "questions": [[2, 8812]],             (optional) questions taken from other variants (an LMS quiz by question)
         "total": 45, "max": 45,
         "parts": {"1.a": {"points": 2, "earned": 2, "automatic": 2, "override": null,
                           "mistake": null, "unreadable": false}}
@@ -45,7 +46,7 @@ from typing import Any
 
 from grader.bank import Bank, Exam, Variant
 
-from .grade import GradedSubmission, Problem, grade_submission
+from .grade import GradedSubmission, Problem, grade_submission, mixed_variant
 from .gradebook import GRADEBOOK_FORMATS
 from .submission import Submission
 
@@ -84,6 +85,8 @@ class RunEntry:
     answers: dict[str, str]
     notes: tuple[str, ...] = ()
     parts: dict[str, PartRecord] = field(default_factory=dict)
+    questions: tuple[tuple[int, int], ...] = ()
+    """(question number, seed) of questions drawn from other variants (an LMS quiz by question)"""
 
     @property
     def total(self) -> float:
@@ -96,7 +99,7 @@ class RunEntry:
     def submission(self) -> Submission:
         """The submission as it was read, to grade again."""
         return Submission(self.student, self.exam, dict(self.answers), self.seed,
-                          Path(self.file) if self.file else None, self.notes)
+                          Path(self.file) if self.file else None, self.notes, questions=self.questions)
 
 
 @dataclass(frozen=True)
@@ -149,7 +152,8 @@ def _entry(g: GradedSubmission) -> RunEntry:
     notes = tuple(sub.notes) if sub is not None else ()
     parts = {p.key: PartRecord(p.points, p.earned, p.earned if p.override is None else (p.automatic or 0.0),
                                _decision(p), p.mistake, p.unreadable) for p in g.parts}
-    return RunEntry(g.student, g.exam, g.seed, _abs(g.path), answers, notes, parts)
+    return RunEntry(g.student, g.exam, g.seed, _abs(g.path), answers, notes, parts,
+                    tuple(sub.questions) if sub is not None else ())
 
 
 def record_run(graded: Sequence[GradedSubmission], *, exam: Exam, exam_ref: str | Path, bank: Bank,
@@ -180,6 +184,7 @@ def run_json(run: RunRecord) -> str:
         "parts": {k: {"points": p.points, "earned": p.earned, "automatic": p.automatic, "override": p.override,
                       "mistake": p.mistake, "unreadable": p.unreadable}
                   for k, p in e.parts.items()},
+        **({"questions": [list(q) for q in e.questions]} if e.questions else {}),
     }, ensure_ascii=False) for e in run.submissions]
     text = json.dumps(head, indent=1, ensure_ascii=False)
     body = "[\n  " + ",\n  ".join(lines) + "\n ]" if lines else "[]"
@@ -247,9 +252,15 @@ def _run_entry(e: Any, i: int) -> RunEntry:
                               _check(p.get("mistake"), str, f"{where}.parts.{k}.mistake", optional=True),
                               _check(p.get("unreadable"), bool, f"{where}.parts.{k}.unreadable", optional=True))
     notes = tuple(_check(n, str, f"{where}.notes") for n in _check(e.get("notes", []), list, f"{where}.notes"))
+    questions = []
+    for q in _check(e.get("questions", []), list, f"{where}.questions"):
+        pair = _check(q, list, f"{where}.questions")
+        if len(pair) != 2:
+            raise ValueError(f"'{where}.questions' must hold [question number, seed] pairs")
+        questions.append((_check(pair[0], int, f"{where}.questions"), _check(pair[1], int, f"{where}.questions")))
     return RunEntry(_check(e["student"], str, f"{where}.student"), _check(e["exam"], str, f"{where}.exam"),
                     _check(e["seed"], int, f"{where}.seed"), _check(e.get("file"), str, f"{where}.file", True),
-                    dict(answers), notes, parts)
+                    dict(answers), notes, parts, tuple(questions))
 
 
 # -- regrading -----------------------------------------------------------------------
@@ -273,9 +284,12 @@ def regrade(run: RunRecord, bank: Bank, exam: Exam) -> RegradeResult:
     result = RegradeResult()
     for entry in run.submissions:
         try:
-            if entry.seed not in variants:
-                variants[entry.seed] = bank.variant(exam, entry.seed, render=False)
-            g = grade_submission(entry.submission(), variants[entry.seed])
+            def variant_of(seed: int) -> Variant:
+                if seed not in variants:
+                    variants[seed] = bank.variant(exam, seed, render=False)
+                return variants[seed]
+
+            g = grade_submission(entry.submission(), mixed_variant(variant_of, entry.seed, entry.questions))
         except Exception as exc:  # noqa: BLE001 -- reported with the student, never a traceback mid-run
             result.failures.append(Problem(Path(entry.file) if entry.file else None,
                                            f"cannot be graded again ({type(exc).__name__}: {exc})", entry.student))

@@ -45,6 +45,10 @@ class Submission:
     submitted: float | None = None
     """when it was handed in, as the file says (``submitted:``, ISO 8601; a time without
     a zone is taken as UTC), in seconds since 1970; None when it does not say"""
+    questions: tuple[tuple[int, int], ...] = ()
+    """(question number, seed) of each question that comes from another variant than
+    ``variant``'s (an LMS quiz drawing each exam question from its own category); empty:
+    every question is ``variant``'s"""
 
 
 def _decode(raw: bytes) -> str:

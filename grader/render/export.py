@@ -10,8 +10,12 @@
 
 The variants are anonymous, ``variant-01``..., seeded from the exam secret as
 ``rob1 generate --variants`` seeds them (the same secret and count give the same
-variants as a paper exam). The manifest has the layout of :mod:`.folder`'s, so that
-``rob1 grade`` takes its answer keys; each entry adds ``lms``, the inputs of the
+variants as a paper exam). ``by_question`` (the default of ``rob1 export``) makes one
+LMS question of each exam question of each variant, in one category per exam
+question, as R/exams does: a quiz of one random question per category gives each
+student a mix of variants, which grading puts together again from the question tags
+of the responses report. Otherwise each LMS question is a whole variant. The manifest
+has the layout of :mod:`.folder`'s, so that ``rob1 grade`` takes its answer keys; each entry adds ``lms``, the inputs of the
 variant's LMS question in order (:func:`.lms.lms_layout`).
 """
 
@@ -66,7 +70,8 @@ def _manifest_text(header: dict, lines: list[str]) -> str:
 
 
 def write_export(bank: Bank, exam: Exam, out: Path, *, secret: bytes, variants: int, fmt: str, date: str,
-                 progress: Callable[[int, int], None] | None = None, jobs: int | None = None) -> ExportedExam:
+                 progress: Callable[[int, int], None] | None = None, jobs: int | None = None,
+                 by_question: bool = True) -> ExportedExam:
     """Draw ``variants`` anonymous variants of ``exam`` and write the LMS file of format
     ``fmt`` (:data:`EXPORT_FORMATS`) and the manifest into ``out`` (see the module
     docstring). ``jobs`` worker processes draw and render the variants (None: when the
@@ -79,10 +84,11 @@ def write_export(bank: Bank, exam: Exam, out: Path, *, secret: bytes, variants: 
     width = max(2, len(str(variants)))
     names = [f"variant-{i:0{width}d}" for i in range(1, variants + 1)]
     pieces, lines, seeds = [], [], {}
-    for name, seed, line, piece in ordered_map(_export_one, names, state=_Export(bank, exam, secret, fmt), jobs=jobs):
+    job = _Export(bank, exam, secret, fmt, by_question)
+    for name, seed, line, piece in ordered_map(_export_one, names, state=job, jobs=jobs):
         seeds[name] = seed
         lines.append(line)
-        pieces.append(piece)
+        pieces.extend(piece)  # (question number or None, the Moodle question or QTI item)
         if progress:
             progress(len(seeds), variants)
     out.mkdir(parents=True, exist_ok=True)
@@ -90,13 +96,19 @@ def write_export(bank: Bank, exam: Exam, out: Path, *, secret: bytes, variants: 
     if fmt == "moodle":
         from .moodle import moodle_file
 
-        write_atomic(path, moodle_file(exam.id, exam.title, pieces))
+        if by_question:
+            groups: dict[int, list[str]] = {}
+            for number, text in pieces:
+                groups.setdefault(number, []).append(text)
+            write_atomic(path, moodle_file(exam.id, exam.title, dict(sorted(groups.items()))))
+        else:
+            write_atomic(path, moodle_file(exam.id, exam.title, [text for _, text in pieces]))
     else:
         from .qti import qti_zip
 
-        write_bytes_atomic(path, qti_zip(exam.id, exam.title, pieces))
+        write_bytes_atomic(path, qti_zip(exam.id, exam.title, [item for _, item in pieces]))
     header = {"exam": exam.id, "title": exam.title, "date": date, "rob1": __version__, "key_format": KEY_FORMAT,
-              "exam_digest": exam.digest, "export": fmt}
+              "exam_digest": exam.digest, "export": fmt, "lms_questions": "question" if by_question else "variant"}
     write_atomic(out / MANIFEST, _manifest_text(header, lines))
     return ExportedExam(path, out / MANIFEST, seeds)
 
@@ -107,23 +119,29 @@ class _Export:
     exam: Exam
     secret: bytes
     fmt: str
+    by_question: bool = True
 
 
-def _export_one(job: _Export, name: str) -> tuple[str, int, str, Any]:
-    """One variant drawn: its name, seed, manifest line, and its Moodle question (XML
-    text) or QTI item (identifier, XML text, files), in a worker when there are several."""
+def _export_one(job: _Export, name: str) -> tuple[str, int, str, list[tuple[int | None, Any]]]:
+    """One variant drawn: its name, seed, manifest line, and its Moodle questions (XML
+    text) or QTI items (identifier, XML text, files), one per exam question or one for
+    the whole variant, each with its question number (None: the whole variant), in a
+    worker when there are several."""
     seed = student_seed(job.secret, job.exam.id, name)
     variant = job.bank.variant(job.exam, seed)
     entry = manifest_entry(name, None, variant)
     for gone in ("sheet", "key", "files", "submission"):  # no paper files are written
         entry.pop(gone, None)
     entry["lms"] = lms_layout(variant)
-    if job.fmt == "moodle":
-        from .moodle import moodle_question
+    numbers: list[int | None] = [q.number for q in variant.questions] if job.by_question else [None]
+    pieces: list[tuple[int | None, Any]] = []
+    for number in numbers:
+        if job.fmt == "moodle":
+            from .moodle import moodle_question
 
-        piece: Any = moodle_question(variant)
-    else:
-        from .qti import item_identifier, qti_item
+            pieces.append((number, moodle_question(variant, question=number)))
+        else:
+            from .qti import item_identifier, qti_item
 
-        piece = (item_identifier(job.exam.id, seed), *qti_item(variant))
-    return name, seed, json.dumps(entry, separators=(",", ":")), piece
+            pieces.append((number, (item_identifier(job.exam.id, seed, number), *qti_item(variant, question=number))))
+    return name, seed, json.dumps(entry, separators=(",", ":")), pieces

@@ -27,10 +27,10 @@ from typing import Any
 
 import numpy as np
 
-from grader.bank import Part
+from grader.bank import Part, Variant
 
 __all__ = ["LmsInput", "absolute_tolerance", "choice_labels", "figure_png", "inline_html", "lms_layout", "markdown_to_html",
-           "number_text", "part_input"]
+           "number_text", "one_question", "part_input", "variant_tag"]
 
 _NUMERIC = {"number", "integer", "vector", "matrix"}
 _MATH = re.compile(r"(\$\$.+?\$\$|\$[^$\n]+\$)", re.S)
@@ -107,7 +107,7 @@ def absolute_tolerance(kind: str, expected: float, options: dict[str, Any] | Non
 def choice_labels(part: Part) -> tuple[tuple[str, ...], int]:
     """The options of a choice or yes/no part as Markdown text, and the index of the right one.
 
-    >>> from grader.bank import Part
+    >>> from grader.bank import Part, Variant
     >>> choice_labels(Part("1.a", "a", "", "choice", "b", 1.0, options={"choices": ["up", "down"]}))
     (('a) up', 'b) down'), 1)
     >>> choice_labels(Part("1.b", "b", "", "boolean", False, 1.0))
@@ -134,7 +134,7 @@ def part_input(part: Part) -> LmsInput:
     A numeric part whose expected value is not a finite array of numbers, a vector
     right up to scale, or an array of more than :data:`MAX_ENTRIES` entries is free text.
 
-    >>> from grader.bank import Part
+    >>> from grader.bank import Part, Variant
     >>> part_input(Part("1.a", "a", "", "number", 2.0, 1.0)).tolerances
     (0.01,)
     >>> part_input(Part("1.b", "b", "", "vector", [1.0, 0.0], 1.0)).shape
@@ -223,3 +223,31 @@ def figure_png(figure) -> bytes:
     from .figures import figure_bytes
 
     return figure_bytes(figure.kind, figure.data, "png", figure.caption)
+
+
+def variant_tag(exam_id: str, seed: int, question: int | None = None) -> str:
+    """The tag that ends each question's text, which grading finds in the responses
+    report: the variant, and the exam question when an LMS question holds one.
+
+    >>> variant_tag("sample-midterm", 42), variant_tag("sample-midterm", 42, 3)
+    ('[rob1 sample-midterm variant 42]', '[rob1 sample-midterm variant 42 question 3]')
+    """
+    return f"[rob1 {exam_id} variant {seed}" + (f" question {question}]" if question is not None else "]")
+
+
+def one_question(variant: Variant, number: int) -> Variant:
+    """The variant with its question ``number`` alone (no exam instructions): what an LMS
+    question of one exam question holds.
+
+    >>> from grader.bank import Bank
+    >>> bank = Bank.bundled()
+    >>> v = bank.variant(bank.exam("sample-midterm"), 1)
+    >>> [q.number for q in one_question(v, 2).questions]
+    [2]
+    """
+    from dataclasses import replace
+
+    chosen = tuple(q for q in variant.questions if q.number == number)
+    if not chosen:
+        raise ValueError(f"Expected a question number of the variant, got {number}")
+    return replace(variant, questions=chosen, instructions="")

@@ -1,10 +1,13 @@
-r"""Moodle XML of exam variants: one Embedded answers (Cloze) question per variant.
+r"""Moodle XML of exam variants: Embedded answers (Cloze) questions.
 
-The file holds a category question (``$course$/top/rob1/<exam id>``) and then one
-``<question type="cloze">`` per variant, the whole exam in one question: a quiz slot
-"random question from this category" gives each student one whole variant, which is
-what rob1's gradebook knows (one variant per student: DESIGN.md contract 3). Within
-the question, each part is a Cloze subquestion (:mod:`.lms` decides which):
+By exam question (what ``rob1 export`` does by default, as R/exams does): one category
+per exam question (``$course$/top/rob1/<exam id>/question-<n>``), each holding that
+question of every variant as a ``<question type="cloze">``; a quiz slot "random
+question from this category" per category gives each student a mix of variants,
+which grading puts back together (:func:`grader.grading.grade.mixed_variant`). By
+variant: one category (``$course$/top/rob1/<exam id>``) with one question per whole
+variant. Each question's default grade is its points. Within a question, each part
+is a Cloze subquestion (:mod:`.lms` decides which):
 
 - a number, integer, vector or matrix of numbers: ``{w:NUMERICAL:=value:tolerance}``,
   one per entry, the tolerance absolute (:func:`.lms.absolute_tolerance`), the part's
@@ -22,9 +25,9 @@ same proportion. Text is HTML in CDATA, math MathJax-ready between ``\( \)``; an
 texts inside Cloze markers have ``\ { } # ~ / "`` as HTML character references, which
 Moodle's Cloze parser passes over and decodes. The worked solution and expected
 answers are the general feedback. Figures are PNG files inside the XML, base64, shown
-through ``@@PLUGINFILE@@``. The question text ends with ``[rob1 <exam> variant <seed>]``,
-which Moodle's responses report shows in its "Question" column: grading reads the
-variant from it.
+through ``@@PLUGINFILE@@``. The question text ends with ``[rob1 <exam> variant <seed>]``
+(``... question <n>]`` for one exam question: :func:`.lms.variant_tag`), which Moodle's
+responses report shows in its "Question" column: grading reads the variant from it.
 """
 
 from __future__ import annotations
@@ -33,30 +36,21 @@ import base64
 import html
 import math
 import re
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from functools import reduce
 
 from grader.answers import KINDS, expected_markdown
 from grader.bank import Question, Variant
 from grader.formatting import points as points_text
 
-from .lms import LmsInput, figure_png, inline_html, markdown_to_html, number_text, part_input
+from .lms import (LmsInput, figure_png, inline_html, markdown_to_html, number_text, one_question, part_input,
+                  variant_tag)
 
-__all__ = ["FREE_TEXT_FEEDBACK", "cdata", "cloze_answer_text", "moodle_file", "moodle_question", "moodle_xml",
-           "variant_tag"]
+__all__ = ["FREE_TEXT_FEEDBACK", "cdata", "cloze_answer_text", "moodle_file", "moodle_question", "moodle_xml"]
 
 FREE_TEXT_FEEDBACK = "Recorded. Your instructor grades this answer after the quiz."
 _CLOZE_SPECIAL = {"\\": "&#92;", "{": "&#123;", "}": "&#125;", "#": "&#35;", "~": "&#126;", "/": "&#47;",
                   '"': "&quot;"}
-
-
-def variant_tag(exam_id: str, seed: int) -> str:
-    """The tag that ends each question's text, which grading finds in the responses report.
-
-    >>> variant_tag("sample-midterm", 42)
-    '[rob1 sample-midterm variant 42]'
-    """
-    return f"[rob1 {exam_id} variant {seed}]"
 
 
 def cdata(text: str) -> str:
@@ -138,10 +132,14 @@ def _file_elements(files: dict[str, bytes]) -> str:
                    f"{base64.b64encode(data).decode('ascii')}</file>" for name, data in files.items())
 
 
-def moodle_question(variant: Variant, draw: Callable | None = None) -> str:
-    """One variant as a ``<question type="cloze">`` element (see the module docstring).
-    ``draw`` turns a figure into PNG bytes (default: :func:`.lms.figure_png`)."""
+def moodle_question(variant: Variant, draw: Callable | None = None, question: int | None = None) -> str:
+    """One variant as a ``<question type="cloze">`` element (see the module docstring),
+    or with ``question`` its exam question of that number alone (:func:`one_question`).
+    ``draw`` turns a figure into PNG bytes (default: :func:`.lms.figure_png`). Its
+    default grade is its points, so that a quiz of such questions adds up as the exam."""
     draw = draw or figure_png
+    if question is not None:
+        variant = one_question(variant, question)
     parts = list(variant.parts)
     inputs = [part_input(p) for p in parts]
     weights = dict(zip((p.key for p in parts), _weights(inputs, [p.points for p in parts])))
@@ -179,8 +177,9 @@ def moodle_question(variant: Variant, draw: Callable | None = None) -> str:
         feedback.append(f"<h4>Question {q.number}</h4><ul>{''.join(answers)}</ul>"
                         + (f"<p><strong>Worked solution</strong></p><ol>{steps}</ol>" if steps else "")
                         + _figure_html(key_files, q, "key", draw))
-    body.append(f"<p><small>{html.escape(variant_tag(variant.exam_id, variant.seed))}</small></p>")
-    name = f"{variant.exam_id} variant {variant.seed}"
+    body.append(f"<p><small>{html.escape(variant_tag(variant.exam_id, variant.seed, question))}</small></p>")
+    name = f"{variant.exam_id} variant {variant.seed}" + (f" question {question}" if question is not None else "")
+    ident = f"rob1-{variant.exam_id}-{variant.seed}" + (f"-q{question}" if question is not None else "")
     return (
         '  <question type="cloze">\n'
         f"    <name><text>{html.escape(name)}</text></name>\n"
@@ -188,27 +187,37 @@ def moodle_question(variant: Variant, draw: Callable | None = None) -> str:
         "</questiontext>\n"
         f'    <generalfeedback format="html"><text>{cdata("".join(feedback))}</text>{_file_elements(key_files)}'
         "</generalfeedback>\n"
+        f"    <defaultgrade>{number_text(variant.points)}</defaultgrade>\n"
         "    <penalty>0</penalty>\n"
         "    <hidden>0</hidden>\n"
-        f"    <idnumber>{html.escape(f'rob1-{variant.exam_id}-{variant.seed}')}</idnumber>\n"
+        f"    <idnumber>{html.escape(ident)}</idnumber>\n"
         "  </question>\n"
     )
 
 
-def moodle_file(exam_id: str, title: str, questions: Sequence[str]) -> str:
+def moodle_file(exam_id: str, title: str, questions: Sequence[str] | Mapping[int, Sequence[str]]) -> str:
     """The Moodle XML file of one exam's ``questions`` (each a :func:`moodle_question`):
-    the category ``$course$/top/rob1/<exam_id>``, then the questions."""
-    category = f"$course$/top/rob1/{exam_id}"
-    info = (f"<p>{html.escape(title)}: {len(questions)} variants generated by rob1. Add one "
-            "random question from this category to a quiz: each student gets one whole variant.</p>")
-    head = (
-        '<?xml version="1.0" encoding="UTF-8"?>\n<quiz>\n'
-        '  <question type="category">\n'
-        f"    <category><text>{html.escape(category)}</text></category>\n"
-        f'    <info format="html"><text>{cdata(info)}</text></info>\n'
-        "  </question>\n"
-    )
-    return head + "".join(questions) + "</quiz>\n"
+    a list of whole variants in the category ``$course$/top/rob1/<exam_id>``, or, by
+    exam question number, one category per exam question
+    (``$course$/top/rob1/<exam_id>/question-<n>``, as R/exams does), each with that
+    question of every variant."""
+    groups = {None: list(questions)} if not isinstance(questions, Mapping) else dict(questions)
+    out = ['<?xml version="1.0" encoding="UTF-8"?>\n<quiz>\n']
+    for number, items in groups.items():
+        category = f"$course$/top/rob1/{exam_id}" + (f"/question-{number}" if number is not None else "")
+        if number is None:
+            info = (f"<p>{html.escape(title)}: {len(items)} variants generated by rob1. Add one random question "
+                    "from this category to a quiz: each student gets one whole variant.</p>")
+        else:
+            info = (f"<p>{html.escape(title)}, question {number}: {len(items)} variants generated by rob1. Add one "
+                    "random question from each question's category to a quiz, in order.</p>")
+        out.append(
+            '  <question type="category">\n'
+            f"    <category><text>{html.escape(category)}</text></category>\n"
+            f'    <info format="html"><text>{cdata(info)}</text></info>\n'
+            "  </question>\n")
+        out.extend(items)
+    return "".join(out) + "</quiz>\n"
 
 
 def moodle_xml(exam_id: str, title: str, variants: Sequence[Variant], draw: Callable | None = None) -> str:

@@ -1,5 +1,6 @@
 r"""An IMS QTI 2.1 content package of exam variants (for Canvas, Blackboard, ILIAS and
-other LMSs that import QTI 2.1): one assessment item per variant, the whole exam.
+other LMSs that import QTI 2.1): one assessment item per exam question of each variant
+(the default of ``rob1 export``), or per whole variant.
 
 The zip holds ``imsmanifest.xml`` (IMS Content Packaging 1.1, one resource of type
 ``imsqti_item_xmlv2p1`` per item), ``items/<id>.xml`` and the items' figures
@@ -32,7 +33,8 @@ from grader.answers import expected_markdown
 from grader.bank import Question, Variant
 from grader.formatting import points as points_text
 
-from .lms import LmsInput, figure_png, inline_html, markdown_to_html, number_text, part_input
+from .lms import (LmsInput, figure_png, inline_html, markdown_to_html, number_text, one_question, part_input,
+                  variant_tag)
 
 __all__ = ["QTI_NS", "item_identifier", "qti_item", "qti_manifest", "qti_package", "qti_zip"]
 
@@ -43,13 +45,13 @@ _ZIP_DATE = (2020, 1, 1, 0, 0, 0)
 """every file in the zip has this time, so that the same variants give the same bytes"""
 
 
-def item_identifier(exam_id: str, seed: int) -> str:
+def item_identifier(exam_id: str, seed: int, question: int | None = None) -> str:
     """The item's identifier (an XML name: letters, digits, ``-``, ``_``, ``.``).
 
-    >>> item_identifier("sample-midterm", 42)
-    'rob1-sample-midterm-42'
+    >>> item_identifier("sample-midterm", 42), item_identifier("sample-midterm", 42, 3)
+    ('rob1-sample-midterm-42', 'rob1-sample-midterm-42-q3')
     """
-    return "rob1-" + re.sub(r"[^A-Za-z0-9_.-]", "_", exam_id) + f"-{seed}"
+    return "rob1-" + re.sub(r"[^A-Za-z0-9_.-]", "_", exam_id) + f"-{seed}" + (f"-q{question}" if question else "")
 
 
 def _xhtml(text: str) -> str:
@@ -132,11 +134,15 @@ def _figures(files: dict[str, bytes], ident: str, q: Question, where: str, draw:
     return "".join(out)
 
 
-def qti_item(variant: Variant, draw: Callable | None = None) -> tuple[str, dict[str, bytes]]:
-    """One variant as a QTI 2.1 ``assessmentItem`` (the XML text), and its figures'
-    files by their path beside the item (see the module docstring)."""
+def qti_item(variant: Variant, draw: Callable | None = None,
+             question: int | None = None) -> tuple[str, dict[str, bytes]]:
+    """One variant as a QTI 2.1 ``assessmentItem`` (the XML text), or with ``question``
+    its exam question of that number alone, and its figures' files by their path beside
+    the item (see the module docstring)."""
     draw = draw or figure_png
-    ident = item_identifier(variant.exam_id, variant.seed)
+    ident = item_identifier(variant.exam_id, variant.seed, question)
+    if question is not None:
+        variant = one_question(variant, question)
     files: dict[str, bytes] = {}
     declarations, processing, body, feedback = [], [], [], []
     body.append(f"<p><strong>{html.escape(variant.title)}</strong> ({points_text(variant.points)} points)</p>")
@@ -167,7 +173,8 @@ def qti_item(variant: Variant, draw: Callable | None = None) -> tuple[str, dict[
                         + _figures(files, ident, q, "key", draw))
     processing.append('<setOutcomeValue identifier="FEEDBACK"><baseValue baseType="identifier">SOLUTION</baseValue>'
                       "</setOutcomeValue>")
-    title = html.escape(f"{variant.title} (variant {variant.seed})", quote=True)
+    title = html.escape(f"{variant.title} (variant {variant.seed}"
+                        + (f", question {question})" if question is not None else ")"), quote=True)
     text = (
         '<?xml version="1.0" encoding="UTF-8"?>\n'
         f'<assessmentItem xmlns="{QTI_NS}" xmlns:xsi="{_XSI}" '
@@ -179,7 +186,8 @@ def qti_item(variant: Variant, draw: Callable | None = None) -> tuple[str, dict[
         '<outcomeDeclaration identifier="MAXSCORE" cardinality="single" baseType="float">'
         f"<defaultValue><value>{number_text(variant.points)}</value></defaultValue></outcomeDeclaration>\n"
         '<outcomeDeclaration identifier="FEEDBACK" cardinality="single" baseType="identifier"/>\n'
-        f"<itemBody>{''.join(body)}<p><small>[rob1 {html.escape(variant.exam_id)} variant {variant.seed}]</small></p>"
+        f"<itemBody>{''.join(body)}"
+        f"<p><small>{html.escape(variant_tag(variant.exam_id, variant.seed, question))}</small></p>"
         "</itemBody>\n"
         f"<responseProcessing>{''.join(processing)}</responseProcessing>\n"
         f'<modalFeedback outcomeIdentifier="FEEDBACK" identifier="SOLUTION" showHide="show" title="Solution">'
