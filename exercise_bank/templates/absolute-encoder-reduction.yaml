@@ -70,7 +70,7 @@ solution:
     result: '= \frac{ {{- res_motor | tex -}} }{ {{- eta | tex -}} } = {{ res_link | tex }}\ \mathrm{rad} = {{ res_link_deg | tex }}{}^\circ'
   - title: Cartesian resolution at the tip
     formula: '\Delta r = L\,\Delta\theta_l'
-    result: '= {{ L | tex }} \cdot {{ res_link | tex }} = {{ res_tip_mm | tex }}\ \mathrm{mm}'
+    result: '= {{ L | tex }}\ \mathrm{m} \cdot {{ res_link | tex }}\ \mathrm{rad} = {{ (res_tip_mm / 1000) | tex }}\ \mathrm{m} = {{ res_tip_mm | tex }}\ \mathrm{mm}'
   - title: Bits for the same link resolution with the encoder on the link
     formula: 'N_l = \left\lceil \log_2 \frac{2\pi}{\Delta\theta_l} \right\rceil'
     result: '= \lceil {{ log2_steps | tex }} \rceil = {{ bits_on_link }}'

@@ -92,6 +92,6 @@ solution:
     note: "{% if res_A < res_B %}Setup A is finer: the reduction multiplies its counts per joint turn.{% else %}Setup B is finer.{% endif %}"
   - title: Tip resolution with the finer setup
     formula: '\Delta r = L\,\Delta\theta_{min}'
-    result: '= {{ L }} \cdot {{ [res_A, res_B] | min | tex }}\ \mathrm{rad} = {{ tip_um | tex }}\ \mu \mathrm{m}'
+    result: '= {{ L }}\ \mathrm{m} \cdot {{ [res_A, res_B] | min | tex }}\ \mathrm{rad} = {{ (tip_um / 1e6) | tex }}\ \mathrm{m} = {{ tip_um | tex }}\ \mu \mathrm{m}'
 degenerate:
   about_equal: "factor < 1.05"

@@ -90,7 +90,7 @@ solution:
     formula: 'N_r = 2^{N_t}'
     result: '= 2^{ {{- Nt -}} } = {{ turns_motor }}\ \mathrm{turns\ of\ the\ motor}'
   - title: Range of the screw (through the reduction)
-    formula: '\Delta\theta_{screw} = \frac{2\pi\, 2^{N_t}}{\eta}'
+    formula: '\Delta\theta_{screw} = \frac{2^{N_t}}{\eta}\ \mathrm{turns}'
     result: '= \frac{ {{- turns_motor -}} }{ {{- eta -}} }\ \mathrm{turns} = {{ range_screw_turns | tex }}\ \mathrm{turns}'
   - title: Travel of the axis
     formula: 'x_{max} = p\,\frac{2^{N_t}}{\eta}'
@@ -98,7 +98,7 @@ solution:
     note: The last reading is one resolution step short of this range.
   - title: Linear resolution
     formula: '\Delta x = \frac{p}{2^{N_s}\,\eta}'
-    result: '= \frac{ {{- lead | tex -}} }{2^{ {{- Ns -}} } \cdot {{ eta -}} } = {{ res_lin_um | tex }}\ \mu \mathrm{m}'
+    result: '= \frac{ {{- lead | tex -}} \ \mathrm{m}}{2^{ {{- Ns -}} } \cdot {{ eta -}} } = {{ (res_lin_um / 1e6) | tex }}\ \mathrm{m} = {{ res_lin_um | tex }}\ \mu \mathrm{m}'
   - title: Turn-counter bits for the stroke
     formula: 'N_r = \left\lceil \frac{\eta\, s}{p} \right\rceil'
     result: '= \left\lceil \frac{ {{- eta }} \cdot {{ stroke -}} }{ {{- lead | tex -}} } \right\rceil = {{ stroke_turns }} \;\Rightarrow\; N_t = \lceil \log_2 {{ stroke_turns }} \rceil = {{ stroke_bits }}\ \mathrm{bits}'

@@ -103,7 +103,7 @@ solution:
     result: 'q^1 = {{ q1 | tex(5) }}\ \mathrm{rad}'
   - title: Error after the first step
     formula: 'e^1 = r_d - f(q^1) = {{ e1 | tex(4) }}'
-    result: '\|(e^1_x, e^1_y)\| = {{ e1_mm | tex }}\ \mathrm{mm}'
+    result: '\|(e^1_x, e^1_y)\| = {{ (e1_mm / 1000) | tex }}\ \mathrm{m} = {{ e1_mm | tex }}\ \mathrm{mm}'
   - title: Second Newton step
     formula: 'q^2 = q^1 + J^{-1}(q^1)\, e^1,\quad J(q^1) = {{ J1 | tex(5) }}'
     result: 'q^2 = {{ q2 | tex(5) }}\ \mathrm{rad}'

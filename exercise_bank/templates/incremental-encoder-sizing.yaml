@@ -64,7 +64,7 @@ solution:
     result: '= \left\lceil {{ pulses_exact | tex }} \right\rceil = {{ pulses }}'
   - title: Actual tip resolution
     formula: '\Delta r = L \frac{2\pi}{4 N_p \eta}'
-    result: '= {{ L | tex }} \cdot \frac{2\pi}{4 \cdot {{ pulses }} \cdot {{ eta | tex -}} } = {{ tip_actual_mm | tex }}\ \mathrm{mm}'
+    result: '= {{ L | tex }}\ \mathrm{m} \cdot \frac{2\pi}{4 \cdot {{ pulses }} \cdot {{ eta | tex -}} } = {{ (tip_actual_mm / 1000) | tex }}\ \mathrm{m} = {{ tip_actual_mm | tex }}\ \mathrm{mm}'
   - title: Counts per motor turn
     formula: '4 N_p'
     result: '= {{ counts }}'

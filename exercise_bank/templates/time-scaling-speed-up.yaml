@@ -104,8 +104,8 @@ solution:
       |\dot q_1|_{max} = \frac{3|\Delta q_1|}{2T},\ |\ddot q_1|_{max} = \frac{6|\Delta q_1|}{T^2},\
       |\dot q_2|_{max} = \frac{15|\Delta q_2|}{8T},\ |\ddot q_2|_{max} = \frac{10|\Delta q_2|}{\sqrt3\,T^2}
     result: >-
-      = {{ peak_vel[0] | tex }},\ {{ peak_acc[0] | tex }},\ {{ peak_vel[1] | tex }},\
-      {{ peak_acc[1] | tex }}
+      \;\Rightarrow\; |\dot q_1|_{max} = {{ peak_vel[0] | tex }},\ |\ddot q_1|_{max} = {{ peak_acc[0] | tex }},\
+      |\dot q_2|_{max} = {{ peak_vel[1] | tex }},\ |\ddot q_2|_{max} = {{ peak_acc[1] | tex }}
   - title: Factor from the velocity bounds
     formula: 'k_v = \max\left(\frac{ {{- peak_vel[0] | tex -}} }{ {{- V1 -}} },\ \frac{ {{- peak_vel[1] | tex -}} }{ {{- V2 -}} }\right)'
     result: '= {{ k_v | tex }}'
@@ -118,8 +118,8 @@ solution:
   - title: Peaks of the scaled motion
     formula: '|\dot q_j|'' = |\dot q_j| / k,\quad |\ddot q_j|'' = |\ddot q_j| / k^2'
     result: >-
-      = ({{ new_vel[0] | tex }},\ {{ new_vel[1] | tex }})\ \mathrm{deg/s},\
-      ({{ new_acc[0] | tex }},\ {{ new_acc[1] | tex }})\ \mathrm{deg/s^2}
+      \;\Rightarrow\; |\dot q_j|' = ({{ new_vel[0] | tex }},\ {{ new_vel[1] | tex }})\ \mathrm{deg/s},\
+      |\ddot q_j|' = ({{ new_acc[0] | tex }},\ {{ new_acc[1] | tex }})\ \mathrm{deg/s^2}
 checks:
   speeds_up: "factor < 1"
   one_bound_tight: "abs(max(max(new_vel / [V1, V2]), max(new_acc / [A1, A2])) - 1) < 1e-9"

@@ -94,7 +94,7 @@ parts:
 solution:
   - title: Peaks of the rest-to-rest quintics (eq. 59)
     formula: '|\dot q_i|_{max} = \frac{15 |\Delta q_i|}{8T},\quad |\ddot q_i|_{max} = \frac{10 |\Delta q_i|}{\sqrt3\,T^2}'
-    result: '= {{ peak_vel | tex }}\ \mathrm{deg/s},\quad {{ peak_acc | tex }}\ \mathrm{deg/s^2}'
+    result: '\;\Rightarrow\; |\dot q|_{max} = {{ peak_vel | tex }}\ \mathrm{deg/s},\quad |\ddot q|_{max} = {{ peak_acc | tex }}\ \mathrm{deg/s^2}'
   - title: 'Ratios to the bounds (erratum 48: accelerations scale with 1/k^2)'
     formula: 'k_{V,i} = \frac{|\dot q_i|_{max}}{V_i},\quad k_{A,i} = \sqrt{\frac{|\ddot q_i|_{max}}{A_i}}'
     result: 'k_V = {{ factor.velocity_ratios | tex }},\quad k_A = {{ k_acc_ratios | tex }}'

@@ -150,10 +150,10 @@ def planar_3r_analytic(p):
     r_dot = dif.task_velocity(J_num, qdot)
     steps = [
         Step("Task vector from the direct kinematics",
-             r"r(q) = \begin{bmatrix} p_x \\ p_y \\ \phi \end{bmatrix},\ \phi = q_1 + q_2 + q_3",
+             r"r(q) = \begin{bmatrix} p_x \\ p_y \\ \phi \end{bmatrix}\ (\phi = q_1 + q_2 + q_3)",
              "= " + tex_sym(r)),
         Step("Analytic Jacobian (eq. 24)", r"J(q) = \frac{\partial r}{\partial q}", "= " + tex_sym(J_sym)),
-        Step("At the configuration", r"J(\bar q)", rf"\bar q = {_vec(q)}\ \mathrm{{rad}}:\ J(\bar q) = {_mat(J_num)}"),
+        Step("At the configuration", rf"\bar q = {_vec(q)}\ \mathrm{{rad}}", rf"J(\bar q) = {_mat(J_num)}"),
         Step("Determinant", r"\det J = l_1 l_2 s_2", "= " + tex_sym(det_J),
              note="It does not depend on q1 (a base rotation) nor on q3 (the last link only adds a rigid offset)."),
         Step("Components in frame 1 (erratum 21: multiply by the transpose)",
@@ -309,8 +309,9 @@ def anthropomorphic_elbow_singularity(p):
     steps = [
         Step("Determinant of the linear Jacobian", r"\det J_L = -a_2 a_3 s_3 (a_2 c_2 + a_3 c_{23})", "= " + tex_sym(det_JL),
              note="Zero for s3 = 0 (elbow stretched or folded) or a2 c2 + a3 c23 = 0 (wrist on the z0 axis)."),
-        Step("Jacobian at the configuration", r"J_L(\bar q)",
-             rf"\bar q = ({n(math.degrees(q[0]))}^\circ, {n(math.degrees(q[1]))}^\circ, {n(elbow)}^\circ):\ {_mat(J)},"
+        Step("Jacobian at the configuration",
+             rf"\bar q = ({n(math.degrees(q[0]))}^\circ, {n(math.degrees(q[1]))}^\circ, {n(elbow)}^\circ)",
+             rf"J_L(\bar q) = {_mat(J)},"
              rf"\ a_2 c_2 + a_3 c_{{23}} = {n(shoulder)} \ne 0"),
         Step("Rank", r"\rho(J_L) = \text{number of independent columns}", rf"= {rank}",
              note="Columns 2 and 3 are parallel at s3 = 0; column 1 is orthogonal to both."),
@@ -390,8 +391,8 @@ def planar_3r_position_mobility(p):
         Step("Zero task acceleration from rest (regular configuration)",
              r"\dot q = 0 \Rightarrow \ddot r = J \ddot q + \dot J \dot q = J \ddot q = 0 \iff \ddot q \in N(J)",
              rf"J(\bar q) = {_mat(J)},\ \rho = {rank_r},\ \ddot q \in {_span_tex(qdd)}"),
-        Step("At the singular configuration", r"J(\bar q_s),\ \rho(J)",
-             rf"= {_mat(Js)},\ \rho = {rank_s}"),
+        Step("At the singular configuration", r"J(\bar q_s)",
+             rf"= {_mat(Js)},\ \rho(J) = {rank_s}"),
         Step("Null space and complementary space there", r"N(J),\ N(J^T)",
              rf"N(J) = {_span_tex(null_s)},\ N(J^T) = {_span_tex(comp_s)}",
              note="N(J^T) is the direction of the (stretched or folded) arm: no velocity along it."),

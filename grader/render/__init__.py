@@ -25,6 +25,7 @@ from grader.formatting import points, unit_tex
 
 from .figures import FIGURE_FILE_TYPES, check_figure, figure_bytes, figure_file
 from .latex import escape, markdown_to_latex
+from .steps import answer_latex, step_latex, step_markdown
 
 if TYPE_CHECKING:
     from grader.bank.solve import Figure
@@ -85,6 +86,9 @@ def _environment() -> jinja2.Environment:
     env.filters["expected"] = lambda part: expected_markdown(part.kind, part.expected, part.unit, part.options)
     env.filters["conventions"] = lambda variant: conventions(variant.decimal_comma)
     env.filters["alt_text"] = _alt_text
+    env.filters["step_md"] = step_markdown
+    env.filters["step_tex"] = step_latex
+    env.filters["tex_answer"] = answer_latex
     return env
 
 

@@ -59,6 +59,7 @@ def latex_to_text(tex: str) -> str:
                lambda m: _SYMBOLS.get(m.group(2), m.group(2)) + ("̈" if m.group(1) == "ddot" else "̇"), s)
     s = re.sub(r"\\(ddot|dot)\s*([A-Za-z])", lambda m: m.group(2) + ("̈" if m.group(1) == "ddot" else "̇"), s)
     s = re.sub(r"\\bar\s*\{?([A-Za-z])\}?", lambda m: m.group(1) + "̄", s)
+    s = s.replace(r"\|", "‖")
     s = re.sub(r"\\left|\\right|\\big|\\Big", "", s)
     s = s.replace(r"\{", "\x01").replace(r"\}", "\x02")  # set braces, kept through the grouping removal
     s = re.sub(r"\\([A-Za-z]+)", lambda m: _SYMBOLS.get(m.group(1), m.group(1)), s)
@@ -84,17 +85,27 @@ def markdown_to_text(text: str) -> str:
 
 
 def worked_steps(steps, indent: str = "") -> list[str]:
-    """The worked solution, one numbered line per step: its title, the formula and the
-    numbers read as text, and its note in parentheses.
+    """The worked solution, a numbered line per step: its title, the formula, the
+    relation and the numbers read as text (:func:`.steps.step_lines`: a step with
+    several matrices goes on over indented lines, one matrix a line), and its note in
+    parentheses.
 
     >>> from grader.exercises import Step
     >>> worked_steps([Step("Resolution", r"\\Delta = 2\\pi / 2^{N}", "= 1.5", "per turn"), Step("Done")], "  ")
     ['  1. Resolution: Δ = 2π / 2^N = 1.5  (per turn)', '  2. Done:']
+    >>> worked_steps([Step("Ratio", r"\\eta = \\frac{N}{2}", "N = 200")])
+    ['1. Ratio: η = (N)/(2) ⇒ N = 200']
     """
+    from .steps import step_lines
+
     lines = []
     for i, s in enumerate(steps, start=1):
-        line = f"{indent}{i}. {markdown_to_text(s.title)}: {latex_to_text(f'{s.formula} {s.result}'.strip())}"
-        lines.append(line.rstrip() + (f"  ({s.note})" if s.note else ""))
+        number = f"{indent}{i}. "
+        math = [latex_to_text(line) for line in step_lines(s)]
+        out = [f"{number}{markdown_to_text(s.title)}: {math[0] if math else ''}".rstrip()]
+        out += [" " * (len(number) + 3) + line for line in math[1:]]
+        out[-1] += f"  ({s.note})" if s.note else ""
+        lines += out
     return lines
 
 
