@@ -641,6 +641,8 @@ def parse_exam(text: str, path: str | Path | None = None) -> Exam:
             _get(doc, f"{where}.points", points, (int, float), "a number of points")
             if points <= 0:
                 raise doc.error(f"{where}.points", f"expected positive points, got {points}")
+            if float(points * 2) != int(points * 2):  # parts get whole or half points (variants.scaled_points)
+                raise doc.error(f"{where}.points", f"expected whole or half points (such as 5 or 4.5), got {points}")
         given = _mapping(doc, f"{where}.params", raw.get("params", {}))
         questions.append(ExamQuestion(template, points, topic, difficulty, dict(given)))
     instructions = _get(doc, "instructions", data.get("instructions", ""), str, "text")

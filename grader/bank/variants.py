@@ -146,12 +146,44 @@ def make_part(template: Template, spec, number: int, points: float, expected: An
 
 
 def scaled_points(weights: list[float], total: float | None) -> list[float]:
-    """Part points scaled to a question total, in hundredths, summing to it exactly
-    (the rounding remainder goes to the heaviest part)."""
+    """Part points scaled to a question total, in whole or half points, summing to it
+    exactly (the sheet shows them, and grading and the gradebook use them).
+
+    Largest-remainder (Hamilton) rounding in half points: each part first gets the
+    whole half points of its exact share ``w * total / sum(weights)``; the half points
+    left over go one each to the parts with the largest remainders (a tie goes to the
+    heavier part, then to the earlier one). A part whose share rounds to nothing gets
+    half a point from the part rounded up the most, while the total leaves half a point
+    for every part. ``total=None`` keeps the template's own points. A total that is not
+    whole or half points (the schema refuses it in an exam) is kept in hundredths.
+
+    >>> scaled_points([1, 2, 2, 2, 1], 5)
+    [0.5, 1.5, 1.5, 1.0, 0.5]
+    >>> scaled_points([1, 2, 2, 1, 2], 3), scaled_points([2, 1], None)
+    ([0.5, 1.0, 0.5, 0.5, 0.5], [2.0, 1.0])
+    """
     if total is None:
         return [float(w) for w in weights]
-    raw = [w * total / sum(weights) for w in weights]
-    shares = [round(x, 2) for x in raw]
+    halves = total * 2
+    if halves != int(halves):
+        return _hundredths(weights, total)
+    units, weight = int(halves), float(sum(weights))
+    quotas = [w * units / weight for w in weights]
+    shares = [int(q + 1e-9) for q in quotas]  # floor, forgiving the rounding of an exact quota
+    order = sorted(range(len(weights)), key=lambda i: (-(quotas[i] - shares[i]), -weights[i], i))
+    for i in order[:units - sum(shares)]:
+        shares[i] += 1
+    if units >= len(shares):
+        for i in [k for k in range(len(shares)) if shares[k] == 0]:
+            donor = max((k for k in range(len(shares)) if shares[k] > 1), key=lambda k: (shares[k] - quotas[k], -k))
+            shares[donor] -= 1
+            shares[i] = 1
+    return [s / 2 for s in shares]
+
+
+def _hundredths(weights: list[float], total: float) -> list[float]:
+    """Part points in hundredths summing to ``total`` (the remainder to the heaviest part)."""
+    shares = [round(w * total / sum(weights), 2) for w in weights]
     heaviest = max(range(len(shares)), key=lambda i: weights[i])
     shares[heaviest] = round(shares[heaviest] + total - sum(shares), 2)
     return shares

@@ -10,7 +10,7 @@ import tempfile
 from collections.abc import Mapping
 from pathlib import Path
 
-__all__ = ["PdfError", "compile_pdf", "have_pdflatex"]
+__all__ = ["PdfError", "compile_pdf", "compile_pdf_and_log", "have_pdflatex", "overfull_boxes"]
 
 
 _FIXED_DATE = {"SOURCE_DATE_EPOCH": "0", "FORCE_SOURCE_DATE": "1"}
@@ -32,6 +32,23 @@ def compile_pdf(tex: str, timeout: float = 60.0, files: Mapping[str, bytes] | No
     ``files``: the files it includes (figures), by name, written beside it first; plain
     names only (no folders).
     """
+    return compile_pdf_and_log(tex, timeout, files)[0]
+
+
+def overfull_boxes(log: str) -> list[tuple[float, int]]:
+    r"""The lines that run past the margin, from a pdflatex log: (how far, in pt; the
+    line of the source where it starts), for each ``Overfull \hbox``.
+
+    >>> overfull_boxes("Overfull \\hbox (35.7pt too wide) in paragraph at lines 151--152\n"
+    ...                "Overfull \\hbox (2.0pt too wide) detected at line 9\n")
+    [(35.7, 151), (2.0, 9)]
+    """
+    return [(float(m.group(1)), int(m.group(2)))
+            for m in re.finditer(r"Overfull \\hbox \(([\d.]+)pt too wide\)[^\n]*?lines? (\d+)", log)]
+
+
+def compile_pdf_and_log(tex: str, timeout: float = 60.0, files: Mapping[str, bytes] | None = None) -> tuple[bytes, str]:
+    """:func:`compile_pdf`, with pdflatex's log (to read :func:`overfull_boxes` from)."""
     for name in files or {}:
         if not re.fullmatch(r"[A-Za-z0-9_-][A-Za-z0-9._-]*", name) or name == "sheet.tex":
             raise ValueError(f"Expected a plain file name for a file of the sheet, got {name!r}")
@@ -55,4 +72,4 @@ def compile_pdf(tex: str, timeout: float = 60.0, files: Mapping[str, bytes] | No
             log = (Path(tmp) / "sheet.log")
             tail = log.read_text(errors="replace")[-2000:] if log.exists() else run.stdout[-2000:]
             raise PdfError(f"pdflatex failed:\n{tail}")
-        return pdf.read_bytes()
+        return pdf.read_bytes(), (Path(tmp) / "sheet.log").read_text(errors="replace")

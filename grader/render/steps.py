@@ -30,6 +30,7 @@ _RELATION = re.compile(r"(?:=|<|>|:|\\(?:Rightarrow|Longrightarrow|implies|iff|a
                        r"ne|neq|in|to|mapsto|propto|sim|parallel|perp)(?![A-Za-z]))")
 _SEPARATOR = re.compile(r"(?:[,;:]\s*(?:\\[ ;,]|\\q?quad(?![A-Za-z]))|\\q?quad(?![A-Za-z]))\s*")
 _HENCE_AT = re.compile(r"(?:\s|\\[ ,;]|\\q?quad(?![A-Za-z]))*\\(?:Rightarrow|implies)(?![A-Za-z])")
+_AND_AT = re.compile(r"(?:\s|\\[ ,;]|\\q?quad(?![A-Za-z]))*\\text\{\s*(?:and|or)\s*\}")
 _REL_AT = re.compile(r"(?:\s|\\[ ,;]|\\q?quad(?![A-Za-z]))*(?:=|\\(?:approx|le|leq|ge|geq|ne|iff)(?![A-Za-z]))")
 _BEGIN = re.compile(r"\\begin\{([a-zA-Z*]+)\}")
 _END = re.compile(r"\\end\{([a-zA-Z*]+)\}")
@@ -66,7 +67,7 @@ def step_math(step) -> str:
         return formula or result
     if starts_with_relation(result) or _ends_with_relation(formula):
         return f"{formula} {result}"
-    return f"{formula} {HENCE} {result}"
+    return f"{formula} {HENCE} {result[_SPACE.match(result).end():]}"  # its own leading \quad is the relation's
 
 
 def _top_level(math: str) -> Iterator[int]:
@@ -143,11 +144,15 @@ def _cuts(math: str, pattern: re.Pattern, after: bool) -> list[str]:
 
 def _chunks(math: str) -> list[str]:
     """Separator-delimited pieces, each cut again before ``\\Rightarrow``; a piece with
-    several matrices is cut before its relations too."""
+    several matrices is cut before its relations and before ``\\text{and}``,
+    ``\\text{or}`` too (a sum or product of matrices stays whole)."""
     out = []
     for piece in _cuts(math, _SEPARATOR, after=True):
         for sub in _cuts(piece, _HENCE_AT, after=False):
-            out += _cuts(sub, _REL_AT, after=False) if matrix_count(sub) > 1 else [sub]
+            if matrix_count(sub) > 1:  # two values (x = [..] and [..]; v = J q = [..]): cut before and, or, =
+                out += [rel for alt in _cuts(sub, _AND_AT, after=False) for rel in _cuts(alt, _REL_AT, after=False)]
+            else:
+                out.append(sub)
     return out
 
 
