@@ -79,6 +79,8 @@ def test_a_step_says_how_its_result_follows_in_the_markdown_key_the_terminal_and
     md = key("harmonic-drive-chain", 1, "md")
     assert r"\frac{N_{FS}}{2} \;\Rightarrow\; N_{FS} = " in md  # was "\frac{N_{FS}}{2} N_{FS} = 200"
     assert re.search(r"\(N_FS\)/\(2\) ⇒ N_FS = \d+", key("harmonic-drive-chain", 1, "text"))
+    steps = json.loads(rob1("solve", "harmonic-drive-chain", "--seed", "1", "--json"))["steps"]
+    assert HENCE in steps[0]["math"] and steps[0]["math"].startswith(steps[0]["formula"])
     quiz = rob1("quiz", "--template", "harmonic-drive-chain", "--seed", "1", input="solution\nquit\n")
     assert "Worked solution:" in quiz and re.search(r"\(N_FS\)/\(2\) ⇒ N_FS = \d+", quiz)
 

@@ -13,6 +13,7 @@ from typing import Any
 from grader.bank import Question, Template, Variant
 
 from .figures import figure_file
+from .steps import step_math
 
 __all__ = ["figure_data", "jsonable", "question_data", "template_data", "variant_data"]
 
@@ -60,12 +61,14 @@ def template_data(t: Template) -> dict[str, Any]:
 
 def question_data(q: Question, seed: int) -> dict[str, Any]:
     """A template solved: parameters, statement, every part with its expected answer,
-    and the worked steps (``rob1 solve --json``)."""
+    and the worked steps (``rob1 solve --json``; ``math`` is the step as keys print it,
+    :func:`.steps.step_math`)."""
     return jsonable({
         "template": q.template.id, "seed": seed, "params": q.params, "statement": q.statement,
         "parts": [{"key": p.label, "prompt": p.prompt, "kind": p.kind, "expected": p.expected, "unit": p.unit,
                    "points": p.points} for p in q.parts],
-        "steps": [{"title": s.title, "formula": s.formula, "result": s.result, "note": s.note} for s in q.steps],
+        "steps": [{"title": s.title, "formula": s.formula, "result": s.result, "note": s.note, "math": step_math(s)}
+                  for s in q.steps],
         "figures": [figure_data(q.number, f) for f in q.figures],
     })
 
