@@ -232,3 +232,15 @@ def test_an_exam_whose_points_are_not_whole_or_half_points_is_refused(tmp_path):
     exam.write_text("id: odd\ntitle: Odd\nquestions:\n  - template: harmonic-drive-chain\n    points: 4.5\n")
     parts = re.findall(r"^  \d\.\w\) \(([\d.]+)\)", rob1("show", str(exam)), re.M)
     assert sum(map(float, parts)) == 4.5 and all((2 * float(p)).is_integer() for p in parts)
+
+
+def test_no_template_puts_a_degree_sign_on_a_power_of_ten():
+    r"""``{{ x | tex }}^\circ`` is a double superscript in LaTeX when x prints as
+    ``3.273 \times 10^{-3}``: pdflatex stops (a key of drive-speed-from-count-rate at seed 1 did);
+    ``{}^\circ`` is the safe form."""
+    from grader.paths import data_dir
+
+    bad = [f"{path.name}:{number}" for path in sorted(data_dir("exercise_bank").glob("templates/*.yaml"))
+           for number, line in enumerate(path.read_text().splitlines(), start=1)
+           if re.search(r"\|\s*(tex|sig)\b[^}]*\}\}\^\\circ", line)]
+    assert not bad, bad

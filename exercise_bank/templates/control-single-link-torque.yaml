@@ -79,7 +79,7 @@ solution:
       inertia from its centre of mass to the joint axis.
   - title: Gravity torque (q from the downward vertical)
     formula: 'g(q) = m g_0 d \sin q'
-    result: '= {{ m | tex }} \cdot {{ g0 | tex }} \cdot {{ d | tex }} \cdot \sin({{ q_deg | tex }}^\circ) = {{ g_q | tex }}\ \mathrm{N\,m}'
+    result: '= {{ m | tex }} \cdot {{ g0 | tex }} \cdot {{ d | tex }} \cdot \sin({{ q_deg | tex }}{}^\circ) = {{ g_q | tex }}\ \mathrm{N\,m}'
   - title: Joint torque (eq. 77)
     formula: '\tau = M\ddot q + g(q)'
     result: '= {{ M | tex }} \cdot {{ q_ddot | tex }} + {{ g_q | tex }} = {{ tau | tex }}\ \mathrm{N\,m}'

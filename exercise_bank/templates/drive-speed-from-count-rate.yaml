@@ -86,9 +86,9 @@ solution:
     result: '= \frac{2\pi \cdot {{ rate | tex(6) }} }{ {{- c }} \cdot {{ N_p -}} } = {{ w_m | tex }}\ \mathrm{rad/s} = {{ n_m | tex }}\ \mathrm{rpm}'
   - title: Link speed
     formula: '\omega_l = \frac{\omega_m}{\eta}'
-    result: '= \frac{ {{- w_m | tex -}} }{ {{- eta -}} } = {{ w_l | tex }}\ \mathrm{rad/s} = {{ w_l_deg | tex }}^\circ/\mathrm{s}'
+    result: '= \frac{ {{- w_m | tex -}} }{ {{- eta -}} } = {{ w_l | tex }}\ \mathrm{rad/s} = {{ w_l_deg | tex }}{}^\circ/\mathrm{s}'
   - title: Link rotation in the interval (link resolution times the counts)
     formula: '\Delta\theta_l = \Delta n \, \frac{360^\circ}{ {{- c -}}\, N_p\, \eta}'
-    result: '= {{ dn }} \cdot \frac{360^\circ}{ {{- c }} \cdot {{ N_p }} \cdot {{ eta -}} } = {{ dtheta_l_deg | tex }}^\circ'
+    result: '= {{ dn }} \cdot \frac{360^\circ}{ {{- c }} \cdot {{ N_p }} \cdot {{ eta -}} } = {{ dtheta_l_deg | tex }}{}^\circ'
 checks:
   rotation_is_speed_times_time: "abs(dtheta_l_deg - w_l_deg * dt_ms / 1000) <= 1e-9 * dtheta_l_deg"

@@ -100,7 +100,7 @@ solution:
     result: '\eta_{ml} = \frac{ {{- z3 -}} }{ {{- z1 -}} } = {{ eta_ml | tex }},\qquad \eta_{il} = \frac{ {{- z3 -}} }{ {{- z2 -}} } = {{ eta_il | tex }}'
   - title: Counts per link turn and link resolution (encoder on the intermediate shaft)
     formula: '4 N_p\,\eta_{il},\qquad \Delta\theta_l = \frac{360^\circ}{4 N_p\,\eta_{il}}'
-    result: '\;\Rightarrow\; 4 N_p\,\eta_{il} = 4 \cdot {{ N_p }} \cdot {{ eta_il | tex }} = {{ counts_link | tex(6) }},\qquad \Delta\theta_l = \frac{360^\circ}{ {{- counts_link | tex(6) -}} } = {{ res_link_deg | tex }}^\circ'
+    result: '\;\Rightarrow\; 4 N_p\,\eta_{il} = 4 \cdot {{ N_p }} \cdot {{ eta_il | tex }} = {{ counts_link | tex(6) }},\qquad \Delta\theta_l = \frac{360^\circ}{ {{- counts_link | tex(6) -}} } = {{ res_link_deg | tex }}{}^\circ'
   - title: Intermediate shaft speed (one external mesh reverses)
     formula: 'n_2 = -n_1 \frac{z_1}{z_2}'
     result: '= -{{ n_m }} \cdot \frac{ {{- z1 -}} }{ {{- z2 -}} } = {{ n_i | tex }}\ \mathrm{rpm}'

@@ -82,10 +82,10 @@ parts:
 solution:
   - title: 'Setup A ($c_A N_A \eta$ counts per joint turn)'
     formula: '\Delta\theta_A = \frac{360^\circ}{c_A N_A\,\eta}'
-    result: '= \frac{360^\circ}{ {{- c_A }} \cdot {{ N_A }} \cdot {{ eta -}} } = {{ res_A_deg | tex }}^\circ'
+    result: '= \frac{360^\circ}{ {{- c_A }} \cdot {{ N_A }} \cdot {{ eta -}} } = {{ res_A_deg | tex }}{}^\circ'
   - title: 'Setup B ($4 N_B$ counts per joint turn)'
     formula: '\Delta\theta_B = \frac{360^\circ}{4 N_B}'
-    result: '= \frac{360^\circ}{4 \cdot {{ N_B -}} } = {{ res_B_deg | tex }}^\circ'
+    result: '= \frac{360^\circ}{4 \cdot {{ N_B -}} } = {{ res_B_deg | tex }}{}^\circ'
   - title: Comparison
     formula: '\frac{\max(\Delta\theta_A, \Delta\theta_B)}{\min(\Delta\theta_A, \Delta\theta_B)} = \frac{\max(c_A N_A \eta,\ 4 N_B)}{\min(c_A N_A \eta,\ 4 N_B)}'
     result: '= {{ factor | tex }}'

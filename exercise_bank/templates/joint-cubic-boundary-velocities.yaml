@@ -77,7 +77,7 @@ parts:
 solution:
   - title: Doubly normalised cubic (eq. 55)
     formula: 'q(\tau) = q_i + \Delta q\,(a\tau^3 + b\tau^2 + c\tau + d),\ \tau = t/T'
-    result: '\Delta q = {{ delta | tex }}^\circ,\ T = {{ T | tex }}\ \mathrm{s}'
+    result: '\Delta q = {{ delta | tex }}{}^\circ,\ T = {{ T | tex }}\ \mathrm{s}'
   - title: 'Boundary conditions in tau (erratum 30: dq/dtau = T dq/dt)'
     formula: 'd = 0,\quad c = \frac{v_i T}{\Delta q},\quad a + b + c = 1,\quad 3a + 2b + c = \frac{v_f T}{\Delta q}'
     # a negative factor of a product in parentheses
@@ -90,7 +90,7 @@ solution:
     result: '(a, b, c, d) = ({{ a | tex }}, {{ b | tex }}, {{ c | tex }}, {{ d | tex }})'
   - title: 'Position and velocity at $t_1 = {{ t1 | tex }}$ s'
     formula: 'q = q_i + \Delta q\,(a\tau^3 + b\tau^2 + c\tau),\quad \dot q = \frac{\Delta q}{T}(3a\tau^2 + 2b\tau + c)'
-    result: '\tau_1 = {{ tau1 | tex }}:\ q = {{ q_t1 | tex }}^\circ,\ \dot q = {{ v_t1 | tex }}\ \mathrm{deg/s}'
+    result: '\tau_1 = {{ tau1 | tex }}:\ q = {{ q_t1 | tex }}{}^\circ,\ \dot q = {{ v_t1 | tex }}\ \mathrm{deg/s}'
   - title: Initial acceleration
     formula: '\ddot q(0) = \frac{2 b\,\Delta q}{T^2}'
     result: >-

@@ -94,7 +94,7 @@ figures:
 solution:
   - title: Doubly normalised cubic, rest to rest (eq. 56)
     formula: 'q(\tau) = q_i + \Delta q\,(3\tau^2 - 2\tau^3),\quad \tau = t/T'
-    result: '\Delta q = {{ q_f | tex }} - ({{ q_i | tex }}) = {{ delta | tex }}^\circ,\quad T = {{ T | tex }}\ \mathrm{s}'
+    result: '\Delta q = {{ q_f | tex }} - ({{ q_i | tex }}) = {{ delta | tex }}{}^\circ,\quad T = {{ T | tex }}\ \mathrm{s}'
   - title: 'Cubic: peak velocity at the midpoint'
     formula: '\dot q = \frac{6\Delta q}{T}(\tau - \tau^2),\quad |\dot q|_{max} = \frac{3|\Delta q|}{2T}\ (\tau = 1/2)'
     result: '= \frac{3 \cdot {{ dq | tex -}} }{2 \cdot {{ T | tex -}} } = {{ cubic_peak_vel | tex }}\ \mathrm{deg/s}'
@@ -110,4 +110,4 @@ solution:
     result: '= \frac{10 \cdot {{ dq | tex -}} }{\sqrt3 \cdot {{ T | tex }}^2} = {{ quintic_peak_acc | tex }}\ \mathrm{deg/s^2}\ \text{first at}\ t = {{ T | tex }}\left(\tfrac12 - \tfrac{\sqrt3}{6}\right) = {{ quintic_peak_acc_time | tex }}\ \mathrm{s}'
   - title: 'Quintic position at $t_1 = {{ t1 | tex }}$ s'
     formula: 'q(t_1) = q_i + \Delta q\,(6\tau_1^5 - 15\tau_1^4 + 10\tau_1^3),\ \tau_1 = t_1/T'
-    result: '\tau_1 = {{ tau1 | tex }},\quad q(t_1) = {{ quintic_q_t1 | tex }}^\circ\quad (\text{cubic: } {{ cubic_q_t1 | tex }}^\circ)'
+    result: '\tau_1 = {{ tau1 | tex }},\quad q(t_1) = {{ quintic_q_t1 | tex }}{}^\circ\quad (\text{cubic: } {{ cubic_q_t1 | tex }}{}^\circ)'

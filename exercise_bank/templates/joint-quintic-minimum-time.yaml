@@ -70,7 +70,7 @@ parts:
 solution:
   - title: 'Quintic rest to rest: peaks for a duration T (eq. 59, erratum 32)'
     formula: '|\dot q|_{max} = \frac{15 L}{8 T},\qquad |\ddot q|_{max} = \frac{10 L}{\sqrt3\,T^2}'
-    result: 'L = |\Delta q| = {{ dq | tex }}^\circ'
+    result: 'L = |\Delta q| = {{ dq | tex }}{}^\circ'
   - title: Shortest T for the velocity bound
     formula: '\frac{15 L}{8 T} \le V \Rightarrow T_V = \frac{15 L}{8 V}'
     result: '= \frac{15 \cdot {{ dq | tex -}} }{8 \cdot {{ V | tex -}} } = {{ T_vel | tex }}\ \mathrm{s}'

@@ -111,7 +111,7 @@ solution:
     result: '= {{ R_AB | tex }}'
   - title: Angle
     formula: '\theta = \arccos\frac{\operatorname{tr} R_{AB} - 1}{2}'
-    result: '= \arccos\frac{ {{- trace_AB | tex }} - 1}{2} = {{ theta | tex }}\ \mathrm{rad} = {{ theta_deg | tex }}^\circ'
+    result: '= \arccos\frac{ {{- trace_AB | tex }} - 1}{2} = {{ theta | tex }}\ \mathrm{rad} = {{ theta_deg | tex }}{}^\circ'
   - title: Axis (in frame A)
     formula: 'r = \frac{1}{2\sin\theta}\begin{bmatrix} R_{32} - R_{23} \\ R_{13} - R_{31} \\ R_{21} - R_{12} \end{bmatrix}'
     result: '= {{ axis | tex }}'

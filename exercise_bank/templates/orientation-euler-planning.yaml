@@ -85,7 +85,7 @@ solution:
     result: '\quad\Rightarrow\quad \sigma = {{ sigma | tex }},\quad \dot\sigma = {{ sigma_dot | tex }}\ \mathrm{s^{-1}}'
   - title: Angles
     formula: '\phi(t_1) = \phi_A + (\phi_B - \phi_A)\,\sigma'
-    result: '= {{ angles_t1 | tex }}^\circ'
+    result: '= {{ angles_t1 | tex }}{}^\circ'
   - title: Angle rates
     formula: '\dot\phi = (\phi_B - \phi_A)\,\dot\sigma'
     result: '= {{ rates_t1 | tex }}\ \mathrm{rad/s}'

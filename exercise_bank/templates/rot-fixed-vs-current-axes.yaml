@@ -99,4 +99,4 @@ solution:
     result: '= {{ p | tex(4) }}\ \mathrm{m}'
   - title: Angle of the rotation
     formula: '\theta = \operatorname{atan2}\left(\tfrac{1}{2}\|(R - R^T)^\vee\|,\ \tfrac{1}{2}(\operatorname{tr} R - 1)\right)'
-    result: '= {{ theta_deg | sig(5) }}^\circ'
+    result: '= {{ theta_deg | sig(5) }}{}^\circ'

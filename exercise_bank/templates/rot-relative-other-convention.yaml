@@ -86,5 +86,5 @@ solution:
     result: '(\phi_1, \phi_2, \phi_3) = {{ sols3[0] | tex(5) }}\ \text{and}\ {{ sols3[1] | tex(5) }}\ \mathrm{rad}'
   - title: Angle of the relative rotation
     formula: '\theta = \operatorname{atan2}\left(\tfrac{1}{2}\|({}^AR_B - {}^AR_B^T)^\vee\|,\ \tfrac{1}{2}(\operatorname{tr} {}^AR_B - 1)\right)'
-    result: '= {{ theta_deg | sig(5) }}^\circ'
+    result: '= {{ theta_deg | sig(5) }}{}^\circ'
     note: The trace is the same for WR_B WR_A^T, so the angle does not depend on the frame of the components.

@@ -118,5 +118,5 @@ solution:
       q = q_k + v_k x + c_2 x^2 + c_3 x^3,\ c_2 = \frac{3 s_k - 2 v_k - v_{k+1}}{h},\
       c_3 = \frac{v_k + v_{k+1} - 2 s_k}{h^2},\ s_k = \frac{q_{k+1} - q_k}{h}
     result: >-
-      q = {{ q_t | tex }}^\circ,\ \dot q = {{ vel_t | tex }}\ \mathrm{deg/s},\ \ddot q = 2c_2 + 6c_3 x =
+      q = {{ q_t | tex }}{}^\circ,\ \dot q = {{ vel_t | tex }}\ \mathrm{deg/s},\ \ddot q = 2c_2 + 6c_3 x =
       {{ acc_t | tex }}\ \mathrm{deg/s^2}

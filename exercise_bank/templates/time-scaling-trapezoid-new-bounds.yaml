@@ -80,7 +80,7 @@ solution:
       {% if coast %}L > \frac{V^2}{A}:\ T_s = \frac{V}{A},\ T = \frac{L}{V} + \frac{V}{A}{% else
       %}L \le \frac{V^2}{A}:\ \text{bang-bang},\ T_s = \sqrt{L/A},\ T = 2T_s,\ v_{peak} = \sqrt{LA}{% endif %}
     result: >-
-      \frac{V^2}{A} = {{ reach | tex }}^\circ:\ T_s = {{ Ts | tex }}\ \mathrm{s},\ T = {{ T | tex }}\ \mathrm{s},\
+      \frac{V^2}{A} = {{ reach | tex }}{}^\circ:\ T_s = {{ Ts | tex }}\ \mathrm{s},\ T = {{ T | tex }}\ \mathrm{s},\
       v_{peak} = {{ profile.peak_velocity | tex }}\ \mathrm{deg/s}
   - title: 'Scaling factor against the new bounds (erratum 48: use the actual peaks)'
     formula: 'k = \max\left(\frac{v_{peak}}{V''}, \sqrt{\frac{A}{A''}}\right)'
@@ -97,5 +97,5 @@ solution:
     formula: >-
       T^* = \frac{L}{V'} + \frac{V'}{A'}\ \text{if}\ L > \frac{V'^2}{A'},\ \text{else}\ 2\sqrt{L/A'}
     result: >-
-      \frac{V'^2}{A'} = {{ reach_new | tex }}^\circ:\ T^* = {{ T_replanned | tex }}\ \mathrm{s} \le T' = {{ T_new | tex }}\ \mathrm{s}
+      \frac{V'^2}{A'} = {{ reach_new | tex }}{}^\circ:\ T^* = {{ T_replanned | tex }}\ \mathrm{s} \le T' = {{ T_new | tex }}\ \mathrm{s}
     note: Uniform scaling keeps the shape (the ratio of the phases); re-planning may use both new bounds fully.

@@ -95,7 +95,7 @@ solution:
   - title: Coast test (eq. 61, erratum 33)
     formula: '\text{coast phase} \iff L > \frac{V^2}{A}'
     result: >-
-      L = {{ dq | tex }}^\circ,\ \frac{V^2}{A} = \frac{ {{- V | tex }}^2}{ {{- A | tex -}} } = {{ V2_over_A | tex }}^\circ\ \Rightarrow\
+      L = {{ dq | tex }}{}^\circ,\ \frac{V^2}{A} = \frac{ {{- V | tex }}^2}{ {{- A | tex -}} } = {{ V2_over_A | tex }}{}^\circ\ \Rightarrow\
       \text{ {{- "bang-coast-bang" if coast else "bang-bang (no coast)" -}} }
   - title: Switch time (eq. 68)
     formula: 'T_s = \frac{V}{A}'
@@ -119,13 +119,13 @@ solution:
     when: not coast
   - title: 'Position at $t_1 = {{ t1 | tex }}$ s (accelerating; errata 34, 36)'
     formula: 'q = q_i + s\,\frac{A t_1^2}{2},\quad s = \mathrm{sign}(\Delta q)'
-    result: 's = {{ direction }}:\ q(t_1) = {{ q_t1 | tex }}^\circ'
+    result: 's = {{ direction }}:\ q(t_1) = {{ q_t1 | tex }}{}^\circ'
     when: t1 < Ts
   - title: 'Position at $t_1 = {{ t1 | tex }}$ s (coasting; errata 34, 36)'
     formula: 'q = q_i + s\,V\left(t_1 - \frac{T_s}{2}\right),\quad s = \mathrm{sign}(\Delta q)'
-    result: 's = {{ direction }}:\ q(t_1) = {{ q_t1 | tex }}^\circ'
+    result: 's = {{ direction }}:\ q(t_1) = {{ q_t1 | tex }}{}^\circ'
     when: Ts <= t1 < T - Ts
   - title: 'Position at $t_1 = {{ t1 | tex }}$ s (decelerating; errata 34, 36)'
     formula: 'q = q_f - s\,\frac{A (T - t_1)^2}{2},\quad s = \mathrm{sign}(\Delta q)'
-    result: 's = {{ direction }}:\ q(t_1) = {{ q_t1 | tex }}^\circ'
+    result: 's = {{ direction }}:\ q(t_1) = {{ q_t1 | tex }}{}^\circ'
     when: t1 >= T - Ts and t1 >= Ts

@@ -84,7 +84,7 @@ parts:
 solution:
   - title: Distance and braking check
     formula: '|\Delta q| = {{ dq }}^\circ,\quad \frac{\dot q(0)^2}{2A} = \frac{ {{- v0 | tex }}^2}{2 \cdot {{ A | tex -}} }'
-    result: '= {{ d_brake | tex }}^\circ < |\Delta q|\ \text{(no overshoot: accelerate first)}'
+    result: '= {{ d_brake | tex }}{}^\circ < |\Delta q|\ \text{(no overshoot: accelerate first)}'
   - title: Peak speed without the velocity bound
     formula: '\frac{v_p^2 - \dot q(0)^2}{2A} + \frac{v_p^2}{2A} = |\Delta q| \Rightarrow v_p = \sqrt{A|\Delta q| + \dot q(0)^2/2}'
     result: '= \sqrt{ {{- A | tex }} \cdot {{ dq }} + {{ v0 | tex }}^2/2} = {{ v_free | tex }}\ \mathrm{deg/s}'
