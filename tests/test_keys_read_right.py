@@ -236,7 +236,7 @@ def test_an_exam_whose_points_are_not_whole_or_half_points_is_refused(tmp_path):
 
 def test_no_template_puts_a_degree_sign_on_a_power_of_ten():
     r"""``{{ x | tex }}^\circ`` is a double superscript in LaTeX when x prints as
-    ``3.273 \times 10^{-3}``: pdflatex stops (a key of drive-speed-from-count-rate at seed 1 did);
+    ``3.273 \times 10^{-3}``: pdflatex stops (encoder-compare-setups at seed 1 did);
     ``{}^\circ`` is the safe form."""
     from grader.paths import data_dir
 
