@@ -198,6 +198,10 @@ def generate(
     """Generate exam variants: sheets, answer keys, blank submissions and a manifest
     (which also records the answer keys rob1 grade reads).
 
+    Part points are whole or half points that add up to each question's points and
+    the exam's total; grading uses the same. Each worked step of a key shows its
+    formula, then = or => and the numbers (docs/keys.md).
+
     Example: rob1 generate sample-midterm --roster class.csv --out midterm --format md,pdf
     """
     _run(_generate, exam, out, variants, roster, secret_file, date, force, format_, bank, json_, jobs)
@@ -541,7 +545,8 @@ def _rich_panel():
 def show(
     ref: Annotated[str, typer.Argument(help="A template id, an exam id, or the path of an exam .yaml file.")],
     seed: Annotated[int, typer.Option(help="Variant seed.")] = 0,
-    key: Annotated[bool, typer.Option("--key", help="Show the answers and worked solutions too.")] = False,
+    key: Annotated[bool, typer.Option("--key", help="Show the answers and worked solutions too (each step: "
+                                                          "the formula, then = or => and the numbers).")] = False,
     format_: Annotated[str, typer.Option("--format", "-f", help="text (terminal), md or tex.")] = "text",
     figures: Annotated[Optional[Path], typer.Option(
         help="Write the figures the sheet (or key) shows into this folder, as the md or tex output names them.")] = None,

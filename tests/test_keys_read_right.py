@@ -22,7 +22,7 @@ from grader.cli import app
 from grader.render.pdf import compile_pdf_and_log, have_pdflatex, overfull_boxes
 from grader.render.steps import HENCE, starts_with_relation, step_math
 
-pytestmark = pytest.mark.xdist_group("keys")  # one worker generates the exams once (--dist loadgroup; loadscope does so too)
+pytestmark = pytest.mark.xdist_group("keys")  # one worker generates the exams once (so does --dist loadscope)
 BANK = Bank.bundled()
 EXAMS = sorted(BANK.exams)
 runner = CliRunner()
@@ -228,7 +228,8 @@ def test_an_exam_whose_points_are_not_whole_or_half_points_is_refused(tmp_path):
     exam.write_text("id: odd\ntitle: Odd\nquestions:\n  - template: harmonic-drive-chain\n    points: 4.3\n")
     result = runner.invoke(app, ["show", str(exam)])
     assert result.exit_code == 1
-    assert "odd.yaml:5: questions.0.points" in result.stderr and "whole or half points" in result.stderr and "4.3" in result.stderr
+    assert "odd.yaml:5: questions.0.points" in result.stderr
+    assert "expected whole or half points (such as 5 or 4.5), got 4.3" in result.stderr
     exam.write_text("id: odd\ntitle: Odd\nquestions:\n  - template: harmonic-drive-chain\n    points: 4.5\n")
     parts = re.findall(r"^  \d\.\w\) \(([\d.]+)\)", rob1("show", str(exam)), re.M)
     assert sum(map(float, parts)) == 4.5 and all((2 * float(p)).is_integer() for p in parts)

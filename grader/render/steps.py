@@ -19,8 +19,8 @@ from __future__ import annotations
 import re
 from collections.abc import Iterator
 
-__all__ = ["HENCE", "answer_latex", "fit_matrices", "matrix_count", "starts_with_relation", "step_latex", "step_lines", "step_markdown",
-           "step_math"]
+__all__ = ["HENCE", "answer_latex", "fit_matrices", "matrix_count", "starts_with_relation", "step_latex", "step_lines",
+           "step_markdown", "step_math"]
 
 HENCE = r"\;\Rightarrow\;"
 """The relation put between a formula and a result that does not start with one."""
@@ -39,8 +39,10 @@ _END = re.compile(r"\\end\{([a-zA-Z*]+)\}")
 def starts_with_relation(math: str) -> bool:
     r"""Whether ``math`` starts with a relation (after spacing): ``= 2``, ``\quad\Rightarrow\quad x``.
 
-    >>> starts_with_relation(r"= 2"), starts_with_relation(r"\quad\Rightarrow\quad u = 1"), starts_with_relation("x = 1")
-    (True, True, False)
+    >>> starts_with_relation(r"= 2"), starts_with_relation(r"\quad\Rightarrow\quad u = 1")
+    (True, True)
+    >>> starts_with_relation("x = 1")
+    False
     >>> starts_with_relation(r"\left(1\right)"), starts_with_relation(r"\le 3")
     (False, True)
     """
@@ -233,8 +235,8 @@ def step_latex(step) -> str:
     >>> print(step_latex(Step("Sum", "s = a + b", r"= 1 + 2,\ t = 3")))
     {\raggedright\hangindent=2em\hangafter=1 $\displaystyle s = a + b = 1 + 2,\ \allowbreak t = 3$\par}
     """
-    return "\n".join(rf"{{\raggedright\hangindent=2em\hangafter=1 $\displaystyle {_breakable(fit_matrices(line))}$\par}}"
-                     for line in step_lines(step))
+    paragraph = r"{\raggedright\hangindent=2em\hangafter=1 $\displaystyle %s$\par}"
+    return "\n".join(paragraph % _breakable(fit_matrices(line)) for line in step_lines(step))
 
 
 def step_markdown(step) -> str:
