@@ -228,14 +228,15 @@ def _breakable(math: str) -> str:
 def step_latex(step) -> str:
     r"""The math of a step for a LaTeX key: each line of :func:`step_lines` a paragraph
     of display-style math that TeX may break after a relation, an operator or a
-    separator, continued lines indented, matrices wider than the line shrunk to it
-    (``\keyfit``, defined in the key's preamble).
+    separator, continued lines indented (by ``\leftskip``: a list item sets
+    ``\parshape``, which overrides ``\hangindent``), matrices wider than what is left
+    of the line shrunk to it (``\keyfit``, defined in the key's preamble).
 
     >>> from grader.exercises import Step
     >>> print(step_latex(Step("Sum", "s = a + b", r"= 1 + 2,\ t = 3")))
-    {\raggedright\hangindent=2em\hangafter=1 $\displaystyle s = a + b = 1 + 2,\ \allowbreak t = 3$\par}
+    {\raggedright\leftskip=2em\parindent=-2em $\displaystyle s = a + b = 1 + 2,\ \allowbreak t = 3$\par}
     """
-    paragraph = r"{\raggedright\hangindent=2em\hangafter=1 $\displaystyle %s$\par}"
+    paragraph = r"{\raggedright\leftskip=2em\parindent=-2em $\displaystyle %s$\par}"
     return "\n".join(paragraph % _breakable(fit_matrices(line)) for line in step_lines(step))
 
 
