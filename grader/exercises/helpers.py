@@ -14,7 +14,6 @@ import sympy as sp
 
 from grader.robotics.jacobians import shorthand_latex
 
-from .base import Step
 from .format import clean, plain_number
 
 __all__ = [
@@ -24,22 +23,11 @@ __all__ = [
     "configuration",
     "row_text",
     "tex_sym",
-    "tidy_steps",
     "without_residue",
 ]
 
 DEG = math.pi / 180.0
 """One degree [rad]."""
-
-
-def tidy_steps(steps) -> list[Step]:
-    """Steps whose result is not a continuation ``= ...`` of the formula get a gap before it.
-
-    >>> [s.result for s in tidy_steps([Step("a", "x", "= 1"), Step("b", "y", "y = 2"), Step("c", "", "3")])]
-    ['= 1', '\\\\quad y = 2', '3']
-    """
-    return [Step(s.title, s.formula, s.result if not s.formula or s.result.lstrip().startswith("=")
-                 else r"\quad " + s.result, s.note) for s in steps]
 
 
 def without_residue(v) -> np.ndarray:

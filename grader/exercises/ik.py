@@ -25,7 +25,6 @@ from .format import latex_number as n
 from .format import positive_lengths as _lengths
 from .format import tex_matrix as _mat
 from .format import tex_vector as _vec
-from .helpers import tidy_steps
 
 
 def _sq(x: float) -> str:
@@ -95,7 +94,7 @@ def newton_gradient_2r(p):
     values = {"px": float(pd[0]), "py": float(pd[1]), "q01_deg": float(q0_deg[0]), "q02_deg": float(q0_deg[1])}
     checks = {"Newton approaches the target": it2.error_norm < it0.error_norm,
               "J(q^1) well conditioned": abs(math.sin(it1.q[1])) > 0.2}
-    return Solution(answers, tidy_steps(steps), values, checks)
+    return Solution(answers, steps, values, checks)
 
 
 # ----------------------------------------------------------------- closed-form 2R
@@ -142,7 +141,7 @@ def planar_2r(p):
     values = {"x": float(x), "y": float(y), "x2": x2, "y2": y2}
     checks = {"solutions reproduce the target": all(np.allclose(planar_position(s, (l1, l2)), [x, y], atol=1e-9) for s in sols),
               "second point not on the boundary": min(abs(d2 - (l1 + l2)), abs(d2 - abs(l1 - l2))) > 0.02 * (l1 + l2)}
-    return Solution(answers, tidy_steps(steps), values, checks)
+    return Solution(answers, steps, values, checks)
 
 
 # ----------------------------------------------------------------- closed-form 3R
@@ -183,4 +182,4 @@ def planar_3r(p):
     values = {"x": x, "y": y, "phi_deg": phi_deg}
     checks = {"solutions reproduce the pose": all(
         np.allclose(planar_position(s, (l1, l2, l3)), [x, y], atol=1e-9) and abs(math.remainder(sum(s) - phi, 2 * math.pi)) < 1e-9 for s in sols)}
-    return Solution(answers, tidy_steps(steps), values, checks)
+    return Solution(answers, steps, values, checks)

@@ -21,7 +21,6 @@ from .base import Solution, Step, solver
 from .format import latex_expr, latex_matrix
 from .format import latex_number as n
 from .format import tex_vector as _vec
-from .helpers import tidy_steps
 
 PHI = sp.symbols("phi1 phi2 phi3", real=True)
 """Symbols of the Euler angles in symbolic answers (declared as phi1, phi2, phi3)."""
@@ -118,7 +117,7 @@ def rpy_conversions(p):
             rt.matrix_from_rpy(value - sol3.sign * 0.3, sign3 * math.pi / 2, 0.3), R3, atol=1e-9)),
     }
     values = {"R2_tex": _shown(R2), "R3_tex": _shown(R3)}
-    return Solution(answers, tidy_steps(steps), values, checks)
+    return Solution(answers, steps, values, checks)
 
 
 # ------------------------------------------------------------- T(phi) of a sequence
@@ -174,7 +173,7 @@ def euler_rate_mapping(p):
                "T_body": ar.euler_rate_matrix(seq, list(PHI), frame="body"), "det_zero": sp.Integer(0)}
     checks = {"T rates = omega": bool(np.allclose(T_num @ back, w_star, atol=1e-9))}
     values = {"product_tex": _product_tex(seq)}
-    return Solution(answers, tidy_steps(steps), values, checks)
+    return Solution(answers, steps, values, checks)
 
 
 # ------------------------------------------------------------------- RPY rates
@@ -222,7 +221,7 @@ def rpy_angular_velocity(p):
                # predicted mistakes: omega taken equal to the rate vector; det T = 0 (the notes)
                "omega_rates_only": rates, "zero": 0.0}
     checks = {"T rates = omega": bool(np.allclose(T @ back, w_star, atol=1e-9))}
-    return Solution(answers, tidy_steps(steps), {}, checks)
+    return Solution(answers, steps, {}, checks)
 
 
 # ------------------------------------------------------------------ axis-angle motion
@@ -272,4 +271,4 @@ def axis_angle_motion(p):
     checks = {"R(r, theta) = R_AB": bool(np.allclose(rt.matrix_from_axis_angle(r, theta), RAB, atol=1e-9)),
               "theta as drawn": abs(theta - theta_in) < 1e-9}
     values = {"RA_tex": _shown(RA), "RB_tex": _shown(RB)}
-    return Solution(answers, tidy_steps(steps), values, checks)
+    return Solution(answers, steps, values, checks)
