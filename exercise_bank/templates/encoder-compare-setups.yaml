@@ -82,16 +82,16 @@ parts:
 solution:
   - title: 'Setup A ($c_A N_A \eta$ counts per joint turn)'
     formula: '\Delta\theta_A = \frac{360^\circ}{c_A N_A\,\eta}'
-    result: '= \frac{360^\circ}{ {{- c_A }} \cdot {{ N_A }} \cdot {{ eta -}} } = {{ res_A_deg | tex }}^\circ'
+    result: '= \frac{360^\circ}{ {{- c_A }} \cdot {{ N_A }} \cdot {{ eta -}} } = {{ res_A_deg | tex }}{}^\circ'
   - title: 'Setup B ($4 N_B$ counts per joint turn)'
     formula: '\Delta\theta_B = \frac{360^\circ}{4 N_B}'
-    result: '= \frac{360^\circ}{4 \cdot {{ N_B -}} } = {{ res_B_deg | tex }}^\circ'
+    result: '= \frac{360^\circ}{4 \cdot {{ N_B -}} } = {{ res_B_deg | tex }}{}^\circ'
   - title: Comparison
     formula: '\frac{\max(\Delta\theta_A, \Delta\theta_B)}{\min(\Delta\theta_A, \Delta\theta_B)} = \frac{\max(c_A N_A \eta,\ 4 N_B)}{\min(c_A N_A \eta,\ 4 N_B)}'
     result: '= {{ factor | tex }}'
     note: "{% if res_A < res_B %}Setup A is finer: the reduction multiplies its counts per joint turn.{% else %}Setup B is finer.{% endif %}"
   - title: Tip resolution with the finer setup
     formula: '\Delta r = L\,\Delta\theta_{min}'
-    result: '= {{ L }} \cdot {{ [res_A, res_B] | min | tex }}\ \mathrm{rad} = {{ tip_um | tex }}\ \mu \mathrm{m}'
+    result: '= {{ L }}\ \mathrm{m} \cdot {{ [res_A, res_B] | min | tex }}\ \mathrm{rad} = {{ (tip_um / 1e6) | tex }}\ \mathrm{m} = {{ tip_um | tex }}\ \mu \mathrm{m}'
 degenerate:
   about_equal: "factor < 1.05"
