@@ -45,6 +45,7 @@ from grader.formatting import points as points_text
 
 from .lms import (LmsInput, figure_png, inline_html, markdown_to_html, number_text, one_question, part_input,
                   variant_tag)
+from .steps import step_math
 
 __all__ = ["FREE_TEXT_FEEDBACK", "cdata", "cloze_answer_text", "moodle_file", "moodle_question", "moodle_xml"]
 
@@ -170,7 +171,7 @@ def moodle_question(variant: Variant, draw: Callable | None = None, question: in
         body.append("<ul>" + "".join(items) + "</ul>")
         steps = "".join(
             f"<li>{inline_html(s.title)}"
-            + (": \\(" + html.escape(f"{s.formula} {s.result}".strip(), quote=False) + "\\)"
+            + (": \\(" + html.escape(step_math(s), quote=False) + "\\)"
                if (s.formula or s.result) else "")
             + (f" <em>{inline_html(s.note)}</em>" if s.note else "") + "</li>"
             for s in q.steps)

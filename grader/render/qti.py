@@ -35,6 +35,7 @@ from grader.formatting import points as points_text
 
 from .lms import (LmsInput, figure_png, inline_html, markdown_to_html, number_text, one_question, part_input,
                   variant_tag)
+from .steps import step_math
 
 __all__ = ["QTI_NS", "item_identifier", "qti_item", "qti_manifest", "qti_package", "qti_zip"]
 
@@ -165,7 +166,7 @@ def qti_item(variant: Variant, draw: Callable | None = None,
                            f"{_xhtml(inline_html(expected_markdown(p.kind, p.expected, p.unit, p.options)))}</li>")
         body.append("<ul>" + "".join(items) + "</ul>")
         steps = "".join(f"<li>{_xhtml(inline_html(s.title))}"
-                        + (": \\(" + html.escape(f"{s.formula} {s.result}".strip(), quote=False) + "\\)"
+                        + (": \\(" + html.escape(step_math(s), quote=False) + "\\)"
                            if (s.formula or s.result) else "")
                         + (f" <em>{_xhtml(inline_html(s.note))}</em>" if s.note else "") + "</li>" for s in q.steps)
         feedback.append(f"<h4>Question {q.number}</h4><ul>{''.join(answers)}</ul>"
