@@ -73,10 +73,10 @@ def test_grade_moodle_responses_report(moodle_export, tmp_path):
     assert book["s1001"]["total"] == "32" and book["s1001"]["variant"] == str(SEEDS["variant-01"])
     # every part graded by rob1: Moodle's numbers (one with a decimal comma, 1.a), its choices, and the free text
     assert [book["s1001"][k] for k in ("1.a", "2.a", "2.c", "3.a", "3.c", "3.e", "4.a", "4.d")] == \
-        ["2", "3.43", "1.14", "2.5", "2.5", "1.25", "1.5", "1.5"]
+        ["2", "3.5", "1", "2.5", "2.5", "1", "1.5", "1.5"]  # the part points in halves that add up
     luca = book["s1002"]  # a blank box (2.b), a wrong choice (2.c), a wrong formula, an unreadable basis
-    assert [luca[k] for k in ("2.b", "2.c", "2.d", "3.a", "3.d", "4.a", "4.d")] == ["0", "0", "2.29", "0", "0", "1.5", "1.5"]
-    assert luca["total"] == "24.72"
+    assert [luca[k] for k in ("2.b", "2.c", "2.d", "3.a", "3.d", "4.a", "4.d")] == ["0", "0", "2.5", "0", "0", "1.5", "1.5"]
+    assert luca["total"] == "25"
     assert book["s1005"]["total"] == "0"  # a finished attempt with nothing answered ('-')
     problems = [p["message"] for p in report["problems"]]
     assert any(m.startswith("row 4: the attempt is 'In progress'") for m in problems)
@@ -244,4 +244,4 @@ def test_overrides_apply_to_lms_attempts(moodle_export, tmp_path):
                           "--overrides", decisions, "--json")
     assert code == 1  # the unfinished and unreadable rows are still problems
     book = _gradebook(tmp_path / "g.csv")
-    assert book["s1002"]["3.d"] == "2.5" and book["s1002"]["total"] == "27.22"
+    assert book["s1002"]["3.d"] == "2.5" and book["s1002"]["total"] == "27.5"

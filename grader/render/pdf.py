@@ -50,7 +50,7 @@ def compile_pdf(tex: str, timeout: float = 60.0, files: Mapping[str, bytes] | No
     names only (no folders). ``date``: the exam's date, written as the PDF's dates
     (:func:`_fixed_date`); the same text, files and date give the same bytes.
     """
-    return compile_pdf_and_log(tex, timeout, files)[0]
+    return compile_pdf_and_log(tex, timeout, files, date)[0]
 
 
 def overfull_boxes(log: str) -> list[tuple[float, int]]:
@@ -65,7 +65,8 @@ def overfull_boxes(log: str) -> list[tuple[float, int]]:
             for m in re.finditer(r"Overfull \\hbox \(([\d.]+)pt too wide\)[^\n]*?lines? (\d+)", log)]
 
 
-def compile_pdf_and_log(tex: str, timeout: float = 60.0, files: Mapping[str, bytes] | None = None) -> tuple[bytes, str]:
+def compile_pdf_and_log(tex: str, timeout: float = 60.0, files: Mapping[str, bytes] | None = None,
+                        date: str | None = None) -> tuple[bytes, str]:
     """:func:`compile_pdf`, with pdflatex's log (to read :func:`overfull_boxes` from)."""
     for name in files or {}:
         if not re.fullmatch(r"[A-Za-z0-9_-][A-Za-z0-9._-]*", name) or name == "sheet.tex":
