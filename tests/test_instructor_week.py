@@ -213,6 +213,30 @@ def test_force_deletes_only_what_rob1_wrote_and_nobody_changed(tmp_path):
     assert sorted(p.name for p in (out / "submissions").iterdir()) == ["variant-01.yaml", "variant-02.yaml"]
 
 
+def test_force_after_a_killed_generation_and_beside_files_it_would_not_write(tmp_path):
+    out = tmp_path / "exam"
+    (tmp_path / "r.csv").write_text("student\n" + "".join(f"s{i}\n" for i in range(4)))
+    code, _, err = run("generate", "sample-midterm", "--roster", tmp_path / "r.csv", "--out", out)
+    assert code == 0, err
+    # the state a SIGKILL leaves: the temporary manifest, its last entry cut off, not yet renamed
+    lines = (out / "manifest.json").read_text().splitlines(keepends=True)
+    last = next(i for i in range(len(lines) - 1, -1, -1) if lines[i].lstrip().startswith("{"))
+    (out / ".manifest.json.k1ll3d_x.tmp").write_text("".join(lines[:last]) + lines[last][:500])
+    (out / "manifest.json").unlink()
+    (out / "sheets" / "old").mkdir()
+    (out / "sheets" / "old" / "s1.md").write_text("last year's sheet")  # not where this generation writes
+    (out / "submissions" / "s1-b.yaml").write_text("another file of s1")
+    code, _, err = run("generate", "sample-midterm", "--roster", tmp_path / "r.csv", "--out", out, "--force")
+    assert code == 2 and "keys/s3.md, sheets/s3.md, submissions/s3.yaml" in err  # the cut-off entry's files
+    for f in ("keys/s3.md", "sheets/s3.md", "submissions/s3.yaml"):
+        (out / f).unlink()
+    code, _, err = run("generate", "sample-midterm", "--roster", tmp_path / "r.csv", "--out", out, "--force")
+    assert code == 0, err  # the rest the killed run wrote is rob1's: its temporary manifest said so
+    assert (out / "sheets" / "old" / "s1.md").read_text() == "last year's sheet"
+    assert (out / "submissions" / "s1-b.yaml").exists() and not list(out.glob(".manifest.json.*.tmp"))
+    assert len(list(out.glob("sheets/*.md"))) == 4
+
+
 def test_the_quick_start_output_folder_is_ignored_by_git():
     readme = (ROOT / "README.md").read_text()
     folder = re.search(r"rob1 generate \S+ --variants \d+ --out (\S+)", readme).group(1)

@@ -55,9 +55,9 @@ def test_an_exam_folder_is_prepared_without_losing_what_must_be_kept(tmp_path):
                                                                    "submissions/old.md"]
     with pytest.raises(ExamFolderError, match="no readable manifest.json.*: keys/old.md, sheets/old.md"):
         prepare_exam_folder(out, force=True, names=["old"])
-    (out / "sheets" / ".s1.md.k3j_9x.tmp").write_text("half a sheet")  # a killed run's temporary file
+    (out / "sheets" / ".s1.md.k3j_9xq2.tmp").write_text("half a sheet")  # a killed run's temporary file
     prepare_exam_folder(out, force=True, names=["new"])
-    assert not (out / "sheets" / ".s1.md.k3j_9x.tmp").exists() and (out / "sheets" / "old.md").exists()
+    assert not (out / "sheets" / ".s1.md.k3j_9xq2.tmp").exists() and (out / "sheets" / "old.md").exists()
     assert (out / "notes.txt").read_text() == "mine"
     with pytest.raises(ExamFolderError, match="is a file"):
         prepare_exam_folder(out / "notes.txt")

@@ -252,7 +252,10 @@ def _when_text(graded: GradedSubmission) -> str:
     import datetime as dt
 
     said = graded.submission is not None and graded.submission.submitted is not None
-    when = dt.datetime.fromtimestamp(handed_in(graded), dt.timezone.utc).strftime("%Y-%m-%d %H:%M:%S UTC")
+    try:
+        when = dt.datetime.fromtimestamp(handed_in(graded), dt.timezone.utc).strftime("%Y-%m-%d %H:%M:%S UTC")
+    except (ValueError, OverflowError, OSError):  # a modification time no calendar shows
+        when = f"at {handed_in(graded):.0f} s since 1970"
     return f"{'submitted' if said else 'modified'} {when}"
 
 

@@ -220,24 +220,30 @@ def parse_submission(text: str, fmt: str, path: Path | None = None) -> Submissio
             answers[key] = _text(v, f"the answer to {key}")
     except RecursionError:
         raise SubmissionError("an answer is nested too deeply") from None
-    return Submission(student, exam, answers, variant, path, tuple(notes), _submitted(data.get("submitted")))
+    submitted = _submitted(data.get("submitted"), notes)
+    return Submission(student, exam, answers, variant, path, tuple(notes), submitted)
 
 
-def _submitted(value: Any) -> float | None:
-    """The ``submitted`` field as seconds since 1970, or None (absent or blank)."""
+def _submitted(value: Any, notes: list[str]) -> float | None:
+    """The ``submitted`` field as seconds since 1970, or None (absent, blank, or not a
+    date and time that can be read: then a note says so, and the file's modification
+    time decides, as for a file without the field)."""
     import datetime as dt
 
     if value in (None, ""):
         return None
-    text = _text(value, "submitted").strip()
     try:
+        text = _text(value, "submitted").strip()
         when = dt.datetime.fromisoformat(text[:40])
-    except ValueError:
-        raise SubmissionError(f"'submitted' must be a date and time like 2027-01-20T10:15:00Z, got {text[:40]!r}"
-                              ) from None
-    if when.tzinfo is None:
-        when = when.replace(tzinfo=dt.timezone.utc)
-    return when.timestamp()
+        if when.tzinfo is None:
+            when = when.replace(tzinfo=dt.timezone.utc)
+        stamp = when.timestamp()
+        dt.datetime.fromtimestamp(stamp, dt.timezone.utc)  # a time that can be shown again (years 1 to 9999 in UTC)
+    except (ValueError, OverflowError, OSError, SubmissionError):
+        notes.append(f"'submitted' ({str(value)[:40]!r}) is not a date and time like 2027-01-20T10:15:00Z: the "
+                     "file's modification time is used")
+        return None
+    return stamp
 
 
 def load_submission(path: str | Path) -> Submission:

@@ -165,9 +165,9 @@ def prepare_exam_folder(out: Path, *, force: bool = False, names: Collection[str
                     remove.append(f)
                 else:
                     kept.append(rel)
+        remove += [f for f in out.glob(f".{MANIFEST}.*.tmp") if _leftover(f)]  # a killed generation's, read above
         kept.sort()
-        ahead = tuple(f"{n}{sep}" for n in names for sep in (".", "-"))
-        clash = [rel for rel in kept if rel.rsplit("/", 1)[-1].startswith(ahead)]
+        clash = [rel for rel in kept if _would_write(rel, names)]
         if clash:
             shown = ", ".join(clash[:5]) + (f" and {len(clash) - 5} more" if len(clash) > 5 else "")
             why = ("" if ours else " (there is no readable manifest.json saying which files an earlier generation "
@@ -182,37 +182,57 @@ def prepare_exam_folder(out: Path, *, force: bool = False, names: Collection[str
     return kept
 
 
-def _written_before(out: Path) -> dict[str, str | None]:
-    """The files the folder's manifest says rob1 wrote, with their SHA-256 (None for a
-    manifest from before digests were recorded); empty when there is no readable one."""
-    try:
-        _, texts = read_manifest_entries(out / MANIFEST)
-    except ManifestError:
-        return {}
-    ours: dict[str, str | None] = {}
-    for text in texts:
+def _would_write(rel: str, names: Collection[str]) -> bool:
+    """Whether a generation of the variants ``names`` writes the file ``rel`` (a path in
+    the exam folder): ``<folder>/<name>.<ext>`` or a figure ``<folder>/<name>-q<n>-...``.
+
+    >>> _would_write("sheets/s1.md", ["s1"]), _would_write("sheets/s1-q2-arm.svg", ["s1"])
+    (True, True)
+    >>> _would_write("sheets/old/s1.md", ["s1"]), _would_write("submissions/s1-b.yaml", ["s1"])
+    (False, False)
+    """
+    folder, _, file = rel.partition("/")
+    if folder not in HANDED_OUT or "/" in file:
+        return False
+    for name in names:
+        if file.startswith(name + ".") and "." not in file[len(name) + 1:]:
+            return True
+        if re.fullmatch(re.escape(name) + r"-q\d+-.+", file):
+            return True
+    return False
+
+
+def _written_before(out: Path) -> dict[str, str]:
+    """The files the folder's manifest says rob1 wrote, with their SHA-256; also those
+    of a generation killed before its manifest was complete (its temporary manifest,
+    read entry by entry). Empty when there is none that can be read."""
+    ours: dict[str, str] = {}
+    for path in [out / MANIFEST, *sorted(out.glob(f".{MANIFEST}.*.tmp"))]:
         try:
-            entry = json.loads(text)
-            if isinstance(entry.get("written"), dict):
-                ours.update({str(k): str(v) for k, v in entry["written"].items()})
+            with path.open(encoding="utf-8") as f:
+                lines = list(f)
+        except OSError:
+            continue
+        for line in lines:
+            text = line.strip().rstrip(",")
+            if not (text.startswith("{") and text.endswith("}")):
                 continue
-            for files in entry.get("files", {}).values():  # an older manifest: names only
-                ours.update(dict.fromkeys([files["sheet"], files["key"], *files.get("figures", [])]))
-            ours[entry["submission"]] = None
-        except (ValueError, KeyError, TypeError, AttributeError):
-            continue  # an entry that cannot be read names no file: its files are kept
+            try:
+                entry = json.loads(text)
+                if isinstance(entry, dict) and isinstance(entry.get("written"), dict):
+                    ours.update({str(k): str(v) for k, v in entry["written"].items()})
+            except ValueError:
+                continue  # an entry that cannot be read (cut off by a kill) names no file: its files are kept
     return ours
 
 
-def _unchanged(f: Path, rel: str, ours: dict[str, str | None]) -> bool:
-    """``f`` is a regular file an earlier generation wrote, as it wrote it. Without a
-    recorded digest (an older manifest), a submission file is never taken for rob1's
-    (it may have been filled in); sheets and keys are."""
+def _unchanged(f: Path, rel: str, ours: dict[str, str]) -> bool:
+    """``f`` is a regular file an earlier generation wrote, as it wrote it (its SHA-256
+    is the one recorded; a manifest from before digests were recorded proves nothing,
+    and its files are kept)."""
     if rel not in ours or f.is_symlink() or not f.is_file():
         return False
     digest = ours[rel]
-    if digest is None:
-        return not rel.startswith("submissions/")
     h = hashlib.sha256()
     with f.open("rb") as data:
         for block in iter(lambda: data.read(1 << 20), b""):
@@ -222,7 +242,7 @@ def _unchanged(f: Path, rel: str, ours: dict[str, str | None]) -> bool:
 
 def _leftover(f: Path) -> bool:
     """A temporary file of :func:`grader.files.write_bytes_atomic` that a killed run left."""
-    return f.is_file() and not f.is_symlink() and re.fullmatch(r"\..+\.[A-Za-z0-9_]+\.tmp", f.name) is not None
+    return f.is_file() and not f.is_symlink() and re.fullmatch(r"\..+\.[a-z0-9_]{8}\.tmp", f.name) is not None
 
 
 def read_manifest(path: Path) -> dict[str, Any]:
@@ -416,7 +436,11 @@ def _write_variant(out: Path, name: str, student: Student | None, variant: Varia
 class _ManifestWriter:
     """The manifest written as the variants are made, one entry at a time, into a
     temporary file renamed into place at the end (a generation that stops half-way
-    leaves no manifest, or the previous one). The header is indented; each variant is
+    leaves no manifest, or the previous one). A generation that fails or is killed
+    leaves the temporary file (hidden, ``.manifest.json.*.tmp``): it records the files
+    written so far, which a later ``force`` may then remove (:func:`prepare_exam_folder`
+    reads it, then deletes it). Each entry is flushed as it is added, so that a kill
+    loses at most the variants in progress. The header is indented; each variant is
     one line of compact JSON (a final's entry with its answer keys is about 17 kB on one
     line, 40 kB indented), so that ``grep s00042 manifest.json`` finds a student's."""
 
@@ -434,6 +458,7 @@ class _ManifestWriter:
     def add_line(self, text: str) -> None:
         """One variant's entry, as compact JSON text."""
         self.file.write(("," if self.count else "") + "\n    " + text)
+        self.file.flush()
         self.count += 1
 
     def __exit__(self, kind, exc, tb) -> None:
@@ -445,5 +470,6 @@ class _ManifestWriter:
             self.file.close()
             if kind is None:
                 os.replace(self.tmp, self.path)
-        finally:
+        except BaseException:
             Path(self.tmp).unlink(missing_ok=True)
+            raise

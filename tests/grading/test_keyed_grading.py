@@ -156,4 +156,8 @@ def test_a_generation_that_stops_half_way_leaves_no_manifest(bank, tmp_path, mon
     with pytest.raises(RuntimeError, match="stopped"):
         generate_exam(bank, "sample-midterm", tmp_path / "gen", variants=4, date="2026-12-17", jobs=1)
     assert len(list((tmp_path / "gen" / "sheets").glob("*.md"))) == 2
-    assert sorted(p.name for p in (tmp_path / "gen").iterdir()) == ["exam.secret", "keys", "sheets", "submissions"]
+    assert sorted(p.name for p in (tmp_path / "gen").iterdir() if not p.name.startswith(".")) == \
+        ["exam.secret", "keys", "sheets", "submissions"]
+    # what was written is recorded, hidden, for a later --force (which reads it and removes it)
+    [partial] = (tmp_path / "gen").glob(".manifest.json.*.tmp")
+    assert partial.read_text().count('"written"') == 2
