@@ -84,6 +84,26 @@ def test_the_roster_line_numbers_count_blank_lines_and_a_bad_roster_is_explained
     assert code == 2 and "needs a header line with a 'student' column" in err and "'matricola|nome'" in err
 
 
+def test_the_class_lists_an_lms_exports_are_rosters(tmp_path):
+    """Canvas's gradebook export (Student is the name, SIS User ID the id) and Moodle's
+    user export (first name, surname, ID number), a quoted separator in the header."""
+    from grader.bank.roster import read_roster
+
+    canvas = tmp_path / "canvas.csv"
+    canvas.write_text('Student,ID,SIS User ID,SIS Login ID,Section\n"Lovelace, Ada",1,s001,ada,A\n')
+    moodle = tmp_path / "moodle.csv"
+    moodle.write_text("First name;Surname;ID number;Email address\nAda;Lovelace;s001;ada@uni.edu\n")
+    quoted = tmp_path / "quoted.csv"
+    quoted.write_text('"Name, as printed";student\nAda Lovelace;s001\n')
+    for roster in (canvas, moodle):
+        assert [(s.id, s.name) for s in read_roster(roster)] in ([("s001", "Lovelace, Ada")],
+                                                                 [("s001", "Ada Lovelace")])
+    assert [s.id for s in read_roster(quoted)] == ["s001"]
+    code, _, err = run("generate", "sample-midterm", "--roster", canvas, "--out", tmp_path / "x")
+    assert code == 0, err
+    assert "Lovelace, Ada (s001)" in (tmp_path / "x" / "sheets" / "s001.md").read_text()
+
+
 def test_the_gradebook_has_every_student_of_the_roster_and_the_newest_submission_counts(exam, tmp_path):
     entries = _entries(exam)
     subs = tmp_path / "subs"
