@@ -162,6 +162,9 @@ def test_gradebooks_that_moodle_and_canvas_import(exam, tmp_path):
                             ["Ada Lovelace", "", "s001", "", "", "45"], ["Turing; Alan", "", "s002", "", "", "0"]]
         code, _, _ = run("regrade", tmp_path / f"{fmt}.run.json")  # the run remembers the format
         assert code == 0 and list(csv.reader(io.StringIO(book.read_text()))) == rows
+        code, out, err = run("stats", book, "--json")  # from the run file: the roster names who was absent
+        assert code == 0, err
+        assert json.loads(out)["students"] == 2 and json.loads(out)["left_out"] == ["s003", "s004"]
     code, _, err = run("grade", "sample-midterm", subs, "--gradebook-format", "blackboard")
     assert code == 2 and "--gradebook-format takes rob1, moodle, canvas" in err
 

@@ -9,6 +9,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from grader.files import write_atomic, write_bytes_atomic
 
 from .grade import GradedSubmission, variant_text
+from .parts import part_order
 
 __all__ = ["GRADEBOOK_FORMATS", "STATUSES", "absent_students", "gradebook_csv", "lms_gradebook_csv", "part_columns",
            "write_atomic", "write_bytes_atomic"]
@@ -18,13 +19,7 @@ def part_columns(graded: Sequence[GradedSubmission], reference: Iterable[str] = 
     """Gradebook columns: every part key met, and the ``reference`` keys (those of the
     exam's variant 0, so that an empty batch still has its columns), in question then
     part order (questions drawn by topic may have different parts for different students)."""
-    keys = {p.key for g in graded for p in g.parts} | set(reference)
-
-    def order(key: str):
-        q, _, part = key.partition(".")
-        return (int(q) if q.isdigit() else 0, part)
-
-    return sorted(keys, key=order)
+    return sorted({p.key for g in graded for p in g.parts} | set(reference), key=part_order)
 
 
 def _num(x: float) -> str:

@@ -13,6 +13,7 @@ from pathlib import Path
 from grader.answers import expected_plain
 
 from .grade import GradedSubmission, PartResult, variant_text
+from .stats import mean_sd
 
 __all__ = ["PartSummary", "Summary", "UnreadableAnswer", "feedback_filenames", "feedback_markdown", "summarise",
            "unreadable_answers"]
@@ -138,11 +139,9 @@ class Summary:
         }
 
 
-def _mean_sd(xs: Sequence[float]) -> tuple[float, float]:
-    if not xs:
-        return 0.0, 0.0
-    m = sum(xs) / len(xs)
-    return m, math.sqrt(sum((x - m) ** 2 for x in xs) / len(xs))
+def _mean_sd0(xs: Sequence[float]) -> tuple[float, float]:
+    m, sd = mean_sd(xs)
+    return (m or 0.0, sd or 0.0)
 
 
 def summarise(graded: Sequence[GradedSubmission]) -> Summary:
@@ -156,9 +155,9 @@ def summarise(graded: Sequence[GradedSubmission]) -> Summary:
                 mistakes[(p.key, p.mistake)] += 1
     parts = []
     for key, results in by_key.items():
-        mean, sd = _mean_sd([r.earned for r in results])
+        mean, sd = _mean_sd0([r.earned for r in results])
         parts.append(PartSummary(key, results[0].points, round(mean, 4), round(sd, 4),
                                  sum(r.right for r in results), sum(r.answered for r in results), len(results)))
-    m, sd = _mean_sd([g.percent for g in graded])
+    m, sd = _mean_sd0([g.percent for g in graded])
     top = tuple((k, f, n) for (k, f), n in sorted(mistakes.items(), key=lambda kv: (-kv[1], kv[0])))
     return Summary(len(graded), round(m, 2), round(sd, 2), tuple(parts), top)

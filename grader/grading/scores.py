@@ -15,6 +15,9 @@ from dataclasses import replace
 from pathlib import Path
 
 from .runs import RunFileError, RunRecord, load_run, run_path
+
+_POINTS = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
+"""a number of points as a gradebook writes it (Python's float() also reads 1_0, inf and nan)"""
 from .stats import ItemScore, ScoreSheet
 
 __all__ = ["ABSENT", "MAX_GRADEBOOK_BYTES", "MAX_POINTS", "ScoresError", "find_sources", "read_scores",
@@ -81,6 +84,10 @@ def read_scores(path: str | Path) -> ScoreSheet:
         run = load_run(run_file)
     except RunFileError as exc:
         raise ScoresError(str(exc)) from None
+    if book is None and Path(run.gradebook).is_file():
+        book = Path(run.gradebook)  # the run names its gradebook, whatever its name
+    if run.gradebook_format != "rob1":
+        book = None  # an LMS gradebook has graded students only: the run's roster says who was absent
     absent: tuple[str, ...] = ()
     notes: list[str] = []
     if book is not None:
@@ -110,6 +117,8 @@ def sheet_from_run(run: RunRecord, absent: set[str] = frozenset()) -> ScoreSheet
     A stored submission with no parts, or a student in ``absent``, is left out."""
     students, rows, left_out, problems = [], [], [], []
     recorded = True
+    handed_in = {e.student for e in run.submissions}
+    absent = set(absent) | {s for s in (run.roster or {}) if s not in handed_in}  # on the roster, not graded
     for e in run.submissions:
         if not e.parts or e.student in absent:
             left_out.append(e.student)
@@ -189,10 +198,7 @@ def _read_gradebook(reader, source: str) -> ScoreSheet:
             cell = cells[i].strip()
             if not cell:
                 continue
-            try:
-                value = float(cell)
-            except ValueError:
-                value = float("nan")
+            value = float(cell) if _POINTS.fullmatch(cell) else float("nan")  # not 1_0, inf or nan
             if not abs(value) <= MAX_POINTS:  # NaN fails this too
                 bad = (f"{source}, row {line}, column {key}: {cell[:40]!r} is not a number of points (at most "
                        f"{MAX_POINTS:g}); the row was skipped")

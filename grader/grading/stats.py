@@ -31,8 +31,10 @@ from collections import Counter
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 
+from .parts import part_order, question_of
+
 __all__ = ["EASY", "HARD", "LOW_DISCRIMINATION", "MANY_BLANK", "ExamStats", "ItemScore", "ItemStats", "ScoreSheet",
-           "correlation", "cronbach_alpha", "item_analysis", "item_flags", "mean_sd", "question_of"]
+           "correlation", "cronbach_alpha", "item_analysis", "item_flags", "mean_sd"]
 
 LOW_DISCRIMINATION = 0.2
 """below this (corrected) discrimination an item tells strong and weak students apart poorly"""
@@ -136,15 +138,6 @@ def cronbach_alpha(rows: Sequence[Sequence[float]]) -> float | None:
         return None
     item_var = math.fsum(mean_sd([r[i] for r in rows])[1] ** 2 for i in range(k))
     return k / (k - 1) * (1 - item_var / mean_sd(totals)[1] ** 2)
-
-
-def question_of(key: str) -> str:
-    """The question of a part key.
-
-    >>> question_of("3.b")
-    '3'
-    """
-    return key.partition(".")[0]
 
 
 @dataclass(frozen=True)
@@ -278,7 +271,7 @@ def _item(key: str, level: str, scores: list[tuple[float, list[tuple[str, ItemSc
     available = math.fsum(maxima) if known else 0.0
     mean, sd = mean_sd(earned)
     mistakes = Counter((k, s.mistake) for k, s in answers if s.mistake) if sheet.mistakes_known else Counter()
-    ranked = sorted(mistakes.items(), key=lambda kv: (-kv[1], _order(kv[0][0]), kv[0][1]))[:top]
+    ranked = sorted(mistakes.items(), key=lambda kv: (-kv[1], part_order(kv[0][0]), kv[0][1]))[:top]
     item = ItemStats(
         key, level, len(scores), max(maxima) if known else None, mean, sd,
         math.fsum(earned) / available if available else None,
@@ -304,8 +297,8 @@ def item_analysis(sheet: ScoreSheet, *, top: int = 3, shown: str = "corrected") 
     if shown not in ("corrected", "plain"):
         raise ValueError(f"Expected shown to be 'corrected' or 'plain', got {shown!r}")
     totals = [math.fsum(s.earned for s in row.values()) for row in sheet.rows]
-    part_keys = sorted({k for row in sheet.rows for k in row}, key=_order)
-    question_keys = sorted({question_of(k) for k in part_keys}, key=_order)
+    part_keys = sorted({k for row in sheet.rows for k in row}, key=part_order)
+    question_keys = sorted({question_of(k) for k in part_keys}, key=part_order)
     parts = [_item(key, "part", [(t, [(key, row[key])]) for t, row in zip(totals, sheet.rows) if key in row],
                    sheet, top, shown) for key in part_keys]
     questions = []
@@ -319,11 +312,6 @@ def item_analysis(sheet: ScoreSheet, *, top: int = 3, shown: str = "corrected") 
     mean, sd = mean_sd(totals)
     return ExamStats(len(sheet.rows), tuple(questions), tuple(parts), mean, sd,
                      max(maxima) if maxima and all(m is not None for m in maxima) else None, alpha, items, k, sheet)
-
-
-def _order(key: str):
-    q, _, part = key.partition(".")
-    return (int(q) if q.isdigit() else 0, q, part)
 
 
 def _exam_alpha(sheet: ScoreSheet, part_keys: list[str], question_keys: list[str]) -> tuple[float | None, str, int]:

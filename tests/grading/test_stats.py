@@ -241,3 +241,13 @@ def test_sources_are_found_from_a_gradebook_a_run_file_or_their_folder(tmp_path)
         find_sources(tmp_path / "grades-feedback")
     with pytest.raises(ScoresError, match="not a usable run file: format version None"):
         read_scores(run)
+
+
+def test_a_gradebook_cell_is_read_as_a_gradebook_writes_numbers():
+    """float() reads 1_0 as 10 and 'inf' as infinity; a gradebook cell is a plain number."""
+    from grader.grading.scores import sheet_from_gradebook
+
+    text = "student,exam,variant,1.a,1.b,total,max,percent\ns1,e,1,1_0,2,12,4,3\ns2,e,2,1,1e0,2,4,50\n"
+    sheet = sheet_from_gradebook(text, "g.csv")
+    assert sheet.students == ("s2",) and sheet.rows[0]["1.b"].earned == 1.0
+    assert any("row 2, column 1.a: '1_0' is not a number of points" in p for p in sheet.problems)
