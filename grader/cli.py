@@ -539,12 +539,8 @@ def _open_history(path, warn):
 def _quiz(topic, template, difficulty, count, seed, decimal_comma, bank_path, json_, review=False,
           history_path=None, no_history=False):
     import secrets
-    import sys
 
-    from grader.bank import template_variant
-    from grader.output import emit_json, table, warn
-    from grader.practice import PracticeSession, choose_draws
-    from grader.practice.history import HistoryError, Recorder
+    from grader.output import warn
     from grader.workflow import templates_of
 
     if review and template:
@@ -556,6 +552,24 @@ def _quiz(topic, template, difficulty, count, seed, decimal_comma, bank_path, js
         templates_of(bank, topic)  # an unknown topic is a usage error
     seed = secrets.randbelow(10**6) if seed is None else seed
     history = None if no_history else _open_history(history_path, warn)
+    try:
+        _quiz_session(bank, topic, template, difficulty, count, seed, decimal_comma, json_, review, history)
+    finally:
+        if history is not None:
+            history.close()
+
+
+def _quiz_session(bank, topic, template, difficulty, count, seed, decimal_comma, json_, review, history):
+    """The quiz once its history is open (``history``: None records nothing); the
+    caller closes the history, whatever happens here."""
+    import secrets
+    import sys
+
+    from grader.bank import template_variant
+    from grader.output import emit_json, table, warn
+    from grader.practice import PracticeSession, choose_draws
+    from grader.practice.history import HistoryError, Recorder
+
     reasons = []
     try:
         if review:
@@ -566,6 +580,8 @@ def _quiz(topic, template, difficulty, count, seed, decimal_comma, bank_path, js
             except HistoryError as exc:
                 warn(f"{exc}; the review cannot read your history and chooses as if it were empty")
                 records = []
+            if history is not None and history.skipped_warning():
+                warn(history.skipped_warning())
             chosen = choose_review(bank, records, topic=topic, difficulty=difficulty, count=count, seed=seed)
             draws = [(t, s) for t, s, _ in chosen]
             reasons = [{"template": t.id, "why": why} for t, _, why in chosen]
@@ -600,13 +616,15 @@ def _quiz(topic, template, difficulty, count, seed, decimal_comma, bank_path, js
     recorder.start(seed, "review" if review else "quiz")
     panel = _rich_panel() if interactive and not json_ and sys.stdout.isatty() else None
     say(f"Practice session, seed {seed} (repeat it with --seed {seed}{' --review' if review else ''}).")
+    if review and len(draws) < count:
+        say(f"Review: {len(draws)} question(s), not {count}: only {len(draws)} template(s) match"
+            + (f" in topic {topic}" if topic else "") + (f" at difficulty {difficulty}" if difficulty else "")
+            + ", and a review asks each template once.")
     if reasons:
         say("Review: " + "; ".join(f"{r['template']} ({r['why']})" for r in reasons))
     session = PracticeSession(questions, ask, say, panel, decimal_comma=decimal_comma, seeds=[s for _, s in draws],
                               record=recorder)
     session.run()
-    if history is not None:
-        history.close()
     if json_:
         emit_json({"seed": seed, **session.to_dict(), "review": reasons if review else None,
                    "history": None if history is None or recorder.failed else str(history.path)})
@@ -846,8 +864,11 @@ def progress(
     practised, and the recent attempts.
 
     Accuracy is the mean score of the parts decided (skipped or revealed parts count
-    0; an unreadable answer asked again does not count). Exit code 1 when the history
-    cannot be read (it says how to fix it).
+    0; an unreadable answer asked again does not count). Days are your local calendar
+    days. Exit code 1 when the history cannot be read (it says how to fix it); an
+    attempt that cannot be read (a file edited by hand) is left out with a warning. A
+    --topic neither of the bank nor of your history is a usage error (exit 2) that
+    lists the topics.
 
     Example: rob1 progress --topic encoders
     """
@@ -855,12 +876,21 @@ def progress(
 
 
 def _progress(topic, recent, history_path, json_):
-    from grader.output import emit_json, table
+    from grader.bank import TOPICS
+    from grader.output import emit_json, table, warn
     from grader.practice.history import History, HistoryError, default_path
     from grader.practice.progress import progress as progress_of
 
+    def check_topic(records=()) -> None:
+        """A topic neither of the bank nor of the history is a usage error (a typo)."""
+        others = sorted({r.topic for r in records} - set(TOPICS))
+        if topic is not None and topic not in TOPICS and topic not in others:
+            raise UsageError(f"unknown topic '{topic}'; topics: {', '.join(TOPICS)}"
+                             + (f" (and in your history: {', '.join(others)})" if others else ""))
+
     path = history_path or default_path()
     if not path.exists():
+        check_topic()
         summary = progress_of([], recent=recent)
         if json_:
             emit_json({"history": str(path), **summary.to_dict()})
@@ -875,6 +905,9 @@ def _progress(topic, recent, history_path, json_):
             h.close()
     except HistoryError as exc:
         raise _fail(1, str(exc)) from None
+    check_topic(records)
+    if h.skipped_warning():
+        warn(h.skipped_warning())
     summary = progress_of(records, recent=recent, topic=topic)
     if json_:
         emit_json({"history": str(path), **summary.to_dict()})

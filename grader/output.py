@@ -14,7 +14,10 @@ def is_terminal() -> bool:
 
 
 def emit_json(data: Any) -> None:
-    sys.stdout.write(json.dumps(data, indent=2, ensure_ascii=False, default=_default) + "\n")
+    """``data`` as JSON on standard output: strict JSON (``allow_nan=False``), so a NaN
+    or an infinity is a ``ValueError`` here, a bug to fix where it came from, never a
+    ``NaN`` that other programs' JSON readers refuse."""
+    sys.stdout.write(json.dumps(data, indent=2, ensure_ascii=False, default=_default, allow_nan=False) + "\n")
 
 
 def _default(value: Any) -> Any:

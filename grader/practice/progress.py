@@ -11,9 +11,9 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from datetime import UTC, date, datetime, timedelta
+from datetime import UTC, date, datetime, timedelta, tzinfo
 
-from .results import part_results
+from .results import local_day, mean_score, part_results
 
 __all__ = ["Progress", "TopicProgress", "progress", "streaks"]
 
@@ -53,10 +53,6 @@ class Progress:
                 "recent": [r.to_dict() for r in self.recent]}
 
 
-def _local_day(when: datetime) -> date:
-    return when.astimezone().date()
-
-
 def _week(day: date) -> str:
     year, week, _ = day.isocalendar()
     return f"{year}-W{week:02d}"
@@ -86,14 +82,15 @@ def streaks(days: set[date], today: date) -> tuple[int, int]:
 
 
 def progress(records: Sequence, *, now: datetime | None = None, recent: int = 10,
-             topic: str | None = None) -> Progress:
-    """The figures of ``rob1 progress`` (``topic``: only that topic).
+             topic: str | None = None, tz: tzinfo | None = None) -> Progress:
+    """The figures of ``rob1 progress`` (``topic``: only that topic; ``tz``: the time zone
+    of the days, default the computer's).
 
     >>> from grader.practice.history import Record
     >>> t = datetime(2026, 1, 5, 12, tzinfo=UTC)
     >>> rs = [Record(t, "s", "enc", "encoders", 1, "a", "1", "correct", 1, 2),
     ...       Record(t, "s", "enc", "encoders", 1, "b", "7", "wrong", 0, 2)]
-    >>> p = progress(rs, now=t); p.topics[0].accuracy, p.streak, [r.answer for r in p.recent]
+    >>> p = progress(rs, now=t, tz=UTC); p.topics[0].accuracy, p.streak, [r.answer for r in p.recent]
     (0.5, 1, ['7', '1'])
     """
     now = now or datetime.now(UTC)
@@ -105,15 +102,14 @@ def progress(records: Sequence, *, now: datetime | None = None, recent: int = 10
     week_ago = now - timedelta(days=7)
     topics = []
     for name, ps in sorted(by_topic.items()):
-        weeks: dict[str, list[float]] = {}
+        weeks: dict[str, list] = {}
         for p in ps:
-            weeks.setdefault(_week(_local_day(p.at)), []).append(p.score)
-        recent_scores = [p.score for p in ps if p.at >= week_ago]
+            weeks.setdefault(_week(local_day(p.at, tz)), []).append(p)
         topics.append(TopicProgress(
-            name, len(ps), sum(1 for p in ps if p.verdict == "correct"), sum(p.score for p in ps) / len(ps),
-            sum(recent_scores) / len(recent_scores) if recent_scores else None,
-            {k: sum(v) / len(v) for k, v in sorted(weeks.items())}))
-    days = {_local_day(r.at) for r in records}
-    current, longest = streaks(days, _local_day(now))
+            name, len(ps), sum(1 for p in ps if p.verdict == "correct"), mean_score(ps),
+            mean_score(p for p in ps if p.at >= week_ago),
+            {k: mean_score(v) for k, v in sorted(weeks.items())}))
+    days = {local_day(r.at, tz) for r in records}
+    current, longest = streaks(days, local_day(now, tz))
     return Progress(tuple(topics), current, longest, len(days), len({r.session for r in records}),
                     max(days) if days else None, tuple(reversed(records[-recent:])) if recent else ())

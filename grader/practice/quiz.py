@@ -6,7 +6,8 @@ The session reads lines through ``ask`` (None means the input ended; a
 set) and writes through ``say``, so it runs the same on a terminal, with piped input,
 and in tests. At any prompt: ``hint`` (the next worked step of the current part),
 ``skip``, ``solution`` (the worked solution; the question's remaining parts are then
-not asked, and score 0), ``help`` (how to write this part's answer), ``quit``.
+not asked, and score 0: each is recorded as ``revealed`` with an empty answer),
+``help`` (how to write this part's answer), ``quit``.
 
 Every answer is kept exactly as typed, with its verdict and message
 (:class:`Attempt`); ``record`` (if given) is called with each one as it happens, so a
@@ -32,6 +33,8 @@ __all__ = ["Attempt", "PartOutcome", "PracticeSession", "QuestionOutcome", "choo
            "part_help"]
 
 COMMANDS = ("hint", "skip", "solution", "help", "quit")
+NOT_ASKED = "not asked: the solution was shown"
+"""the message recorded for a part not asked because ``solution`` showed its answer"""
 
 
 @dataclass(frozen=True)
@@ -76,6 +79,8 @@ class QuestionOutcome:
     title: str
     seed: int | None = None
     parts: list[PartOutcome] = field(default_factory=list)
+    size: int | None = None
+    """how many parts the question has (also those never reached)"""
 
     @property
     def earned(self) -> float:
@@ -222,7 +227,7 @@ class PracticeSession:
         self.say("")
         self.show(f"Question {number} of {len(self.questions)}: {t.title}  [{t.id}, {t.topic}, section {t.section}]",
                   markdown_to_text(q.statement))
-        outcome = QuestionOutcome(t.id, t.topic, t.title, self.seeds[number - 1])
+        outcome = QuestionOutcome(t.id, t.topic, t.title, self.seeds[number - 1], size=len(q.parts))
         self.outcomes.append(outcome)
         steps: dict = {}  # the steps of each part, found at the first hint
         revealed = False
@@ -230,8 +235,10 @@ class PracticeSession:
             if self.stopped:
                 outcome.parts.append(PartOutcome(part.label, part.points, 0.0, "unanswered"))
                 continue
-            if revealed:  # the solution was shown: the rest is not asked, and not scored
+            if revealed:  # the solution was shown: the rest is not asked, and scores 0 (in the history too)
                 outcome.parts.append(PartOutcome(part.label, part.points, 0.0, "revealed"))
+                if self.record is not None:
+                    self.record(outcome, Attempt(part.label, "", "revealed", 0.0, NOT_ASKED), part)
                 continue
             result = self.part(q, part, lambda i=i: self._hints_for(steps, q, i), outcome)
             revealed = result.status == "revealed"
