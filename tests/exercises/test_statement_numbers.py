@@ -17,6 +17,8 @@ from grader.practice.hints import numbers_in
 from grader.render.terminal import markdown_to_text
 
 SEEDS = (0, 1, 2)
+NO_NUMBERS = {"euler-rate-mapping"}
+"""templates whose statement prints no number (the answers are symbolic in the angles)"""
 _SUP = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹⁻", "0123456789-")
 
 
@@ -48,6 +50,22 @@ def test_every_number_of_the_statement_parses(template_id):
             if expected is not None and not math.isclose(float(value), expected, rel_tol=1e-12):
                 problems.append(f"seed {seed}: {number!r} read as {value}, printed {expected}")
     assert not problems, "\n".join(problems)
+    # a statement gives its data: at least one number in each seed's statement (else
+    # numbers_in found nothing, and nothing was checked), none where none is printed
+    if template_id in NO_NUMBERS:
+        assert seen == 0, f"{template_id} now prints numbers: take it out of NO_NUMBERS"
+    else:
+        assert seen >= len(SEEDS), f"only {seen} number(s) found in {len(SEEDS)} statements of {template_id}"
+
+
+def test_the_numbers_of_a_known_statement_are_found():
+    """multiturn-encoder-sizing, seed 1: the reduction ratio, the range and the
+    resolution it prints, found as printed (units included), in order."""
+    q = helpers.question("multiturn-encoder-sizing", 1)
+    text = markdown_to_text(q.statement)
+    p = q.params
+    assert numbers_in(text) == [f"{p['eta']:g}", f"{p['range_deg']:g}°", f"{p['res_link_deg']:g}°"]
+    assert (p["eta"], p["range_deg"], p["res_link_deg"]) == (80, 300, 0.001)  # the variant the test was written on
 
 
 def test_the_forms_a_statement_prints_are_found_and_read():
