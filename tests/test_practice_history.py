@@ -410,16 +410,16 @@ def _strict_json(text):
 def test_a_row_that_cannot_be_read_is_left_out_with_one_warning(tmp_path, column, value, said):
     path = tmp_path / "h.sqlite3"
     _one_attempt_history(path, **{column: value})
-    h = History.open(path)  # add a good attempt beside the bad one
-    h.add(Record(datetime.now(UTC), "s2", TEMPLATE, "encoders", 2, "a", "9", "correct", 1.0, 2.0, "", 4))
-    h.close()
+    result = runner.invoke(app, ["quiz", "--template", TEMPLATE, "--seed", "2", "--history", str(path)],
+                           input="0\nquit\n")  # a good attempt (wrong) beside the bad one
+    assert result.exit_code == 0 and "rob1:" not in result.stderr
     result = runner.invoke(app, ["progress", "--history", str(path), "--json"])
     assert result.exit_code == 0, result.output
     data = _strict_json(result.stdout)
-    assert [r["session"] for r in data["recent"]] == ["s2"] and data["topics"][0]["accuracy"] == 1.0
+    assert [r["answer"] for r in data["recent"]] == ["0"] and data["topics"][0]["accuracy"] == 0.0
     assert result.stderr.count("rob1: ") == 1 and said in result.stderr and "left out" in result.stderr
     result = runner.invoke(app, ["progress", "--history", str(path)])
-    assert result.exit_code == 0 and "encoders\t1\t1\t100%" in result.stdout
+    assert result.exit_code == 0 and "encoders\t1\t0\t0%" in result.stdout
     # the review starts (it chooses as if the row were not there) and says why once
     result = runner.invoke(app, ["quiz", "--review", "--topic", "encoders", "--history", str(path), "--json"],
                            input="quit\n")
