@@ -493,8 +493,8 @@ def quiz(
     seed: Annotated[Optional[int], typer.Option(help="Seed of the session (default: random, printed).")] = None,
     review: Annotated[bool, typer.Option(
         "--review", help="Choose the questions by spaced repetition over your history: templates (and topics) "
-        "answered wrongly come back sooner, those answered right less and less often (Leitner boxes; "
-        "see docs/practice.md).")] = False,
+        "answered wrongly come back sooner, those answered right less and less often (Leitner boxes, "
+        "by local days; each template at most once a session; see docs/practice.md).")] = False,
     decimal_comma: Annotated[bool, typer.Option(
         "--decimal-comma", help="Read 1,5 as 1.5 everywhere, also inside brackets (then separate entries "
         "with ';', spaces or ', ').")] = False,

@@ -2,7 +2,6 @@
 then new by topic weakness, then not yet due), determinism, and rob1 quiz --review."""
 
 import json
-import sqlite3
 from datetime import UTC, datetime, timedelta, timezone
 
 from test_practice_history import local_noon  # noqa: F401 -- a fixture: the local time pinned to noon
