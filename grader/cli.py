@@ -70,6 +70,8 @@ def _run(fn, *args, **kwargs):
         raise _fail(1, str(exc)) from None
     except (typer.Exit, typer.Abort, typer.TyperException):  # exit codes and messages already decided
         raise
+    except BrokenPipeError:  # the reader went away (rob1 ... | head): not a bug; main() ends quietly
+        raise
     except Exception as exc:  # noqa: BLE001 -- a bug: say so, never as a usage error
         import traceback
 
@@ -1016,7 +1018,14 @@ def main() -> None:
     import signal
 
     signal.signal(signal.SIGTERM, _terminated)
-    app()
+    try:
+        app()
+    except BrokenPipeError:  # rob1 ... | head: what was read was printed; say nothing more (as cat does)
+        import os
+        import sys
+
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # no second error when Python flushes stdout
+        raise SystemExit(141) from None  # 128 + SIGPIPE, what a shell reports for a command killed by it
 
 
 if __name__ == "__main__":

@@ -33,8 +33,15 @@ def cores() -> int:
 
 
 MEASURED = 8
-"""With the default number of workers, this many items are done in-process first, and
-timed: the rest go to workers only when they would take longer than :data:`WORTH`."""
+"""With the default number of workers, at least this many items are done in-process
+first, and timed: the rest go to workers only when they would take longer than
+:data:`WORTH`."""
+WARM = 1.0
+"""...and at least this many seconds of them: the first items of a batch also pay for
+warming caches up (templates compiled, fonts loaded), so that a rate taken on eight
+items of 3 ms after a first one of 300 ms sent a hundred midterms to workers, 40 %
+slower than one process (docs/benchmarks.md, issue 14). At most this second of work
+is done before the workers start."""
 WORTH = 3.0
 """Seconds of work left below which starting workers does not pay: forking them costs
 about 0.1 s, sending each result back to this process costs more (a graded final is
@@ -136,21 +143,20 @@ def ordered_map(fn: Callable[[Any, Any], Any], items: Sequence[Any], *, state: A
     """``fn(state, item)`` for every item, in order.
 
     ``jobs`` worker processes do the work (1: in-process); None measures: the first
-    :data:`MEASURED` items are done here (the rate is taken on the second half of them,
-    the first also warm caches up), and the rest by one worker per core when
-    :func:`worker_count` says they pay. Workers are forked: they inherit ``state`` (it is
+    :data:`MEASURED` items, and at least :data:`WARM` seconds of them, are done here (the
+    rate is taken on the second half of them, the first also warm caches up), and the
+    rest by one worker per core when :func:`worker_count` says they pay. Workers are forked: they inherit ``state`` (it is
     never pickled) and everything the caller loaded; ``fn`` must be a module-level
     function and its results picklable. An exception in ``fn`` is raised here (callers
     that must not stop catch inside ``fn``).
     """
-    first = items[:MEASURED] if jobs is None else items[:0]
-    times = []
-    for item in first:
+    times: list[float] = []
+    while jobs is None and len(times) < len(items) and (len(times) < MEASURED or sum(times) < WARM):
         start = time.perf_counter()
-        result = fn(state, item)
+        result = fn(state, items[len(times)])
         times.append(time.perf_counter() - start)  # the work alone, not what the caller does between items
         yield result
-    rest = items[len(first):]
+    rest = items[len(times):]
     warm = times[len(times) // 2:]  # the first items also pay for warming caches up
     workers = worker_count(jobs, len(rest), sum(warm) / max(1, len(warm)))
     if workers <= 1 or len(rest) <= 1:

@@ -40,10 +40,33 @@ def test_the_default_measures_and_keeps_quick_work_in_process(monkeypatch):
     monkeypatch.setattr(pool, "cores", lambda: 2)
     monkeypatch.setattr(pool, "WORTH", 0.05)
     monkeypatch.setattr(pool, "ITEM_WORTH", 0.001)
+    monkeypatch.setattr(pool, "WARM", 0.0)
     slow = list(pool.ordered_map(_slow, list(range(40)), state=0.005))
     assert [x for _, x in slow] == list(range(40))
     pids = [p for p, _ in slow]
     assert set(pids[:pool.MEASURED]) == {os.getpid()} and os.getpid() not in set(pids[pool.MEASURED:])
+    # a slow first item (caches warming up) among quick ones: measured for WARM seconds, it stays in-process
+    monkeypatch.setattr(pool, "WARM", 0.6)
+    monkeypatch.setattr(pool, "WORTH", 0.05)
+    monkeypatch.setattr(pool, "ITEM_WORTH", 0.002)
+    _WARMED.clear()
+    warming = list(pool.ordered_map(_warming, list(range(300)), state=None))
+    assert {p for p, _ in warming} == {os.getpid()}
+    monkeypatch.setattr(pool, "WARM", 0.0)  # taken on the first eight alone, the rate would send it to workers
+    _WARMED.clear()
+    assert os.getpid() not in {p for p, _ in list(pool.ordered_map(_warming, list(range(300)), state=None))[8:]}
+
+
+_WARMED = set()
+
+
+def _warming(state, x):
+    """1 ms a call, 60 ms the first eight calls in a process (a cache warming up)."""
+    import time
+
+    time.sleep(0.06 if len(_WARMED) < 8 else 0.001)
+    _WARMED.add(x)
+    return os.getpid(), x
 
 
 def test_an_error_in_a_worker_is_raised_in_the_caller():
