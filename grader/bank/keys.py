@@ -5,7 +5,11 @@ A generated exam's manifest gives each question a ``key``::
 
     "key": {"digest": "52b881e6cd7cfd15",        the template's fingerprint when it was generated
             "params": {"bits": 12, ...},         the parameters, exactly (for error carried forward)
-            "parts": [{"expected": ..., "mistakes": [[<value>, "<feedback>"], ...]}, ...]}
+            "parts": [{"expected": ..., "mistakes": [[<value>, "<feedback>"], ...],
+                       "alternatives": [[<value>, "<feedback>", <score>], ...]}, ...]}
+
+(``alternatives`` only for a part that accepts other answers: the other reading of its
+prompt, with the feedback and the share of the points each earns.)
 
 Values are written exactly and typed (:func:`encode`): numbers as JSON numbers (which
 read back to the same float), numpy arrays as ``{"$array": [...], "dtype": "float64"}``,
@@ -168,8 +172,12 @@ def answer_key(question: Question) -> dict[str, Any] | None:
         parts = []
         for part in question.parts:
             variables = tuple((part.options or {}).get("variables") or ())
-            parts.append({"expected": encode(part.expected, variables),
-                          "mistakes": [[encode(value, variables), feedback] for value, feedback in part.mistakes]})
+            record = {"expected": encode(part.expected, variables),
+                      "mistakes": [[encode(value, variables), feedback] for value, feedback in part.mistakes]}
+            if part.alternatives:
+                record["alternatives"] = [[encode(value, variables), feedback, score]
+                                          for value, feedback, score in part.alternatives]
+            parts.append(record)
         return {"digest": question.template.digest, "params": encode(question.params), "parts": parts}
     except Unrecorded:
         return None
@@ -182,7 +190,7 @@ def key_is_current(key: Any, template: Template) -> bool:
 
 def question_from_key(key: dict[str, Any], template: Template, number: int, points: float | None) -> Question:
     """Question ``number`` rebuilt from its recorded key, for grading: parameters,
-    parts, expected answers and predicted mistakes as generated; no statement, prompts,
+    parts, expected answers, predicted mistakes and alternative answers as generated; no statement, prompts,
     steps or figures. ``points``: the exam's points for the question (None: the
     template's). Raises ``ValueError`` when the key does not fit the template."""
     specs = template.parts
@@ -196,7 +204,12 @@ def question_from_key(key: dict[str, Any], template: Template, number: int, poin
         if len(mistakes) != len(spec.mistakes):
             raise ValueError(f"the key of part {number}.{spec.key} has {len(mistakes)} mistakes; "
                              f"{template.id} has {len(spec.mistakes)}")
-        parts.append(make_part(template, spec, number, share, decode(rec["expected"]), mistakes))
+        alternatives = tuple((decode(value), str(feedback), float(score))
+                             for value, feedback, score in rec.get("alternatives", []))
+        if len(alternatives) != len(spec.alternatives):
+            raise ValueError(f"the key of part {number}.{spec.key} has {len(alternatives)} alternative answers; "
+                             f"{template.id} has {len(spec.alternatives)}")
+        parts.append(make_part(template, spec, number, share, decode(rec["expected"]), mistakes, "", alternatives))
     return Question(number, template, decode(key["params"]), "", tuple(parts), ())
 
 

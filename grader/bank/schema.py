@@ -21,7 +21,7 @@ from grader.exercises.formulas import CONSTANTS, FUNCTIONS, Formula, FormulaErro
 from .params import PARAM_FORMS, Constraint, ParamSpec
 from .yamlsafe import Located, SchemaError, load_yaml
 
-__all__ = ["Exam", "ExamQuestion", "FigureSpec", "PartSpec", "StepSpec", "Template", "TOPICS", "parse_exam",
+__all__ = ["Alternative", "Exam", "ExamQuestion", "FigureSpec", "Mistake", "PartSpec", "StepSpec", "Template", "TOPICS", "parse_exam",
            "parse_template"]
 
 FIGURE_KINDS = {"planar-arm": "a planar arm in a configuration", "time-plot": "position/velocity/acceleration "
@@ -59,6 +59,19 @@ class Mistake:
 
     answer: str
     feedback: str
+    formula: Formula | None = None
+
+
+@dataclass(frozen=True)
+class Alternative:
+    """Another answer a part accepts: the other honest reading of its prompt (the torque
+    gravity exerts rather than the one that balances it), a formula like the part's
+    answer, with what to tell a student who gives it and the share of the points it earns."""
+
+    answer: str
+    feedback: str
+    score: float = 1.0
+    """the share of the part's points (1: full credit)"""
     formula: Formula | None = None
 
 
@@ -111,6 +124,8 @@ class PartSpec:
     """where every answer of this part must lie (checked by ``rob1 validate``)"""
     formula: Formula | None = None
     """the parsed ``answer``"""
+    alternatives: tuple[Alternative, ...] = ()
+    """other answers accepted (the other standard reading of the prompt), with their feedback and credit"""
 
 
 @dataclass(frozen=True)
@@ -352,7 +367,7 @@ def _part(doc: Located, key: str, raw: Any, kinds: set[str], known: set[str], so
     option_names = set(answer_kind.option_names)
     required = set(answer_kind.required_options)
     _keys(doc, where, raw, {"prompt", "answer", "kind", "points"} | required,
-          {"unit", "mistakes", "carry_forward", "range"} | option_names)
+          {"unit", "mistakes", "alternatives", "carry_forward", "range"} | option_names)
     prompt = _get(doc, f"{where}.prompt", raw["prompt"], str, "text")
     answer = str(_get(doc, f"{where}.answer", raw["answer"], (str, int, float), "a formula (a computed name)"))
     answer_formula = _answer_formula(doc, f"{where}.answer", answer, known, solver, outputs)
@@ -379,6 +394,23 @@ def _part(doc: Located, key: str, raw: Any, kinds: set[str], known: set[str], so
         _check_text(doc, f"{mw}.feedback", str(m["feedback"]))
         mistakes.append(Mistake(wrong, _get(doc, f"{mw}.feedback", m["feedback"], str, "text for the student"),
                                 _answer_formula(doc, f"{mw}.answer", wrong, known, solver, outputs)))
+    alternatives = []
+    for i, a in enumerate(_get(doc, f"{where}.alternatives", raw.get("alternatives", []), list,
+                               "a list of alternative answers ({answer, feedback, score})")):
+        aw = f"{where}.alternatives.{i}"
+        a = _mapping(doc, aw, a)
+        _keys(doc, aw, a, {"answer", "feedback"}, {"score"})
+        other = str(_get(doc, f"{aw}.answer", a["answer"], (str, int, float), "a formula (a computed name)"))
+        feedback = _get(doc, f"{aw}.feedback", a["feedback"], str, "text for the student")
+        _check_text(doc, f"{aw}.feedback", feedback)
+        score = a.get("score", 1.0)
+        if isinstance(score, bool) or not isinstance(score, (int, float)) or not 0 < score <= 1:
+            raise doc.error(f"{aw}.score", f"expected a share of the points in (0, 1] (1: full credit), got {score!r}")
+        if other == answer:
+            raise doc.error(f"{aw}.answer", f"the alternative is the part's own answer ({answer}); give the other "
+                            "reading's formula")
+        alternatives.append(Alternative(other, feedback, float(score),
+                                        _answer_formula(doc, f"{aw}.answer", other, known, solver, outputs)))
     carry = None
     if "carry_forward" in raw:
         cw = f"{where}.carry_forward"
@@ -400,7 +432,8 @@ def _part(doc: Located, key: str, raw: Any, kinds: set[str], known: set[str], so
             raise doc.error(rw, str(exc)) from None
         if bounds is None or not bounds[0] <= bounds[1]:
             raise doc.error(rw, f"expected [low, high] with low <= high, got {r!r}")
-    return PartSpec(key, prompt, answer, kind, points, unit, options, tuple(mistakes), carry, bounds, answer_formula)
+    return PartSpec(key, prompt, answer, kind, points, unit, options, tuple(mistakes), carry, bounds, answer_formula,
+                    tuple(alternatives))
 
 
 def _answer_formula(doc: Located, where: str, text: str, known: set[str], solver: str | None,
@@ -507,6 +540,8 @@ def parse_template(text: str, path: str | Path | None = None, kinds: set[str] | 
         _check_names(doc, known, [("statement", statement)]
                      + [(f"parts.{p.key}.prompt", p.prompt) for p in parts]
                      + [(f"parts.{p.key}.mistakes.{i}.feedback", m.feedback) for p in parts for i, m in enumerate(p.mistakes)]
+                     + [(f"parts.{p.key}.alternatives.{i}.feedback", a.feedback) for p in parts
+                        for i, a in enumerate(p.alternatives)]
                      + [(f"solution.{i}.{k}", getattr(step, k)) for i, step in enumerate(solution)
                         for k in ("title", "formula", "result", "note")]
                      + [(f"figures.{i}.caption", f.caption) for i, f in enumerate(figures)])

@@ -21,7 +21,7 @@ from grader.exercises import Step, get_solver
 from .schema import Template
 from .statements import render_statement
 
-__all__ = ["Figure", "Solved", "fairness", "presented", "solve"]
+__all__ = ["Figure", "Solved", "fairness", "graded_right", "presented", "solve"]
 
 
 @dataclass(frozen=True)
@@ -45,6 +45,8 @@ class Solved:
     mistakes: dict[str, tuple[Any, ...]]
     """part key -> the predicted wrong answers, in the template's order"""
     steps: tuple[Step, ...]
+    alternatives: dict[str, tuple[Any, ...]] = field(default_factory=dict)
+    """part key -> the other answers it accepts (``alternatives:``), in the template's order"""
     checks: dict[str, bool] = field(default_factory=dict)
     degenerate: tuple[str, ...] = ()
     """the names of the declared degeneracies that hold"""
@@ -77,10 +79,12 @@ def solve(template: Template, params: Mapping[str, Any], given: Mapping[str, Any
         values[name] = given[name] if name in given else formula(values)
     answers = {p.key: values[p.answer] if p.answer in values else p.formula(values) for p in template.parts}
     mistakes = {p.key: tuple(_mistake_value(m, values) for m in p.mistakes) for p in template.parts}
+    alternatives = {p.key: tuple(_mistake_value(a, values) for a in p.alternatives) for p in template.parts}
     for name, formula in template.checks:
         checks[name] = _truth(formula, values)
     degenerate = tuple(name for name, formula in template.degenerate if _truth(formula, values))
-    solved = Solved(values, answers, mistakes, () if template.solution else solver_steps, checks, degenerate)
+    solved = Solved(values, answers, mistakes, () if template.solution else solver_steps, alternatives, checks,
+                    degenerate)
     return presented(template, solved) if steps else solved
 
 
@@ -95,6 +99,7 @@ def presented(template: Template, solved: Solved) -> Solved:
 
 
 def _mistake_value(mistake, values: dict[str, Any]) -> Any:
+    """The value of a predicted mistake (or of an alternative answer) in this variant."""
     if mistake.answer in values:
         return values[mistake.answer]
     return mistake.formula(values)
@@ -120,21 +125,40 @@ def fairness(template: Template, solved: Solved) -> list[str]:
     """Why this variant does not test what the template should (empty: it is fair).
 
     A predicted mistake is unfair when its value, typed as a student would type it,
-    grades as right (it equals the key within the part's tolerance); a declared
-    degeneracy is unfair when it holds.
+    grades as right (it equals the key, or an alternative answer the part accepts,
+    within the part's tolerance); a declared degeneracy is unfair when it holds.
     """
-    from grader.answers import expected_plain, grade_answer
-
     problems = [f"degenerate: {name}" for name in solved.degenerate]
     for part in template.parts:
         expected = solved.answers[part.key]
+        accepted = solved.alternatives.get(part.key, ())
         for i, wrong in enumerate(solved.mistakes[part.key]):
-            try:
-                typed = expected_plain(part.kind, wrong, "", part.options)
-                same = grade_answer(part.kind, expected, typed, **part.options).correct
-            except Exception:  # noqa: BLE001 -- a mistake that cannot be shown or read differs from the key
-                same = False
-            if same:
+            if graded_right(part, wrong, expected):
                 problems.append(f"part {part.key}: predicted mistake {i + 1} ({part.mistakes[i].answer}) "
                                 "equals the key")
+            else:
+                for j, other in enumerate(accepted):
+                    if graded_right(part, wrong, other):
+                        problems.append(f"part {part.key}: predicted mistake {i + 1} ({part.mistakes[i].answer}) "
+                                        f"equals alternative {j + 1} ({part.alternatives[j].answer})")
+                        break
     return problems
+
+
+def graded_right(part, value: Any, expected: Any) -> bool:
+    """Whether ``value``, typed as a student would type it (four significant figures),
+    grades as right against ``expected`` with the part's kind and options: a value that
+    cannot be shown or read counts as different.
+
+    >>> from types import SimpleNamespace
+    >>> part = SimpleNamespace(kind="number", options={})
+    >>> graded_right(part, 1.004, 1.0), graded_right(part, 1.01, 1.0)
+    (True, False)
+    """
+    from grader.answers import expected_plain, grade_answer
+
+    try:
+        typed = expected_plain(part.kind, value, "", part.options)
+        return grade_answer(part.kind, expected, typed, **part.options).correct
+    except Exception:  # noqa: BLE001 -- a value that cannot be shown or read differs from the key
+        return False

@@ -44,6 +44,10 @@ class Part:
     """(key of the earlier part, its solver output, credit) for error carried forward"""
     answer: str = ""
     """the formula of the answer (a named value, for a part others carry forward from)"""
+    alternatives: tuple[tuple[Any, str, float], ...] = ()
+    """other answers this variant accepts (the other standard reading of the prompt):
+    (value, feedback, share of the points), in the template's order; an exporter may
+    offer them as further right answers"""
 
 
 @dataclass(frozen=True)
@@ -126,7 +130,9 @@ def build_question(template: Template, stream: Stream, number: int = 1, points: 
     parts = tuple(
         make_part(template, spec, number, share, solved.answers[spec.key],
                   tuple(zip(solved.mistakes[spec.key], (render_statement(m.feedback, context) for m in spec.mistakes))),
-                  render_statement(spec.prompt, context) if render else "")
+                  render_statement(spec.prompt, context) if render else "",
+                  tuple((value, render_statement(a.feedback, context), a.score)
+                        for value, a in zip(solved.alternatives.get(spec.key, ()), spec.alternatives)))
         for spec, share in zip(template.parts, shares)
     )
     statement = render_statement(template.statement, context) if render else ""
@@ -135,14 +141,16 @@ def build_question(template: Template, stream: Stream, number: int = 1, points: 
 
 
 def make_part(template: Template, spec, number: int, points: float, expected: Any,
-              mistakes: tuple[tuple[Any, str], ...], prompt: str = "") -> Part:
-    """Part ``spec`` of question ``number`` with its expected answer and predicted
-    mistakes (value, feedback) of one variant."""
+              mistakes: tuple[tuple[Any, str], ...], prompt: str = "",
+              alternatives: tuple[tuple[Any, str, float], ...] = ()) -> Part:
+    """Part ``spec`` of question ``number`` with its expected answer, predicted
+    mistakes (value, feedback) and alternative answers (value, feedback, score) of one
+    variant."""
     carry = None if spec.carry is None else (f"{number}.{spec.carry.source}",
                                              template_part(template, spec.carry.source).answer, spec.carry.credit)
     return Part(key=f"{number}.{spec.key}", label=spec.key, prompt=prompt, kind=spec.kind, expected=expected,
                 points=points, unit=spec.unit, options=dict(spec.options), mistakes=mistakes, carry=carry,
-                answer=spec.answer)
+                answer=spec.answer, alternatives=tuple(alternatives))
 
 
 def scaled_points(weights: list[float], total: float | None) -> list[float]:

@@ -132,17 +132,45 @@ def answer_options(part, decimal_comma: bool = False) -> dict:
 
 def grade_part(part, text: str | None, decimal_comma: bool = False) -> tuple[Verdict, str | None]:
     """The verdict on one answer, and the predicted mistake it matches (if it is wrong
-    in a way the template foresaw, its feedback is added to the message)."""
+    in a way the template foresaw, its feedback is added to the message).
+
+    An answer that is not the key but one of the part's alternative answers (the other
+    standard reading of its prompt, ``alternatives:``) is right with that alternative's
+    share of the points, and its feedback says which reading it took:
+    ``Right, taking the torque gravity exerts on the link: ...``. Alternatives are
+    tried before the predicted mistakes.
+    """
     if text is None or not text.strip():
         return Verdict(False, 0.0, "No answer.", None, None, readable=False), None
     options = answer_options(part, decimal_comma)
     verdict = grade_answer(part.kind, part.expected, text, **options)
     if verdict.correct or not verdict.readable:
         return verdict, None
+    for other, feedback, score in getattr(part, "alternatives", ()):
+        accepted = grade_answer(part.kind, other, text, **options)
+        if accepted.correct:
+            return alternative_verdict(accepted, feedback, score), None
     for wrong, feedback in part.mistakes:
         if grade_answer(part.kind, wrong, text, **options).correct:
             return replace(verdict, message=f"{verdict.message} {feedback}"), feedback
     return verdict, None
+
+
+def alternative_verdict(accepted: Verdict, feedback: str, score: float) -> Verdict:
+    """The verdict on an answer that matches an alternative answer of its part: right
+    (full credit at ``score`` 1, else that share of the points), with the feedback.
+
+    >>> alternative_verdict(Verdict(True, 1.0, "Correct."), "taking the other sign.", 1.0).message
+    'Right, taking the other sign.'
+    >>> v = alternative_verdict(Verdict(True, 1.0, "Correct."), "with the rotor left out.", 0.5)
+    >>> v.correct, v.score, v.message
+    (False, 0.5, 'Partly right (50% of the points), with the rotor left out.')
+    """
+    score = float(score)
+    if score >= 1:
+        return replace(accepted, correct=True, score=1.0, message=f"Right, {feedback.strip()}")
+    return replace(accepted, correct=False, score=score,
+                   message=f"Partly right ({score:.0%} of the points), {feedback.strip()}")
 
 
 def carried_forward(question, part, earlier: Verdict | None, text: str | None,

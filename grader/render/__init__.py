@@ -85,9 +85,27 @@ def _environment() -> jinja2.Environment:
     env.filters["md_text"] = md_text
     env.filters["md_tex"] = markdown_to_latex
     env.filters["expected"] = lambda part: expected_markdown(part.kind, part.expected, part.unit, part.options)
+    env.filters["also_accepted"] = also_accepted
     env.filters["conventions"] = lambda variant: conventions(variant.decimal_comma)
     env.filters["alt_text"] = _alt_text
     return env
+
+
+def also_accepted(part) -> list[str]:
+    r"""The alternative answers a part accepts, as the key lists them: each value
+    (Markdown with LaTeX math), its feedback, and its credit when not full.
+
+    >>> from types import SimpleNamespace
+    >>> part = SimpleNamespace(kind="number", unit="N m", options={},
+    ...                        alternatives=((-9.5, "taking the torque gravity exerts.", 1.0),))
+    >>> also_accepted(part)
+    ['$-9.5\\ \\mathrm{N\\,m}$ (taking the torque gravity exerts.)']
+    """
+    out = []
+    for value, feedback, score in getattr(part, "alternatives", ()) or ():
+        credit = "" if score >= 1 else f", {score:.0%} of the points"
+        out.append(f"{expected_markdown(part.kind, value, part.unit, part.options)} ({feedback.strip()}{credit})")
+    return out
 
 
 def _alt_text(caption: str) -> str:

@@ -58,13 +58,21 @@ def template_data(t: Template) -> dict[str, Any]:
     })
 
 
+def _alternatives(part) -> dict[str, Any]:
+    """``{"alternatives": [{"value", "feedback", "score"}, ...]}`` for a part that accepts
+    other answers, else nothing (the JSON of other parts is unchanged)."""
+    if not part.alternatives:
+        return {}
+    return {"alternatives": [{"value": v, "feedback": f, "score": s} for v, f, s in part.alternatives]}
+
+
 def question_data(q: Question, seed: int) -> dict[str, Any]:
     """A template solved: parameters, statement, every part with its expected answer,
     and the worked steps (``rob1 solve --json``)."""
     return jsonable({
         "template": q.template.id, "seed": seed, "params": q.params, "statement": q.statement,
         "parts": [{"key": p.label, "prompt": p.prompt, "kind": p.kind, "expected": p.expected, "unit": p.unit,
-                   "points": p.points} for p in q.parts],
+                   "points": p.points, **_alternatives(p)} for p in q.parts],
         "steps": [{"title": s.title, "formula": s.formula, "result": s.result, "note": s.note} for s in q.steps],
         "figures": [figure_data(q.number, f) for f in q.figures],
     })
@@ -76,6 +84,6 @@ def variant_data(variant: Variant, key: bool = False) -> dict[str, Any]:
     return jsonable({"id": variant.exam_id, "seed": variant.seed, "questions": [{
         "number": q.number, "template": q.template.id, "statement": q.statement, "params": q.params,
         "parts": [{"key": p.key, "prompt": p.prompt, "kind": p.kind, "unit": p.unit, "points": p.points,
-                   **({"expected": p.expected} if key else {})} for p in q.parts],
+                   **({"expected": p.expected, **_alternatives(p)} if key else {})} for p in q.parts],
         "figures": [figure_data(q.number, f) for f in q.figures if key or f.where == "statement"],
     } for q in variant.questions]})

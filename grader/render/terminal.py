@@ -113,6 +113,10 @@ def variant_text(variant, key: bool = False) -> str:
             lines += ["", f"  {p.key}) ({p.points:g}) {markdown_to_text(p.prompt)}{unit}"]
             if key:
                 lines.append(f"      answer: {expected_plain(p.kind, p.expected, p.unit, p.options)}")
+                for value, feedback, score in p.alternatives:
+                    credit = "" if score >= 1 else f", {score:.0%} of the points"
+                    lines.append(f"      also accepted: {expected_plain(p.kind, value, p.unit, p.options)} "
+                                 f"({markdown_to_text(feedback).strip()}{credit})")
         if key:
             lines += ["", "  Worked solution:", *worked_steps(q.steps, "    ")]
             for f in q.figures:

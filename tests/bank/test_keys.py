@@ -70,7 +70,7 @@ def _verdict(part, expected, text):
 def test_a_question_from_its_key_grades_as_the_question_solved(bank):
     """Every template, and a second seed of those whose answers are not plain numbers:
     the keyed question is the solved one, for grading."""
-    checked = 0
+    checked = alternatives = 0
     for template in bank.templates.values():
         textual = any(p.kind in ("expression", "symbolic_matrix", "set", "vector_set", "subspace", "choice")
                       for p in template.parts)
@@ -92,8 +92,15 @@ def test_a_question_from_its_key_grades_as_the_question_solved(bank):
                     assert _verdict(a, a.expected, text) == _verdict(b, b.expected, text), (where, text)
                 for (wa, _), (wb, _), text in zip(a.mistakes, b.mistakes, typed):  # how a mistake is recognised
                     assert _verdict(a, wa, text) == _verdict(b, wb, text), (where, text, "mistake")
+                # alternative answers: the same feedback and credit, each recognised alike
+                assert [(f, s) for _, f, s in a.alternatives] == [(f, s) for _, f, s in b.alternatives], where
+                for (va, _, _), (vb, _, _) in zip(a.alternatives, b.alternatives):
+                    for text in _typed(a, va):
+                        assert _verdict(a, va, text) == _verdict(b, vb, text), (where, text, "alternative")
+                alternatives += len(a.alternatives)
                 checked += 1
     assert checked > 350
+    assert alternatives >= 1  # the bank has parts that accept two readings, and their keys hold them
 
 
 def test_a_key_is_current_only_for_the_template_text_it_was_made_from(bank):
