@@ -621,6 +621,12 @@ def validate(
     SAMPLES variants with finite answers, passing checks, fair (no predicted mistake
     equal to the key, no declared degeneracy) and varied.
 
+    It also warns (exit code unchanged) about prompts a student may read two ways: an
+    answer that can be negative with no sign convention, direction or frame stated (for
+    a torque or force, in the prompt itself), an angle with no unit, an alternative
+    answer equal to the key, and a predicted mistake the draws often have to redraw
+    because it equals the key (docs/authoring.md, "Sign conventions, frames and units").
+
     Exit code 1 with a report when anything fails.
 
     Example: rob1 validate exercise_bank --samples 200
@@ -645,17 +651,22 @@ def _validate(paths, samples, bank_path, json_, only=(), jobs=None):
     else:
         table(["template", "samples", "distinct", "redraws", "result"],
               [(t.id, t.samples, t.distinct, sum(t.redraws.values()),
-                "ok" if t.ok else f"{len(t.problems)} problem(s)") for t in report.templates],
+                ("ok" if t.ok else f"{len(t.problems)} problem(s)")
+                + (f", {len(t.warnings)} warning(s)" if t.warnings else "")) for t in report.templates],
               title=f"{len(report.templates)} templates, {samples} samples each")
         for t in report.templates:
             for reason, count in t.redraws.most_common(3):
                 print(f"{t.id}: redrew {count} of {t.samples + sum(t.redraws.values())} draws: {reason}")
         for t in report.templates:
+            for w in t.warnings:
+                warn(f"{t.source}: {t.id}: warning: {w}")
+        for t in report.templates:
             for p in t.problems:
                 warn(f"{t.source}: {t.id}: {p}")
         for e in report.errors:
             warn(e)
-        print("bank is valid" if report.ok else "bank has problems (see above)")
+        notes = f" ({report.warnings} warning(s), see above)" if report.warnings else ""
+        print(("bank is valid" if report.ok else "bank has problems (see above)") + notes)
     if not report.ok:
         raise typer.Exit(1)
 

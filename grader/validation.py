@@ -7,6 +7,12 @@ fair (no predicted mistake grades as right, no declared degeneracy holds: the dr
 redraws such variants, and a variant that slips through is a problem), and the
 samples vary (not one variant repeated). How often the draw had to redraw, and why,
 is reported too. For each exam: its templates exist and a variant builds and renders.
+
+Warnings (which never fail a bank): a predicted mistake that equals the key, or an
+alternative answer, in a large share of the draws (:data:`REDRAW_SHARE`: the draw
+redraws those, but the parameters then do not make the mistake matter), and the
+statements with two readings of :mod:`grader.bank.readings` (a sign, a frame or an
+angle unit left unstated; an alternative answer equal to the key).
 """
 
 from __future__ import annotations
@@ -21,10 +27,17 @@ import numpy as np
 
 from grader.bank import Bank
 from grader.bank.schema import Template
+from grader.bank.readings import reading_warnings
 from grader.bank.variants import template_variant
 from grader.render.figures import check_figure
 
-__all__ = ["TemplateReport", "ValidationReport", "validate_bank", "validate_banks", "validate_template"]
+__all__ = ["REDRAW_SHARE", "TemplateReport", "ValidationReport", "mistake_share_warnings", "validate_bank",
+           "validate_banks", "validate_template"]
+
+
+REDRAW_SHARE = 0.05
+"""A predicted mistake that equals the key (or an alternative answer) in this share of
+the draws, or more, is warned about: the parameters do not make it matter."""
 
 
 @dataclass
@@ -36,6 +49,9 @@ class TemplateReport:
     problems: list[str] = field(default_factory=list)
     redraws: Counter = field(default_factory=Counter)
     """why draws were rejected as unfair, with how many times"""
+    warnings: list[str] = field(default_factory=list)
+    """what a student may read two ways, or a mistake the parameters rarely tell apart
+    (never a problem: the bank stays valid)"""
 
     @property
     def ok(self) -> bool:
@@ -52,11 +68,16 @@ class ValidationReport:
     def ok(self) -> bool:
         return not self.errors and all(t.ok for t in self.templates)
 
+    @property
+    def warnings(self) -> int:
+        return sum(len(t.warnings) for t in self.templates)
+
     def to_dict(self) -> dict[str, Any]:
         return {
-            "ok": self.ok, "errors": self.errors,
+            "ok": self.ok, "errors": self.errors, "warnings": self.warnings,
             "templates": [{"id": t.id, "source": t.source, "samples": t.samples, "distinct": t.distinct,
-                           "ok": t.ok, "problems": t.problems, "redraws": sum(t.redraws.values()),
+                           "ok": t.ok, "problems": t.problems, "warnings": t.warnings,
+                           "redraws": sum(t.redraws.values()),
                            "redraw_reasons": dict(t.redraws)} for t in self.templates],
         }
 
@@ -86,6 +107,7 @@ def validate_template(template: Template, samples: int = 200) -> TemplateReport:
     report = TemplateReport(template.id, str(template.source or ""))
     seen = set()
     first_error: dict[str, int] = {}
+    drawn, seeds = [], []
     for seed in range(samples):
         try:
             q = template_variant(template, seed)
@@ -93,6 +115,8 @@ def validate_template(template: Template, samples: int = 200) -> TemplateReport:
             key = f"{type(exc).__name__}: {exc}"
             first_error.setdefault(key, seed)
             continue
+        drawn.append(q)
+        seeds.append(seed)
         report.samples += 1
         seen.add(_fingerprint(q.params))
         for part, spec in zip(q.parts, template.parts):
@@ -118,11 +142,38 @@ def validate_template(template: Template, samples: int = 200) -> TemplateReport:
     for message, seed in first_error.items():
         report.problems.append(f"{message} (first at seed {seed})")
     report.distinct = len(seen)
+    report.warnings += mistake_share_warnings(report)
+    try:
+        report.warnings += reading_warnings(template, drawn, seeds)
+    except Exception as exc:  # noqa: BLE001 -- a check that cannot run is a finding, not a crash
+        report.problems.append(f"the readings of its prompts could not be checked: {type(exc).__name__}: {exc}")
+
     varied_params = [p for p in template.params if p.form not in ("value", "derived")]
     if varied_params and report.samples >= 20 and report.distinct < min(10, report.samples // 4):
         report.problems.append(f"only {report.distinct} distinct variants in {report.samples} samples; widen the "
                                "parameter ranges")
     return report
+
+
+def mistake_share_warnings(report: TemplateReport, share: float = REDRAW_SHARE) -> list[str]:
+    """A warning for each predicted mistake that equals the key (or an alternative
+    answer) in ``share`` of the draws or more: the draw redraws those variants, so no
+    student is marked right for the mistake, but the parameters do not make it matter
+    (the helix whose rise is small beside its radius, a length forgetting the rise).
+
+    >>> r = TemplateReport("t", "t.yaml", samples=80, redraws=Counter({"part a: predicted mistake 1 (L_flat) "
+    ...                                                                "equals the key": 20}))
+    >>> mistake_share_warnings(r)[0][:60]
+    'part a: predicted mistake 1 (L_flat) equals the key in 20 of'
+    """
+    total = report.samples + sum(report.redraws.values())
+    out = []
+    for reason, count in report.redraws.most_common():
+        if "predicted mistake" in reason and total and count / total >= share:
+            out.append(f"{reason} in {count} of {total} draws ({count / total:.0%}), which were drawn again: the "
+                       "parameters do not make the mistake matter; change the ranges (or tighten the part's "
+                       "tolerance) so that it differs from the key in every draw")
+    return out
 
 
 def _validate_one(job: tuple[dict[str, Template], int], template_id: str) -> TemplateReport:
