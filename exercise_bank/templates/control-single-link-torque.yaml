@@ -20,6 +20,7 @@ compute:
   M: control.single_link_inertia(I_c, I_m, n_r, mass=m, com_distance=d, about='com')   # erratum 43
   g_q: float(control.single_link_gravity_torque(q, m, d, g0, 'down'))
   tau: float(control.single_link_torque(q, q_ddot, M, m, d, g0, 'down'))   # eq. 77
+  tau_link_only: tau - n_r^2 * I_m * q_ddot      # the torque on the link alone, rotor left out (a predicted mistake)
   tau_m: tau / n_r
   acc_max: (n_r * tau_max - g_q) / M
 statement: |
@@ -45,19 +46,35 @@ parts:
         feedback: >-
           I_c is the inertia about the centre of mass: move it to the joint axis by adding m d^2 (Steiner).
   b:
-    prompt: "The gravity torque at $q = {{ q_deg }}^\\circ$."
+    prompt: >-
+      The gravity torque $g(q)$ at $q = {{ q_deg }}^\circ$: the gravity term of the joint's model
+      $\tau = M\ddot q + g(q)$ (eq. 77).
     answer: g_q
     kind: number
     unit: N m
     points: 1
+    alternatives:
+      - answer: -g_q
+        feedback: >-
+          taking the torque gravity exerts on the link, $-m g_0 d \sin q$. The model's term $g(q)$ is its
+          opposite, the torque that balances gravity, $+m g_0 d \sin q$: that is the one to add in
+          $\tau = M\ddot q + g(q)$.
   c:
-    prompt: "The joint torque needed at $q = {{ q_deg }}^\\circ$ for $\\ddot q = {{ q_ddot }}\\ \\mathrm{rad/s^2}$."
+    prompt: >-
+      The torque $\tau = n_r \tau_m$ that the motor must deliver, referred to the link side of the
+      reduction (it accelerates the rotor too), at $q = {{ q_deg }}^\circ$ for
+      $\ddot q = {{ q_ddot }}\ \mathrm{rad/s^2}$.
     answer: tau
     kind: number
     unit: N m
     points: 2
+    mistakes:
+      - answer: tau_link_only
+        feedback: >-
+          This is the torque on the link alone: the motor also accelerates its rotor, whose inertia is seen
+          at the link side as n_r^2 I_m, so tau = M q_ddot + g(q) with M = I_c + m d^2 + n_r^2 I_m.
   d:
-    prompt: The corresponding motor torque.
+    prompt: The corresponding motor torque $\tau_m$.
     answer: tau_m
     kind: number
     unit: N m

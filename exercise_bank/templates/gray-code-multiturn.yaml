@@ -36,7 +36,7 @@ parts:
     unit: turns
     points: 1
   c:
-    prompt: The motor angle.
+    prompt: The motor angle from its zero, the complete turns included.
     answer: motor_angle
     kind: number
     unit: rad

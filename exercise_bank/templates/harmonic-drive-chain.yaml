@@ -26,7 +26,7 @@ statement: |
   radius $r_2 = {{ r2_mm }}\ \mathrm{mm}$. The transmission is ideal.
 parts:
   a:
-    prompt: The reduction ratio of the harmonic drive.
+    prompt: The reduction ratio of the harmonic drive (input speed over output speed, as a positive number).
     answer: eta_hd
     kind: number
     points: 2
@@ -35,7 +35,7 @@ parts:
         feedback: >-
           N_CS / 2 uses the circular spline teeth: the flexspline has N_CS - 2 teeth, and the ratio is N_FS / 2.
   b:
-    prompt: The reduction ratio of the whole transmission.
+    prompt: The reduction ratio of the whole transmission (motor speed over link speed, as a positive number).
     answer: eta_total
     kind: number
     points: 1

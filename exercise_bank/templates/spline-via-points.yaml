@@ -66,7 +66,7 @@ parts:
     points: 3
     atol: 0.05
   b:
-    prompt: The acceleration at $t = 0$.
+    prompt: The acceleration $\ddot q(0)$ at $t = 0$, with its sign.
     answer: acc_start
     kind: number
     unit: deg/s^2
@@ -80,14 +80,14 @@ parts:
     points: 2
     atol: 0.05
   d:
-    prompt: The velocity at $t = {{ ts }}\ \mathrm{s}$.
+    prompt: The velocity $\dot q$ at $t = {{ ts }}\ \mathrm{s}$, with its sign.
     answer: vel_t
     kind: number
     unit: deg/s
     points: 1
     atol: 0.05
   e:
-    prompt: The acceleration at $t = {{ ts }}\ \mathrm{s}$.
+    prompt: The acceleration $\ddot q$ at $t = {{ ts }}\ \mathrm{s}$, with its sign.
     answer: acc_t
     kind: number
     unit: deg/s^2

@@ -24,8 +24,8 @@ statement: |
   $J_1 = {{ J_1 | tex }}\ \mathrm{kg\,m^2}$; the second stage has ratio
   $\eta_2 = {{ eta2 }}$ and drives the link, whose inertia about the joint axis is
   $J_l = {{ J_l }}\ \mathrm{kg\,m^2}$. A constant load torque
-  $\tau_L = {{ tau_load }}\ \mathrm{N\,m}$ acts on the link. The link must
-  accelerate at ${{ acc }}\ \mathrm{rad/s^2}$.
+  $\tau_L = {{ tau_load }}\ \mathrm{N\,m}$ acts on the link, opposite to its acceleration: the link must
+  accelerate at ${{ acc }}\ \mathrm{rad/s^2}$ against it.
 parts:
   a:
     prompt: The total reduction ratio.
