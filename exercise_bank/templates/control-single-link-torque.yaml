@@ -74,7 +74,7 @@ parts:
           This is the torque on the link alone: the motor also accelerates its rotor, whose inertia is seen
           at the link side as n_r^2 I_m, so tau = M q_ddot + g(q) with M = I_c + m d^2 + n_r^2 I_m.
   d:
-    prompt: The corresponding motor torque $\tau_m$.
+    prompt: The torque $\tau_m$ the motor must deliver for this motion, on its own shaft.
     answer: tau_m
     kind: number
     unit: N m

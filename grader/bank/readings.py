@@ -6,16 +6,16 @@ expressed in, degrees or radians. These are heuristics over the template's text 
 the answers of drawn variants, documented in ``docs/authoring.md`` ("Sign conventions,
 frames and units"); they warn, they never fail a bank:
 
-- **sign**: a `number` part with a unit (a physical quantity: a speed, an angle, a
-  torque) whose answer is negative in some drawn variant must say what its sign
-  means. The template's statement or the part's prompt must name a sign, a direction
+- **sign**: a `number` part with a unit (a physical quantity: a speed, an angle)
+  whose answer is negative in some drawn variant must say what its sign means. The template's statement or the part's prompt must name a sign, a direction
   (:data:`SIGN_CUES`: "with its sign", "positive counterclockwise", "towards", "in the
   base frame", "components", ...), or the prompt ask for a coordinate
   (:data:`COORDINATE_CUES`: "position", "coordinate", "height"). A
-  torque or a force (unit `N m`, `N`, ...; also a vector of them) must say in the
-  prompt itself who acts on what, or give the sign (:data:`ACTION_CUES`: "exerts",
-  "applies", "balance", "hold", "reads", ...), since two parts of one statement may ask
-  for opposite ones. A part that accepts the other reading (``alternatives:``) has
+  torque or a force (unit `N m`, `N`, ...; also a vector of them), whatever the sign of
+  its answer (the other reading is its opposite), must say in the prompt itself who
+  acts on what, or give the sign (:data:`ACTION_CUES`: "exerts", "applies", "balance",
+  "hold", "reads", "must deliver", ...), since two parts of one statement may ask for
+  opposite ones. A part that accepts the other reading (``alternatives:``) has
   said it. A quantity with no unit is defined by its formula (a cosine, a ratio, a
   coefficient) and a vector's entries by its components: neither is checked.
 - **angle unit**: a part with no unit that asks for an angle (:data:`ANGLE_WORDS`; not
@@ -51,7 +51,7 @@ COORDINATE_CUES = re.compile(r"\bpositions?\b|\bcoordinates?\b|\bheight\b", re.I
 ACTION_CUES = re.compile(
     r"\bsign(?:ed|s)?\b|\bpositive\b|\bnegative\b|clockwise|\bexert(?:s|ed)?\b|\bappl(?:y|ies|ied)\b"
     r"|\bpush(?:es)?\b|\bbalanc(?:e|es|ing)\b|\bhold(?:s)?\b|\bkeeps?\b|\bmust deliver\b|\brequired\b"
-    r"|\bneeded\b|\bon the\b|\breads?\b|\bmeasures?\b",
+    r"|\bneeded\b|\bon the\b|\breads?\b|\bmeasures?\b|\bgives?\b|\bmagnitudes?\b",
     re.IGNORECASE)
 """Words that say, in a prompt, which body's torque or force is asked for (or its sign)."""
 
@@ -133,17 +133,16 @@ def _part_warnings(template: Template, spec: PartSpec, answers: Sequence[Any],
                    agreeing: dict[int, int]) -> list[str]:
     out = []
     where = f"part {spec.key}"
-    checked = (spec.kind == "number" and bool(spec.unit)) or (spec.kind == "vector" and is_torque_or_force(spec.unit))
-    if checked and not spec.alternatives and can_be_negative(answers) \
+    force = spec.kind in ("number", "vector") and is_torque_or_force(spec.unit)
+    if force and not spec.alternatives and not sign_stated(spec.prompt, template.statement, spec.unit):
+        out.append(f"{where}: a torque or force whose prompt does not say who exerts it on what, or its sign (e.g. "
+                   "'the torque the joint applies to balance gravity', 'with its sign'); its opposite is another "
+                   "reading: state it, or accept the other sign with alternatives:")
+    elif not force and spec.kind == "number" and spec.unit and not spec.alternatives and can_be_negative(answers) \
             and not sign_stated(spec.prompt, template.statement, spec.unit):
-        if is_torque_or_force(spec.unit):
-            out.append(f"{where}: the answer can be negative and the prompt does not say whose torque or force it "
-                       "is, or its sign (e.g. 'the torque the joint applies to balance gravity', 'with its sign'); "
-                       "state it, or accept the other sign with alternatives:")
-        else:
-            out.append(f"{where}: the answer can be negative and neither the prompt nor the statement states a sign "
-                       "convention, direction or frame (e.g. 'with its sign', 'positive counterclockwise', "
-                       "'in the base frame'); state it")
+        out.append(f"{where}: the answer can be negative and neither the prompt nor the statement states a sign "
+                   "convention, direction or frame (e.g. 'with its sign', 'positive counterclockwise', "
+                   "'in the base frame'); state it")
     if not spec.unit and spec.kind in ("number", "vector", "set", "vector_set") and asks_for_angle(spec.prompt) \
             and not angle_unit_stated(spec.prompt, template.statement):
         out.append(f"{where}: it asks for an angle with no unit, and neither the prompt nor the statement says "
