@@ -94,6 +94,8 @@ def test_every_template_gives_varied_valid_variants(template_id, monkeypatch):
     monkeypatch.setattr(validation, "template_variant", build)
     report = validation.validate_template(BANK.template(template_id), SAMPLES)
     assert report.ok, report.problems
+    # the bank is warning-free: every prompt states its sign convention, frame and unit (docs/readings.md)
+    assert report.warnings == [], report.warnings
     assert report.samples == SAMPLES and sorted(built) == list(range(SAMPLES))
     seen = set()
     for seed, q in built.items():
