@@ -218,7 +218,7 @@ def grade_submission(submission: Submission, variant: Variant) -> GradedSubmissi
         verdict, mistake = grade_part(part, text, variant.decimal_comma)
         if not verdict.correct and part.carry is not None:
             carried = carried_forward(question, part, verdicts.get(part.carry[0]), text, variant.decimal_comma)
-            if carried is not None:
+            if carried is not None and carried.score > verdict.score:  # never below a partial alternative
                 verdict, mistake = carried, None
         verdicts[part.key] = verdict
         if text is not None and text.strip() and not verdict.readable:
