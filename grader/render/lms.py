@@ -55,6 +55,9 @@ class LmsInput:
     """the options of a choice part, as text"""
     right: int = -1
     """the index of the right option"""
+    others: tuple[tuple[float, float, float, str], ...] = ()
+    """a number part's alternative answers (the other honest reading of its prompt):
+    (value, absolute tolerance, score, feedback) each"""
 
     @property
     def inputs(self) -> int:
@@ -159,8 +162,16 @@ def part_input(part: Part) -> LmsInput:
         if part.kind in ("number", "integer") and array.ndim != 0:
             return LmsInput(part.key, "text")
         values = tuple(float(x) for x in array.reshape(-1))
+        others = []
+        for value, feedback, score in getattr(part, "alternatives", ()) if array.ndim == 0 else ():
+            try:
+                other = float(value)
+            except (TypeError, ValueError):
+                continue  # an alternative that is not a number: rob1 grades it from the responses
+            if math.isfinite(other):
+                others.append((other, absolute_tolerance(part.kind, other, options), float(score), str(feedback)))
         return LmsInput(part.key, "numerical", tuple(array.shape), values,
-                        tuple(absolute_tolerance(part.kind, v, options) for v in values))
+                        tuple(absolute_tolerance(part.kind, v, options) for v in values), others=tuple(others))
     return LmsInput(part.key, "text")
 
 

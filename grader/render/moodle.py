@@ -92,7 +92,9 @@ def _weights(inputs: Sequence[LmsInput], part_points: Sequence[float]) -> list[i
 
 def _marker(inp: LmsInput, weight: int, index: int = 0) -> str:
     if inp.input == "numerical":
-        return f"{{{weight}:NUMERICAL:={number_text(inp.values[index])}:{number_text(inp.tolerances[index])}}}"
+        also = "".join(f"~%{number_text(round(100 * score, 5))}%{number_text(value)}:{number_text(tol)}"
+                       f"#{cloze_answer_text(html.escape(feedback))}" for value, tol, score, feedback in inp.others)
+        return f"{{{weight}:NUMERICAL:={number_text(inp.values[index])}:{number_text(inp.tolerances[index])}{also}}}"
     if inp.input == "choice":
         labels = [inline_html(label) for label in inp.labels]
         options = [("=" if i == inp.right else "") + cloze_answer_text(label) for i, label in enumerate(labels)]

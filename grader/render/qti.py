@@ -93,9 +93,13 @@ def _processing(inp: LmsInput, points: float) -> list[str]:
         out = []
         for i, tol in enumerate(inp.tolerances):
             rid = _response_id(inp.key, i)
+            also = "".join(  # the other honest readings of a number part, with their share of the points
+                f'<responseElseIf><equal toleranceMode="absolute" tolerance="{number_text(t)} {number_text(t)}">'
+                f'<variable identifier="{rid}"/><baseValue baseType="float">{number_text(value)}</baseValue></equal>'
+                f"{_add(weight * score)}</responseElseIf>" for value, t, score, _ in inp.others)
             out.append(f'<responseCondition><responseIf><equal toleranceMode="absolute" '
                        f'tolerance="{number_text(tol)} {number_text(tol)}"><variable identifier="{rid}"/>'
-                       f'<correct identifier="{rid}"/></equal>{_add(weight)}</responseIf></responseCondition>')
+                       f'<correct identifier="{rid}"/></equal>{_add(weight)}</responseIf>{also}</responseCondition>')
         return out
     if inp.input == "choice":
         rid = _response_id(inp.key)

@@ -113,6 +113,26 @@ def _one_question_variant(*parts):
     return Variant("quiz", "Quiz", 1, (Question(1, template, {}, "A statement.", parts, ()),))
 
 
+def test_a_number_part_s_other_reading_is_accepted_by_the_lms_too(schemas):
+    """A part with an alternative answer (the other honest reading: issue 15) gives the
+    LMS the same choice: a second NUMERICAL answer with its share of the points and its
+    feedback in Moodle, a responseElseIf in QTI."""
+    key = Part("1.a", "a", "", "number", 9.365, 2.0)
+    key = dataclasses.replace(key, alternatives=((-9.365, "the torque gravity exerts", 1.0), (4.0, "half", 0.5)))
+    variant = _one_question_variant(key)
+    [sub] = cloze_subquestions(ElementTree.fromstring(moodle_xml("quiz", "Quiz", [variant])).findall(
+        "question")[1].findtext("questiontext/text"))
+    assert [(float(a["answer"]), a["fraction"]) for a in sub["alternatives"]] == [(9.365, 1.0), (-9.365, 1.0),
+                                                                                (4.0, 0.5)]
+    assert "the torque gravity exerts" in sub["alternatives"][1]["feedback"]
+    lxml, qti, _ = schemas
+    text = qti_item(variant, draw=_no_figure)[0]
+    assert _valid(qti, lxml, text.encode())
+    item = ElementTree.fromstring(text.encode())
+    rid = next(d.get("identifier") for d in item.iter("{http://www.imsglobal.org/xsd/imsqti_v2p1}responseDeclaration"))
+    assert [qti_score(item, {rid: x}) for x in ("9.365", "-9.365", "4", "1")] == [2.0, 2.0, 1.0, 0.0]
+
+
 # -- Moodle XML -----------------------------------------------------------------------------------
 
 def check_moodle_xml(text: str, variants) -> list[list[dict]]:
@@ -151,7 +171,8 @@ def check_moodle_xml(text: str, variants) -> list[list[dict]]:
             for i in range(box["inputs"]):
                 sub = next(boxes)
                 alternatives = sub["alternatives"]
-                assert sum(a["fraction"] == 1.0 for a in alternatives) == 1, part.key  # one right answer
+                right = 1 + sum(score == 1 for _, _, score in part.alternatives)  # the key, and full-credit readings
+                assert sum(a["fraction"] == 1.0 for a in alternatives) == right, part.key
                 if box["input"] == "numerical":
                     assert sub["type"] == "numerical" and alternatives[0]["tolerance"] is not None
                     assert float(alternatives[0]["answer"]) == pytest.approx(part_input(part).values[i], rel=1e-9)
@@ -282,11 +303,12 @@ def qti_score(item: ElementTree.Element, responses: dict[str, str]) -> float:
 
     for rule in item.find(f"{q}responseProcessing"):
         if rule.tag == f"{q}responseCondition":
-            branch = rule.find(f"{q}responseIf")
-            condition, *actions = list(branch)
-            if value(condition):
-                for action in actions:
-                    outcomes[action.get("identifier")] = value(action[0])
+            for branch in rule:  # responseIf, then each responseElseIf: the first that holds
+                condition, *actions = list(branch)
+                if value(condition):
+                    for action in actions:
+                        outcomes[action.get("identifier")] = value(action[0])
+                    break
         else:
             outcomes[rule.get("identifier")] = value(rule[0])
     return outcomes["SCORE"]
