@@ -24,7 +24,7 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from workflows import fill, timed  # noqa: E402 -- the bench folder is not a package
+from workflows import fill, timed, write_block  # noqa: E402 -- the bench folder is not a package
 
 MARK = "<!-- bench/default_jobs.py -->"
 CASES = {  # exam -> (sizes graded, sizes generated)
@@ -94,14 +94,7 @@ def main() -> None:
     text = "\n".join(lines)
     print(text)
     if args.write:
-        doc = args.write.read_text()
-        if MARK in doc:
-            head, _, rest = doc.partition(MARK)
-            _, _, tail = rest.partition(MARK)
-            doc = head + text + tail
-        else:
-            doc += "\n" + text + "\n"
-        args.write.write_text(doc)
+        write_block(args.write, MARK, text)
 
 
 if __name__ == "__main__":

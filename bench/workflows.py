@@ -58,6 +58,19 @@ def median_start(*args: str, n: int = 10) -> float:
     return statistics.median(times)
 
 
+def write_block(path: Path, mark: str, text: str) -> None:
+    """Put ``text`` (which starts and ends with ``mark``) in the Markdown file ``path`` in
+    place of the block between the two ``mark`` lines, or at its end."""
+    doc = path.read_text()
+    if mark in doc:
+        head, _, rest = doc.partition(mark)
+        _, _, tail = rest.partition(mark)
+        doc = head + text + tail
+    else:
+        doc += "\n" + text + "\n"
+    path.write_text(doc)
+
+
 def fill(exam: str, folder: Path, out: Path) -> int:
     """One submission per manifest entry (see the module docstring); returns the parts."""
     from grader.answers import expected_plain
@@ -183,14 +196,7 @@ def main() -> None:
     text = table(rows, starts)
     print(text)
     if args.write:
-        doc = args.write.read_text()
-        if MARK in doc:
-            head, _, rest = doc.partition(MARK)
-            _, _, tail = rest.partition(MARK)
-            doc = head + text + tail
-        else:
-            doc += "\n" + text + "\n"
-        args.write.write_text(doc)
+        write_block(args.write, MARK, text)
 
 
 if __name__ == "__main__":

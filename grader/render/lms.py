@@ -30,7 +30,8 @@ import numpy as np
 from grader.bank import Part, Variant
 
 __all__ = ["LmsInput", "absolute_tolerance", "choice_labels", "figure_png", "inline_html", "lms_layout", "markdown_to_html",
-           "number_text", "one_question", "part_input", "variant_tag"]
+           "figure_html", "number_text", "one_question", "part_input",
+           "variant_tag"]
 
 _NUMERIC = {"number", "integer", "vector", "matrix"}
 _MATH = re.compile(r"(\$\$.+?\$\$|\$[^$\n]+\$)", re.S)
@@ -262,3 +263,34 @@ def one_question(variant: Variant, number: int) -> Variant:
     if not chosen:
         raise ValueError(f"Expected a question number of the variant, got {number}")
     return replace(variant, questions=chosen, instructions="")
+
+
+def figure_html(files: dict[str, bytes], question, where: str, draw, src: str = "{name}", prefix: str = "",
+                xhtml: bool = False) -> str:
+    """The figures of ``question`` shown ``where`` (``statement`` or ``key``) as HTML
+    paragraphs for an LMS: each drawn as PNG by ``draw`` into ``files`` under
+    ``<prefix>q<n>-<name>.png``, shown by ``src`` (Moodle: ``@@PLUGINFILE@@/{name}``), its
+    caption below (``xhtml``: void elements closed, as QTI's XHTML needs).
+
+    >>> from types import SimpleNamespace as N
+    >>> q = N(number=2, figures=[N(where="statement", name="arm", caption="The arm")])
+    >>> files = {}
+    >>> figure_html(files, q, "statement", lambda f: b"png", src="@@PLUGINFILE@@/{name}")
+    '<p><img src="@@PLUGINFILE@@/q2-arm.png" alt="The arm"><br><em>The arm</em></p>'
+    >>> list(files)
+    ['q2-arm.png']
+    """
+    out = []
+    br, close = ("<br/>", "/>") if xhtml else ("<br>", ">")
+    for f in question.figures:
+        if f.where != where:
+            continue
+        name = f"{prefix}q{question.number}-{re.sub(r'[^A-Za-z0-9_-]+', '_', f.name)}.png"
+        files[name] = draw(f)
+        alt = html.escape(re.sub(r"[$\\{}]", "", f.caption or f.name))
+        caption = inline_html(f.caption) if f.caption else ""
+        if xhtml:
+            caption = re.sub(r"<(br|hr|img)([^>]*?)\s*/?>", r"<\1\2/>", caption)
+        caption = f"{br}<em>{caption}</em>" if f.caption else ""
+        out.append(f'<p><img src="{src.format(name=name)}" alt="{alt}"{close}{caption}</p>')
+    return "".join(out)

@@ -43,12 +43,14 @@ from grader.answers import KINDS, expected_markdown
 from grader.bank import Question, Variant
 from grader.formatting import points as points_text
 
-from .lms import (LmsInput, figure_png, inline_html, markdown_to_html, number_text, one_question, part_input,
-                  variant_tag)
+from .lms import (LmsInput, figure_html, figure_png, inline_html, markdown_to_html, number_text, one_question,
+                  part_input, variant_tag)
 from .steps import step_math
 
 __all__ = ["FREE_TEXT_FEEDBACK", "cdata", "cloze_answer_text", "moodle_file", "moodle_question", "moodle_xml"]
 
+_PLUGINFILE = "@@PLUGINFILE@@/{name}"
+"""how a file of the question is shown in Moodle XML"""
 FREE_TEXT_FEEDBACK = "Recorded. Your instructor grades this answer after the quiz."
 _CLOZE_SPECIAL = {"\\": "&#92;", "{": "&#123;", "}": "&#125;", "#": "&#35;", "~": "&#126;", "/": "&#47;",
                   '"': "&quot;"}
@@ -117,19 +119,6 @@ def _boxes(inp: LmsInput, weight: int) -> str:
     return f'<table class="rob1-matrix">{cells}</table>'
 
 
-def _figure_html(files: dict[str, bytes], question: Question, where: str, draw: Callable) -> str:
-    out = []
-    for f in question.figures:
-        if f.where != where:
-            continue
-        name = f"q{question.number}-{re.sub(r'[^A-Za-z0-9_-]+', '_', f.name)}.png"
-        files[name] = draw(f)
-        alt = html.escape(re.sub(r"[$\\{}]", "", f.caption or f.name))
-        caption = f"<br><em>{inline_html(f.caption)}</em>" if f.caption else ""
-        out.append(f'<p><img src="@@PLUGINFILE@@/{name}" alt="{alt}">{caption}</p>')
-    return "".join(out)
-
-
 def _file_elements(files: dict[str, bytes]) -> str:
     return "".join(f'<file name="{html.escape(name)}" path="/" encoding="base64">'
                    f"{base64.b64encode(data).decode('ascii')}</file>" for name, data in files.items())
@@ -156,7 +145,7 @@ def moodle_question(variant: Variant, draw: Callable | None = None, question: in
     for q in variant.questions:
         body.append(f"<h4>Question {q.number}: {html.escape(q.template.title)} ({points_text(q.points)} points)</h4>")
         body.append(markdown_to_html(q.statement))
-        body.append(_figure_html(text_files, q, "statement", draw))
+        body.append(figure_html(text_files, q, "statement", draw, src=_PLUGINFILE))
         items = []
         answers = []
         for p in q.parts:
@@ -179,7 +168,7 @@ def moodle_question(variant: Variant, draw: Callable | None = None, question: in
             for s in q.steps)
         feedback.append(f"<h4>Question {q.number}</h4><ul>{''.join(answers)}</ul>"
                         + (f"<p><strong>Worked solution</strong></p><ol>{steps}</ol>" if steps else "")
-                        + _figure_html(key_files, q, "key", draw))
+                        + figure_html(key_files, q, "key", draw, src=_PLUGINFILE))
     body.append(f"<p><small>{html.escape(variant_tag(variant.exam_id, variant.seed, question))}</small></p>")
     name = f"{variant.exam_id} variant {variant.seed}" + (f" question {question}" if question is not None else "")
     ident = f"rob1-{variant.exam_id}-{variant.seed}" + (f"-q{question}" if question is not None else "")

@@ -33,8 +33,8 @@ from grader.answers import expected_markdown
 from grader.bank import Question, Variant
 from grader.formatting import points as points_text
 
-from .lms import (LmsInput, figure_png, inline_html, markdown_to_html, number_text, one_question, part_input,
-                  variant_tag)
+from .lms import (LmsInput, figure_html, figure_png, inline_html, markdown_to_html, number_text, one_question,
+                  part_input, variant_tag)
 from .steps import step_math
 
 __all__ = ["QTI_NS", "item_identifier", "qti_item", "qti_manifest", "qti_package", "qti_zip"]
@@ -126,19 +126,6 @@ def _interactions(inp: LmsInput) -> str:
     return f'<textEntryInteraction responseIdentifier="{_response_id(inp.key)}" expectedLength="40"/>'
 
 
-def _figures(files: dict[str, bytes], ident: str, q: Question, where: str, draw: Callable) -> str:
-    out = []
-    for f in q.figures:
-        if f.where != where:
-            continue
-        name = f"images/{ident}-q{q.number}-{re.sub(r'[^A-Za-z0-9_-]+', '_', f.name)}.png"
-        files[name] = draw(f)
-        alt = html.escape(re.sub(r"[$\\{}]", "", f.caption or f.name))
-        caption = f"<br/><em>{_xhtml(inline_html(f.caption))}</em>" if f.caption else ""
-        out.append(f'<p><img src="{name}" alt="{alt}"/>{caption}</p>')
-    return "".join(out)
-
-
 def qti_item(variant: Variant, draw: Callable | None = None,
              question: int | None = None) -> tuple[str, dict[str, bytes]]:
     """One variant as a QTI 2.1 ``assessmentItem`` (the XML text), or with ``question``
@@ -156,7 +143,7 @@ def qti_item(variant: Variant, draw: Callable | None = None,
     for q in variant.questions:
         body.append(f"<h4>Question {q.number}: {html.escape(q.template.title)} ({points_text(q.points)} points)</h4>")
         body.append(_xhtml(markdown_to_html(q.statement)))
-        body.append(_figures(files, ident, q, "statement", draw))
+        body.append(figure_html(files, q, "statement", draw, src="{name}", prefix=f"images/{ident}-", xhtml=True))
         items, answers = [], []
         for p in q.parts:
             inp = part_input(p)
@@ -175,7 +162,7 @@ def qti_item(variant: Variant, draw: Callable | None = None,
                         + (f" <em>{_xhtml(inline_html(s.note))}</em>" if s.note else "") + "</li>" for s in q.steps)
         feedback.append(f"<h4>Question {q.number}</h4><ul>{''.join(answers)}</ul>"
                         + (f"<p><strong>Worked solution</strong></p><ol>{steps}</ol>" if steps else "")
-                        + _figures(files, ident, q, "key", draw))
+                        + figure_html(files, q, "key", draw, src="{name}", prefix=f"images/{ident}-", xhtml=True))
     processing.append('<setOutcomeValue identifier="FEEDBACK"><baseValue baseType="identifier">SOLUTION</baseValue>'
                       "</setOutcomeValue>")
     title = html.escape(f"{variant.title} (variant {variant.seed}"
