@@ -22,8 +22,9 @@ question's text as plain text: with "Question text" ticked in the report's optio
   answered at all is ``-``). Each box is matched with the part and entry it asks
   for by the manifest's ``lms`` layout (:func:`grader.render.lms.lms_layout`): the
   entries of a vector or a matrix are put back together as ``[a, b, c]`` and
-  ``[a, b; c, d]``, a choice is its letter, a decimal comma (``3,14``) in a number
-  box is read as a point (unless the exam writes decimal commas anyway);
+  ``[a, b; c, d]``, a choice is its letter, a decimal comma (``3,14``) in a box of
+  a vector or matrix is made a point, unless it could be a thousands separator
+  (``1,500``, which the parser then refuses with both readings, never a guess);
 - only attempts in the state ``Finished`` are graded; others (``In progress``,
   ``Overdue``, ``Never submitted``) are reported. The row ``Overall average`` is skipped.
 
@@ -57,6 +58,8 @@ MAX_ROWS = 100_000
 _TAG = re.compile(r"\[rob1\s+(\S+)\s+variant\s+(\d{1,20})(?:\s+question\s+(\d{1,4}))?\]")  # any white space: text may wrap
 _STUDENT_COLUMNS = ("ID number", "Username", "Email address")
 _DECIMAL_COMMA = re.compile(r"^[+-]?\d+,\d+(?:[eE][+-]?\d+)?$")
+_THOUSANDS = re.compile(r"^[+-]?[1-9]\d{0,2},\d{3}$")
+"""a comma that may be a decimal comma or a thousands separator: the parser's two readings"""
 _CHOICE = re.compile(r"^\(?([a-z])\)")
 
 
@@ -124,11 +127,19 @@ def split_cloze_summary(text: str, count: int) -> list[str]:
     return [text[a:b].strip() for a, b in zip(starts, ends)]
 
 
-def _number(text: str, decimal_comma: bool) -> str:
-    """A number box's response: ``3,14`` read as ``3.14`` (an LMS takes either; the
-    vector it is part of separates entries with commas), unless the exam writes decimal
-    commas (rob1 then reads the comma itself)."""
-    if not decimal_comma and _DECIMAL_COMMA.match(text):
+def _number(text: str, decimal_comma: bool, entry: bool) -> str:
+    """A number box's response as rob1's parser should read it. A box of a vector or a
+    matrix (``entry``) with a decimal comma (``3,14``) has it made a point, since the
+    entries are joined with commas; unless the comma could also be a thousands
+    separator (``1,500``: left as it is, so that the parser refuses the entry rather
+    than rob1 guessing), or the exam writes decimal commas (the parser then reads them
+    all). A box of a number part is left as typed: the parser reads ``3,14`` and refuses
+    ``1,500`` with both readings, as it does in a submission file.
+
+    >>> _number("3,14", False, True), _number("1,500", False, True), _number("1,500", False, False)
+    ('3.14', '1,500', '1,500')
+    """
+    if entry and not decimal_comma and _DECIMAL_COMMA.match(text) and not _THOUSANDS.match(text):
         return text.replace(",", ".")
     return text
 
@@ -140,8 +151,8 @@ def answers_from_boxes(layout: list[dict[str, Any]], boxes: list[str], decimal_c
     >>> layout = [{"key": "1.a", "input": "numerical", "shape": [], "inputs": 1},
     ...           {"key": "1.b", "input": "numerical", "shape": [2, 2], "inputs": 4},
     ...           {"key": "1.c", "input": "choice", "shape": [], "inputs": 1}]
-    >>> answers_from_boxes(layout, ["2,5", "1", "0", "0", "1", "b) elbow down"])
-    {'1.a': '2.5', '1.b': '[1, 0; 0, 1]', '1.c': 'b'}
+    >>> answers_from_boxes(layout, ["2,5", "1", "0,5", "0", "1", "b) elbow down"])
+    {'1.a': '2,5', '1.b': '[1, 0.5; 0, 1]', '1.c': 'b'}
     """
     answers: dict[str, str] = {}
     at = 0
@@ -150,8 +161,8 @@ def answers_from_boxes(layout: list[dict[str, Any]], boxes: list[str], decimal_c
         got = boxes[at:at + count]
         at += count
         if kind == "numerical":
-            entries = [_number(g, decimal_comma) for g in got]
             shape = part.get("shape") or []
+            entries = [_number(g, decimal_comma, bool(shape)) for g in got]
             if not any(entries):
                 answers[key] = ""
             elif len(shape) == 0:

@@ -52,12 +52,30 @@ def test_split_cloze_summary(summary, count, boxes):
 
 
 def test_answers_from_boxes():
-    assert answers_from_boxes(LAYOUT, ["2,5", "1", "", "3", "B) down", "x"]) == \
-        {"1.a": "2.5", "1.b": "[1, , 3]", "1.c": "b", "1.d": "x"}  # a blank entry stays blank: rob1 says so
+    assert answers_from_boxes(LAYOUT, ["2,5", "1,5", "", "3", "B) down", "x"]) == \
+        {"1.a": "2,5", "1.b": "[1.5, , 3]", "1.c": "b", "1.d": "x"}  # a blank entry stays blank: rob1 says so
+    # a number box is left to rob1's parser, which reads 2,5 as 2.5 (the entries of a vector are joined by commas)
     assert answers_from_boxes(LAYOUT, ["", "", "", "", "", ""]) == {"1.a": "", "1.b": "", "1.c": "", "1.d": ""}
     # an exam that writes decimal commas leaves them to rob1's reader
     assert answers_from_boxes(LAYOUT[:1], ["2,5"], decimal_comma=True) == {"1.a": "2,5"}
     assert answers_from_boxes(LAYOUT[2:3], ["something else"]) == {"1.c": "something else"}
+
+
+def test_a_comma_that_may_be_a_thousands_separator_is_refused_never_guessed():
+    """In an LMS box, 3,14 is a decimal comma; 1,500 could be 1.5 or 1500: rob1's parser
+    refuses it with both readings, in a number box or in a vector's, as it does in a file."""
+    from grader.answers import grade_answer
+
+    layout = [{"key": "1.a", "input": "numerical", "shape": [], "inputs": 1},
+              {"key": "1.b", "input": "numerical", "shape": [2], "inputs": 2}]
+    answers = answers_from_boxes(layout, ["1,500", "1,500", "2,25"])
+    number = grade_answer("number", 1.5, answers["1.a"], unit="")
+    vector = grade_answer("vector", [1.5, 2.25], answers["1.b"], unit="")
+    assert not number.readable and "could be 1.500" in number.message and "1500" in number.message
+    assert not vector.readable and not vector.correct
+    answers = answers_from_boxes(layout, ["3,14", "0,500", "2,25"])
+    assert grade_answer("number", 3.14, answers["1.a"], unit="").correct
+    assert grade_answer("vector", [0.5, 2.25], answers["1.b"], unit="").correct
 
 
 def test_layouts_of_leaves_out_entries_without_one():
