@@ -297,11 +297,12 @@ def _newest_by_student(graded: list[GradedSubmission]) -> tuple[dict[str, Graded
         by.setdefault(g.student, []).append((i, g))
     chosen, others = {}, {}
     for student, numbered in by.items():
-        mine = [g for _, g in numbered]
+        if len(numbered) == 1:  # the usual case: nothing to decide, no file to stat
+            chosen[student] = numbered[0][1]
+            continue
         best = max(numbered, key=lambda ig: (handed_in(ig[1]), str(ig[1].path), ig[0]))[1]
         chosen[student] = best
-        if len(mine) > 1:
-            others[student] = [g for g in mine if g is not best]
+        others[student] = [g for _, g in numbered if g is not best]
     return chosen, others
 
 

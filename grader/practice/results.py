@@ -11,23 +11,12 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from datetime import date, datetime, tzinfo
 
-__all__ = ["PartResult", "QuestionResult", "local_day", "mean_score", "part_results", "question_results",
+from .history import Record
+
+__all__ = ["QuestionResult", "local_day", "mean_score", "part_results", "question_results",
            "topic_accuracy"]
 
 DECISIVE = ("correct", "partial", "wrong", "skipped", "revealed")
-
-
-@dataclass(frozen=True)
-class PartResult:
-    at: datetime
-    session: str
-    template: str
-    topic: str
-    seed: int | None
-    part: str
-    verdict: str
-    score: float
-    """the fraction of the part's points earned, 0 to 1"""
 
 
 @dataclass(frozen=True)
@@ -38,7 +27,7 @@ class QuestionResult:
     template: str
     topic: str
     seed: int | None
-    parts: tuple[PartResult, ...]
+    parts: tuple[Record, ...]
     size: int | None = None
     """how many parts the question has (None: unknown, in an old history)"""
 
@@ -65,7 +54,7 @@ def local_day(when: datetime, tz: tzinfo | None = None) -> date:
     return when.astimezone(tz).date()
 
 
-def mean_score(parts: Iterable[PartResult]) -> float | None:
+def mean_score(parts: Iterable[Record]) -> float | None:
     """The accuracy of decided parts: their mean score (None for none).
 
     >>> mean_score([]) is None
@@ -75,24 +64,24 @@ def mean_score(parts: Iterable[PartResult]) -> float | None:
     return sum(scores) / len(scores) if scores else None
 
 
-def topic_accuracy(parts: Iterable[PartResult]) -> dict[str, float]:
+def topic_accuracy(parts: Iterable[Record]) -> dict[str, float]:
     """:func:`mean_score` of the decided parts, by topic.
 
     >>> from datetime import UTC
     >>> t = datetime(2026, 1, 5, tzinfo=UTC)
-    >>> topic_accuracy([PartResult(t, "s", "enc", "encoders", 1, "a", "correct", 1.0),
-    ...                 PartResult(t, "s", "enc", "encoders", 1, "b", "partial", 0.5)])
+    >>> topic_accuracy([Record(t, "s", "enc", "encoders", 1, "a", "1", "correct", 1.0, 2.0),
+    ...                 Record(t, "s", "enc", "encoders", 1, "b", "0.3", "partial", 0.5, 2.0)])
     {'encoders': 0.75}
     """
-    by: dict[str, list[PartResult]] = {}
+    by: dict[str, list[Record]] = {}
     for p in parts:
         by.setdefault(p.topic, []).append(p)
     return {topic: mean_score(ps) for topic, ps in sorted(by.items())}
 
 
-def part_results(records: Iterable) -> list[PartResult]:
-    """The decided parts, oldest first: the last decisive attempt of each part of each
-    question (a part answered twice in one question keeps the last).
+def part_results(records: Iterable) -> list[Record]:
+    """The decided parts, oldest first: the last decisive attempt (the record itself) of
+    each part of each question (a part answered twice in one question keeps the last).
 
     >>> from datetime import UTC
     >>> from grader.practice.history import Record
@@ -102,12 +91,12 @@ def part_results(records: Iterable) -> list[PartResult]:
     >>> [(p.part, p.verdict) for p in part_results(rs)]
     [('a', 'wrong')]
     """
-    last: dict[tuple, PartResult] = {}
+    last: dict[tuple, Record] = {}
     for r in records:
         if r.verdict in DECISIVE:
             key = (r.session, r.template, r.seed, r.part)
             last.pop(key, None)
-            last[key] = PartResult(r.at, r.session, r.template, r.topic, r.seed, r.part, r.verdict, float(r.score))
+            last[key] = r
     return sorted(last.values(), key=lambda p: p.at)
 
 
@@ -131,7 +120,7 @@ def question_results(records: Iterable, sizes: Mapping[str, int] | None = None) 
     for r in records:
         if getattr(r, "parts", None):
             recorded[(r.session, r.template, r.seed)] = r.parts
-    groups: dict[tuple, list[PartResult]] = {}
+    groups: dict[tuple, list[Record]] = {}
     for p in part_results(records):
         groups.setdefault((p.session, p.template, p.seed), []).append(p)
     out = [QuestionResult(max(p.at for p in ps), s, t, ps[0].topic, seed, tuple(ps),
